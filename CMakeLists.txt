@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(segman_bench VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the benchmark numbers are only meaningful optimised.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# All binaries land directly in build/ (build/segman_bench, build/segman_plot, build/test_*).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Every dependency comes from a Debian 12 package (tools/setup-debian.sh); nothing is downloaded.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(box2d 2.4 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
+find_package(ompl 1.5 REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Catch2 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+add_compile_options(-Wall -Wextra)
+
+# The directory the committed scenes live in: the app resolves `--scene corner` against it.
+set(SEGMAN_SCENES_DIR ${CMAKE_SOURCE_DIR}/scenes)
+
+add_subdirectory(lib)
+add_subdirectory(app)
+if(EXISTS ${CMAKE_SOURCE_DIR}/tools/plot/CMakeLists.txt)
+  add_subdirectory(tools/plot)
+endif()
+
+enable_testing()
+add_subdirectory(tests)

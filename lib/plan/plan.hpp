@@ -1,0 +1,39 @@
+// A manipulation plan: the output of every planner and the input of the validator.
+//
+// A plan is an ordered list of segments. A transit moves the agent alone; a transfer moves the
+// agent carrying one body rigidly (the body's origin stays at agent + offset). Each segment is a
+// polyline of agent positions; consecutive segments share their end/start point. One transfer
+// is one pick-and-place (PnP): the PnP count of a plan is its number of transfers.
+#pragma once
+
+#include "scene/scene.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace segman {
+
+struct Segment {
+  enum class Kind { Transit, Transfer };
+  Kind kind = Kind::Transit;
+  std::string object;            ///< carried body (transfer only)
+  Vec2 offset = Vec2::Zero();    ///< body origin minus agent position while carried (transfer only)
+  std::vector<Vec2> agent_path;  ///< agent positions, at least one point
+};
+
+struct Plan {
+  static constexpr int kFormatVersion = 1;
+  std::string task;
+  std::string planner;
+  std::uint64_t seed = 0;
+  double planning_time_s = 0.0;
+  std::vector<Segment> segments;
+
+  /// Number of transfers (pick-and-place segments).
+  int pnp_count() const;
+  /// Appends a segment, merging with the previous one when both are transits.
+  void append(Segment segment);
+};
+
+}  // namespace segman

@@ -1,0 +1,4 @@
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(segman_planner STATIC ${sources})
+target_include_directories(segman_planner PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+target_link_libraries(segman_planner PUBLIC segman_motion segman_optimization CGAL::CGAL spdlog::spdlog)

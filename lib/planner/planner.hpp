@@ -1,0 +1,76 @@
+// The planner interface: what every planner of the benchmark (SeGMan, and later the baselines of
+// Table I) implements, and the registry that `--planner NAME` looks names up in.
+#pragma once
+
+#include "plan/plan.hpp"
+#include "scene/scene.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace segman {
+
+/// A wall-clock deadline that planners poll at their loop heads (the run's --timeout).
+class Deadline {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// A deadline `seconds` from now; seconds <= 0 means no deadline.
+  explicit Deadline(double seconds);
+  bool expired() const;
+  double remaining_seconds() const;  ///< +inf without a deadline
+
+ private:
+  Clock::time_point end_;
+  bool unlimited_;
+};
+
+/// How a planning call ended. A `Solved` outcome is only a claim: the caller validates the plan
+/// (plan/validator.hpp) before it reports success.
+struct PlanningOutcome {
+  enum class Status { Solved, Failed, Timeout };
+  Status status = Status::Failed;
+  Plan plan;           ///< the plan when solved (planning_time_s is filled by the caller)
+  std::string reason;  ///< why not solved, one line
+};
+
+const char* to_string(PlanningOutcome::Status status);
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  /// The registry name, e.g. "segman".
+  virtual std::string name() const = 0;
+  /// Plans for `scene`. Every random choice is drawn from `seed`: same seed, same plan.
+  virtual PlanningOutcome solve(const Scene& scene, std::uint64_t seed, const Deadline& deadline) = 0;
+};
+
+/// Planners by name. The built-in planners are listed explicitly in planner_registry.cpp (no
+/// static self-registration: a static library would silently drop such translation units).
+/// Hidden entries are diagnostics (e.g. planners that crash or hang on purpose, used by the tests
+/// of the benchmark runner's isolation); they are not listed and not part of `--planner all`.
+class PlannerRegistry {
+ public:
+  using Factory = std::function<std::unique_ptr<Planner>()>;
+  static PlannerRegistry& instance();
+  void add(const std::string& name, const std::string& description, Factory factory,
+           bool hidden = false);
+  /// nullptr for an unknown name.
+  std::unique_ptr<Planner> make(const std::string& name) const;
+  /// The names of the non-hidden planners, in registration order.
+  std::vector<std::string> names() const;
+  std::string description(const std::string& name) const;
+
+ private:
+  struct Entry {
+    std::string name, description;
+    Factory factory;
+    bool hidden;
+  };
+  std::vector<Entry> entries_;
+};
+
+}  // namespace segman

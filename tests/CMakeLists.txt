@@ -1,0 +1,47 @@
+include(Catch)
+
+add_library(segman_test_main STATIC catch_main.cpp)
+target_link_libraries(segman_test_main PUBLIC Catch2::Catch2)
+target_include_directories(segman_test_main PUBLIC ${PROJECT_SOURCE_DIR}/lib ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(segman_test_main PUBLIC
+  SEGMAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SEGMAN_SCENES_DIR="${SEGMAN_SCENES_DIR}"
+  SEGMAN_BENCH_EXE="${CMAKE_BINARY_DIR}/segman_bench")
+
+# One test executable per concern: tests/<concern>/*.cpp -> build/test_<concern>, linked to the
+# library of that concern (and, through it, everything below it).
+set(test_links_scene segman_scene)
+set(test_links_world segman_world)
+set(test_links_plan segman_plan)
+set(test_links_motion segman_motion)
+set(test_links_optimization segman_optimization)
+set(test_links_planner segman_planner)
+set(test_links_benchmark segman_benchmark)
+set(test_links_app segman_scene)
+foreach(concern scene world plan motion optimization planner benchmark app plot)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/*.cpp)
+  if(sources AND TARGET ${test_links_${concern}})
+    add_executable(test_${concern} ${sources})
+    target_link_libraries(test_${concern} PRIVATE segman_test_main ${test_links_${concern}})
+    catch_discover_tests(test_${concern} TEST_PREFIX "${concern}: " WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
+endforeach()
+if(TARGET test_app)
+  add_dependencies(test_app segman_bench)
+endif()
+
+# Micro-benchmarks: tests/bench/<name>.cpp -> build/bench_<name>. Built, never run by ctest:
+# timings on a shared 2-core machine belong in benchmark reports, not in pass/fail tests.
+set(bench_links "")
+foreach(lib segman_benchmark segman_planner segman_optimization segman_motion segman_plan segman_world)
+  if(TARGET ${lib})
+    list(APPEND bench_links ${lib})
+  endif()
+endforeach()
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(bench_${name} ${source})
+  target_include_directories(bench_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(bench_${name} PRIVATE ${bench_links})
+endforeach()
