@@ -1,0 +1,51 @@
+#include "scene/input_file.hpp"
+
+#include "scene/input_error.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace segman {
+namespace {
+
+/// nlohmann's messages start with "[json.exception.parse_error.101] "; the user needs the rest.
+std::string strip_exception_id(const std::string& what) {
+  const auto close = what.find("] ");
+  return what.rfind("[json.exception.", 0) == 0 && close != std::string::npos
+             ? what.substr(close + 2)
+             : what;
+}
+
+}  // namespace
+
+std::string read_text_file(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(file, "", std::filesystem::exists(path, ec) ? "not a regular file"
+                                                                 : "no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file, "", "cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+nlohmann::json read_json_file(const std::filesystem::path& path) {
+  const std::string text = read_text_file(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string(), "", "not valid JSON: " + strip_exception_id(e.what()));
+  }
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path.string(), "", "cannot open for writing");
+  out << text;
+  out.close();
+  if (!out) throw InputError(path.string(), "", "write failed");
+}
+
+}  // namespace segman

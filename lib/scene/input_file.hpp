@@ -1,0 +1,25 @@
+// Reading user-supplied files and writing output files, with every failure reported as an InputError naming the file (so a
+// bad path or a broken JSON document gives exit code 2, never an escaped library exception).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace segman {
+
+/// The whole content of a regular file. InputError(file, "", problem) when it does not exist, is
+/// not a regular file (a directory, ...) or cannot be opened.
+std::string read_text_file(const std::filesystem::path& path);
+
+/// read_text_file() parsed as JSON. Every nlohmann error (syntax, truncation, and the
+/// out_of_range "number overflow" of literals like 1e999, which is not a parse_error) becomes
+/// InputError(file, "", "not valid JSON: <nlohmann's message without its exception id>").
+nlohmann::json read_json_file(const std::filesystem::path& path);
+
+/// Writes `text` to `path` (replacing it). InputError(file, "", problem) when the file cannot be
+/// opened for writing (an unwritable folder, ...) or the write fails.
+void write_text_file(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace segman

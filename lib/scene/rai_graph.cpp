@@ -1,0 +1,304 @@
+#include "scene/rai_graph.hpp"
+
+#include "scene/input_error.hpp"
+#include "scene/input_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+
+namespace segman::rai {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Characters that end a key (rai's own key stop set, plus '#' for comments and brackets).
+constexpr std::string_view kKeyStops = " \t\n\r,;([{}]=:!'\"<>#)";
+/// Characters that end a bare word or number value.
+constexpr std::string_view kValueStops = " \t\n\r,;}]#";
+
+bool is_one_of(char c, std::string_view set) { return set.find(c) != std::string_view::npos; }
+
+std::string show(char c) {
+  if (c == '\n') return "end of line";
+  return std::string("'") + c + "'";
+}
+
+/// Recursive-descent parser over one file's text. Include nodes are expanded by the caller of
+/// parse(), which knows the include stack.
+class Parser {
+ public:
+  Parser(std::string_view text, std::string file, const SceneLimits& limits)
+      : s_(text), file_(std::move(file)), limits_(limits) {}
+
+  Graph parse() {
+    Graph nodes = parse_nodes(0);
+    if (pos_ < s_.size()) fail("unmatched '}'");
+    return nodes;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& problem) const { fail_at(line_, problem); }
+  [[noreturn]] void fail_at(int line, const std::string& problem) const {
+    throw InputError(file_, "line " + std::to_string(line), problem);
+  }
+
+  bool at_end() const { return pos_ >= s_.size(); }
+  char peek() const { return at_end() ? '\0' : s_[pos_]; }
+  char take() {
+    const char c = s_[pos_++];
+    if (c == '\n') ++line_;
+    return c;
+  }
+
+  /// Skips blanks, newlines and '#' comments.
+  void skip_space() {
+    while (!at_end()) {
+      const char c = peek();
+      if (c == '#') {
+        while (!at_end() && peek() != '\n') take();
+      } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+        take();
+      } else {
+        return;
+      }
+    }
+  }
+
+  std::string read_until(std::string_view stops) {
+    const std::size_t begin = pos_;
+    while (!at_end() && !is_one_of(peek(), stops)) take();
+    return std::string(s_.substr(begin, pos_ - begin));
+  }
+
+  /// Nodes until '}' (left unconsumed) or the end of the text.
+  Graph parse_nodes(int depth) {
+    Graph nodes;
+    for (;;) {
+      skip_space();
+      while (peek() == ',' || peek() == ';') {
+        take();
+        skip_space();
+      }
+      if (at_end() || peek() == '}') return nodes;
+      nodes.push_back(parse_node(depth));
+    }
+  }
+
+  Node parse_node(int depth) {
+    Node node;
+    node.file = file_;
+    node.line = line_;
+    node.key = read_until(kKeyStops);
+    if (node.key.empty()) fail("expected a name, found " + show(peek()));
+    skip_space();
+    if (peek() == '(') {
+      take();
+      node.parents = parse_parents();
+      skip_space();
+    }
+    const char c = peek();
+    if (c == ':' || c == '=') {
+      take();
+      skip_space();
+      if (at_end() || is_one_of(peek(), ",;}"))
+        fail("missing value after '" + std::string(1, c) + "' of '" + node.key + "'");
+      node.value = parse_value(depth);
+    } else if (is_one_of(c, "{[<\"'!")) {
+      node.value = parse_value(depth);
+    }  // else: a bare key, the boolean true
+    return node;
+  }
+
+  std::vector<std::string> parse_parents() {
+    const int open_line = line_;
+    std::vector<std::string> parents;
+    for (;;) {
+      skip_space();
+      if (at_end()) fail_at(open_line, "unterminated '(' of a parent list");
+      if (peek() == ')') {
+        take();
+        return parents;
+      }
+      if (peek() == ',') {
+        take();
+        continue;
+      }
+      const std::string name = read_until(kKeyStops);
+      if (name.empty()) fail("unexpected " + show(peek()) + " in a parent list");
+      parents.push_back(name);
+    }
+  }
+
+  Value parse_value(int depth) {
+    const char c = peek();
+    switch (c) {
+      case '{': return parse_subgraph(depth);
+      case '[': return parse_list();
+      case '"': return Text{read_delimited('"'), Text::Quote::kDouble};
+      case '<': return Text{read_delimited('>'), Text::Quote::kAngle};
+      case '\'': return Text{read_delimited('\''), Text::Quote::kSingle};
+      case '!': take(); return false;
+      default: break;
+    }
+    if (is_one_of(c, "+-.0123456789")) return parse_number(read_until(kValueStops));
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      const std::string word = read_until(kValueStops);
+      if (word == "true") return true;
+      if (word == "false") return false;
+      return Text{word, Text::Quote::kWord};
+    }
+    fail("unexpected " + show(c) + " where a value was expected");
+  }
+
+  Graph parse_subgraph(int depth) {
+    if (depth + 1 > limits_.max_brace_depth)
+      fail("braces nested deeper than " + std::to_string(limits_.max_brace_depth));
+    const int open_line = line_;
+    take();  // '{'
+    Graph nodes = parse_nodes(depth + 1);
+    if (at_end()) fail_at(open_line, "unterminated '{' (file truncated?)");
+    take();  // '}'
+    return nodes;
+  }
+
+  /// The text up to the closing delimiter, which is consumed (the opening one is at pos_).
+  std::string read_delimited(char close) {
+    const int open_line = line_;
+    take();
+    const std::size_t begin = pos_;
+    while (!at_end() && peek() != close) take();
+    if (at_end())
+      fail_at(open_line, std::string("unterminated string (missing ") + show(close) + ")");
+    std::string text(s_.substr(begin, pos_ - begin));
+    take();
+    return text;
+  }
+
+  double parse_number(const std::string& token) {
+    std::string_view digits = token;
+    if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (ec == std::errc::result_out_of_range) fail("number '" + token + "' is out of range");
+    if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty())
+      fail("malformed number '" + token + "'");
+    return value;
+  }
+
+  /// `[1 2, 3]` -> numbers; `[a "b"]` -> strings; mixing is an error.
+  Value parse_list() {
+    const int open_line = line_;
+    take();  // '['
+    std::vector<double> numbers;
+    std::vector<std::string> strings;
+    for (;;) {
+      skip_space();
+      if (at_end()) fail_at(open_line, "unterminated '[' (file truncated?)");
+      const char c = peek();
+      if (c == ']') {
+        take();
+        break;
+      }
+      if (c == ',') {
+        take();
+        continue;
+      }
+      if (c == '"') {
+        strings.push_back(read_delimited('"'));
+      } else if (is_one_of(c, "+-.0123456789")) {
+        numbers.push_back(parse_number(read_until(" \t\n\r,]#")));
+      } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+        strings.push_back(read_until(" \t\n\r,]#"));
+      } else {
+        fail("unexpected " + show(c) + " in a list");
+      }
+      if (!numbers.empty() && !strings.empty()) fail("list mixes numbers and words");
+    }
+    if (!strings.empty()) return strings;
+    return numbers;
+  }
+
+  std::string_view s_;
+  std::string file_;
+  const SceneLimits& limits_;
+  std::size_t pos_ = 0;
+  int line_ = 1;
+};
+
+Graph parse_with_includes(std::string_view text, const fs::path& file, const SceneLimits& limits,
+                          std::vector<fs::path>& include_stack);
+
+Graph read_with_includes(const fs::path& file, const SceneLimits& limits,
+                         std::vector<fs::path>& include_stack) {
+  return parse_with_includes(read_text_file(file), file, limits, include_stack);
+}
+
+/// Replaces each top-level `Include: <path>` node by the nodes of that file.
+Graph parse_with_includes(std::string_view text, const fs::path& file, const SceneLimits& limits,
+                          std::vector<fs::path>& include_stack) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(file, ec);
+  include_stack.push_back(ec ? file : canonical);
+  Graph parsed = Parser(text, file.string(), limits).parse();
+  Graph out;
+  for (auto& node : parsed) {
+    if (node.key != "Include") {
+      out.push_back(std::move(node));
+      continue;
+    }
+    const auto* path = std::get_if<Text>(&node.value);
+    if (!path || path->text.empty())
+      throw InputError(file.string(), "line " + std::to_string(node.line),
+                       "Include needs a file name, e.g. Include: <base.g>");
+    const fs::path included = file.parent_path() / path->text;
+    const fs::path included_canonical = fs::weakly_canonical(included, ec);
+    if (std::find(include_stack.begin(), include_stack.end(), ec ? included : included_canonical) !=
+        include_stack.end())
+      throw InputError(file.string(), "line " + std::to_string(node.line),
+                       "Include of '" + path->text + "' is cyclic");
+    if (static_cast<int>(include_stack.size()) >= limits.max_include_depth)
+      throw InputError(file.string(), "line " + std::to_string(node.line),
+                       "Include nested deeper than " + std::to_string(limits.max_include_depth));
+    std::error_code exists_ec;
+    if (!fs::is_regular_file(included, exists_ec))
+      throw InputError(file.string(), "line " + std::to_string(node.line),
+                       "included file '" + included.string() + "' does not exist");
+    Graph sub = read_with_includes(included, limits, include_stack);
+    for (auto& n : sub) out.push_back(std::move(n));
+  }
+  include_stack.pop_back();
+  return out;
+}
+
+}  // namespace
+
+Graph parse_graph(std::string_view text, const fs::path& file, const SceneLimits& limits) {
+  std::vector<fs::path> include_stack;
+  return parse_with_includes(text, file, limits, include_stack);
+}
+
+Graph read_graph_file(const fs::path& file, const SceneLimits& limits) {
+  std::vector<fs::path> include_stack;
+  return read_with_includes(file, limits, include_stack);
+}
+
+const Node* find_node(const Graph& graph, std::string_view key) {
+  for (const auto& node : graph)
+    if (node.key == key) return &node;
+  return nullptr;
+}
+
+const char* value_type_name(const Value& value) {
+  struct Visitor {
+    const char* operator()(bool) const { return "boolean"; }
+    const char* operator()(double) const { return "number"; }
+    const char* operator()(const std::vector<double>&) const { return "vector"; }
+    const char* operator()(const std::vector<std::string>&) const { return "list of words"; }
+    const char* operator()(const Text&) const { return "string"; }
+    const char* operator()(const Graph&) const { return "subgraph"; }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+}  // namespace segman::rai

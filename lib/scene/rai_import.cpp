@@ -1,0 +1,276 @@
+#include "scene/rai_import.hpp"
+
+#include "scene/input_error.hpp"
+#include "scene/rai_frames.hpp"
+#include "scene/scene_validation.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace segman {
+namespace {
+
+using rai::Frame;
+using rai::FrameTree;
+using rai::Pose;
+
+enum class ShapeKind { kNone, kBox, kDisc, kUnsupported };
+
+/// What a rai shape type is from above. Cameras and markers are drawing aids, never geometry.
+ShapeKind shape_kind(const std::string& shape) {
+  if (shape.empty() || shape == "camera" || shape == "marker") return ShapeKind::kNone;
+  if (shape == "ssBox" || shape == "box") return ShapeKind::kBox;
+  if (shape == "ssCylinder" || shape == "cylinder") return ShapeKind::kDisc;
+  return ShapeKind::kUnsupported;
+}
+
+std::string number_text(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+/// Maps the frame tree of one .g file to a Scene (see rai_import.hpp for the rules).
+class SceneBuilder {
+ public:
+  SceneBuilder(const std::filesystem::path& g_file, const RaiImportOptions& options,
+               const SceneLimits& limits)
+      : file_(g_file.string()), options_(options), limits_(limits),
+        tree_(rai::read_graph_file(g_file, limits)) {}
+
+  Scene build(const std::filesystem::path& g_file) {
+    Scene scene;
+    scene.task = options_.task.empty() ? g_file.stem().string() : options_.task;
+    scene.paper_name = options_.paper_name.empty() ? scene.task : options_.paper_name;
+    scene.category = !options_.category.empty()
+                         ? options_.category
+                         : (options_.obstacles.empty() ? "no-obstacle" : "with-obstacle");
+    scene.source = "rai " + g_file.filename().string();
+
+    floor_ = required_frame(options_.floor, "floor", "--floor");
+    agent_ = required_frame(options_.agent, "agent", "--agent");
+    goal_ = required_frame(options_.goal, "goal", "--goal");
+    read_arena(scene);
+    read_agent(scene);
+    read_goal(scene);
+    read_walls(scene);
+    read_bodies(scene);
+    read_task_bodies(scene);
+    validate_scene(scene, file_, limits_);
+    return scene;
+  }
+
+ private:
+  [[noreturn]] void fail(int frame, const std::string& problem) const {
+    const Frame& f = tree_.frames()[frame];
+    throw InputError(f.file, "frame '" + f.name + "'", problem);
+  }
+
+  int required_frame(const std::string& name, const char* role, const char* flag) const {
+    const int index = tree_.find(name);
+    if (index < 0)
+      throw InputError(file_, std::string(role),
+                       "no frame named '" + name + "' (choose it with " + flag + ")");
+    return index;
+  }
+
+  /// The nearest frame on the path from `index` to the root (itself included) that moves: has a
+  /// joint, or is the agent. -1 for static frames.
+  int joint_root(int index) const {
+    for (int f = index; f >= 0; f = tree_.frames()[f].parent)
+      if (!tree_.frames()[f].joint.empty() || f == agent_) return f;
+    return -1;
+  }
+
+  /// Is frame `index` a contact shape that must appear in the 2D world?
+  bool is_collision_shape(int index) const {
+    const Frame& f = tree_.frames()[index];
+    if (!f.contact) return false;
+    const ShapeKind kind = shape_kind(f.shape);
+    if (kind == ShapeKind::kUnsupported)
+      fail(index, "shape '" + f.shape + "' is not supported (ssBox, box, ssCylinder, cylinder)");
+    return kind != ShapeKind::kNone;
+  }
+
+  /// Rotation angle about z of a world rotation, rejecting any tilt of the z axis.
+  double planar_angle(int index, const Eigen::Matrix3d& R) const {
+    if (std::abs(R(2, 2) - 1.0) > limits_.rotation_tolerance)
+      fail(index, "is rotated out of the plane (its z axis points along (" + number_text(R(0, 2)) +
+                      ", " + number_text(R(1, 2)) + ", " + number_text(R(2, 2)) + "))");
+    return std::atan2(R(1, 0), R(0, 0));
+  }
+
+  /// Whether a box's extents swap: the rotation about z must be a multiple of 90 degrees.
+  bool quarter_turns_swap(int index, const Eigen::Matrix3d& R) const {
+    const double angle = planar_angle(index, R);
+    const double quarter = std::numbers::pi / 2;
+    const double turns = std::round(angle / quarter);
+    if (std::abs(angle - turns * quarter) > limits_.rotation_tolerance)
+      fail(index, "is rotated by " + number_text(angle * 180.0 / std::numbers::pi) +
+                      " degrees about z; the 2D world has no rotation, only multiples of 90 "
+                      "degrees can be represented (by swapping extents)");
+    return static_cast<long long>(std::abs(turns)) % 2 == 1;
+  }
+
+  void need_size(int index, std::size_t n, const char* layout) const {
+    const Frame& f = tree_.frames()[index];
+    if (f.size.size() < n)
+      fail(index, f.shape + " size needs " + layout + ", got " + std::to_string(f.size.size()) +
+                      " numbers");
+  }
+
+  /// The footprint (extents and corner radius; centre left at zero) of a box or disc frame whose
+  /// world rotation is `R` (callers have checked the shape kind).
+  RoundedBox footprint(int index, const Eigen::Matrix3d& R) const {
+    const Frame& f = tree_.frames()[index];
+    RoundedBox box;
+    if (shape_kind(f.shape) == ShapeKind::kDisc) {
+      planar_angle(index, R);
+      const double r = disc_radius(index);
+      box.size = Vec2(2 * r, 2 * r);
+      box.corner_radius = r;
+      return box;
+    }
+    if (f.shape == "ssBox") {
+      need_size(index, 4, "[sx sy sz r]");
+      box.corner_radius = f.size[3];
+    } else {
+      need_size(index, 3, "[sx sy sz]");
+    }
+    box.size = Vec2(f.size[0], f.size[1]);
+    if (quarter_turns_swap(index, R)) box.size = Vec2(box.size.y(), box.size.x());
+    return box;
+  }
+
+  double disc_radius(int index) const {
+    need_size(index, 2, "[height radius ...]");
+    return tree_.frames()[index].size[1];
+  }
+
+  Vec2 world_xy(int index) const { return tree_.world_pose(index).translation().head<2>(); }
+
+  /// The floor and the goal are rectangles in the Scene: a disc there would silently change.
+  void require_box(int index, const char* role) const {
+    const Frame& f = tree_.frames()[index];
+    if (shape_kind(f.shape) != ShapeKind::kBox)
+      fail(index, std::string("the ") + role + " must be an ssBox or box, has shape '" + f.shape +
+                      "'");
+  }
+
+  void read_arena(Scene& scene) const {
+    require_box(floor_, "floor");
+    const Pose pose = tree_.world_pose(floor_);
+    const RoundedBox box = footprint(floor_, pose.linear());
+    scene.arena_min = pose.translation().head<2>() - box.size / 2;
+    scene.arena_max = pose.translation().head<2>() + box.size / 2;
+  }
+
+  void read_agent(Scene& scene) const {
+    const Frame& f = tree_.frames()[agent_];
+    if (shape_kind(f.shape) != ShapeKind::kDisc)
+      fail(agent_, "the agent must be an ssCylinder or cylinder, has shape '" + f.shape + "'");
+    planar_angle(agent_, tree_.world_pose(agent_).linear());
+    scene.agent.name = f.name;
+    scene.agent.position = world_xy(agent_);
+    scene.agent.radius = disc_radius(agent_);
+  }
+
+  void read_goal(Scene& scene) const {
+    require_box(goal_, "goal");
+    const Pose pose = tree_.world_pose(goal_);
+    const RoundedBox box = footprint(goal_, pose.linear());
+    scene.goal.name = tree_.frames()[goal_].name;
+    scene.goal.center = pose.translation().head<2>();
+    scene.goal.size = box.size;
+  }
+
+  NamedBox world_box(int index) const {
+    const Pose pose = tree_.world_pose(index);
+    RoundedBox box = footprint(index, pose.linear());
+    box.center = pose.translation().head<2>();
+    return {tree_.frames()[index].name, box};
+  }
+
+  void read_walls(Scene& scene) const {
+    const int n = static_cast<int>(tree_.frames().size());
+    for (int i = 0; i < n; ++i) {
+      if (i == floor_ || i == goal_ || joint_root(i) >= 0 || !is_collision_shape(i)) continue;
+      scene.walls.push_back(world_box(i));
+    }
+  }
+
+  /// Every rigid body with at least one contact part; other jointed frames may carry no contact
+  /// shape (the agent is handled by read_agent, and may not carry extra shapes either).
+  void read_bodies(Scene& scene) const {
+    const int n = static_cast<int>(tree_.frames().size());
+    for (int b = 0; b < n; ++b) {
+      const Frame& root = tree_.frames()[b];
+      if (root.joint.empty() && b != agent_) continue;
+      std::vector<int> parts;
+      for (int i = 0; i < n; ++i)
+        if (joint_root(i) == b && is_collision_shape(i) && i != agent_) parts.push_back(i);
+      if (b == agent_) {
+        if (!parts.empty())
+          fail(parts.front(),
+               "is a contact shape attached to the agent; the agent must be a single disc");
+        continue;
+      }
+      if (root.joint != "rigid") {
+        if (!parts.empty())
+          fail(b, "joint '" + root.joint + "' is not supported: only rigid bodies (joint: rigid) "
+                  "and the agent can move in the 2D world");
+        continue;
+      }
+      if (parts.empty()) continue;
+      scene.bodies.push_back(rigid_body(b, parts));
+    }
+  }
+
+  Body rigid_body(int b, const std::vector<int>& parts) const {
+    const Pose body_pose = tree_.world_pose(b);
+    Body body;
+    body.name = tree_.frames()[b].name;
+    body.position = body_pose.translation().head<2>();
+    for (int p : parts) {
+      const Pose world = tree_.world_pose(p);
+      RoundedBox box = footprint(p, world.linear());
+      // Offset composed down from the body frame (exact for unrotated offsets), in world axes.
+      box.center = (body_pose.linear() * tree_.pose_in(p, b).translation()).head<2>();
+      body.parts.push_back({tree_.frames()[p].name, box});
+    }
+    return body;
+  }
+
+  /// The goal object and the movable obstacles must be bodies of the scene.
+  void read_task_bodies(Scene& scene) const {
+    auto require_body = [&](const std::string& name, const std::string& role, const char* flag) {
+      if (scene.body_index(name) >= 0) return;
+      const int frame = tree_.find(name);
+      if (frame < 0)
+        throw InputError(file_, role, "no frame named '" + name + "' (" + flag + ")");
+      fail(frame, "is not a movable body (" + std::string(flag) +
+                      " needs a frame with joint: rigid and a contact shape)");
+    };
+    require_body(options_.object, "goal object", "--object");
+    scene.goal_object = options_.object;
+    for (const auto& name : options_.obstacles)
+      require_body(name, "movable obstacle", "--obstacles");
+    scene.movable_obstacles = options_.obstacles;
+  }
+
+  std::string file_;
+  const RaiImportOptions& options_;
+  const SceneLimits& limits_;
+  FrameTree tree_;
+  int floor_ = -1, agent_ = -1, goal_ = -1;
+};
+
+}  // namespace
+
+Scene import_rai(const std::filesystem::path& g_file, const RaiImportOptions& options,
+                 const SceneLimits& limits) {
+  return SceneBuilder(g_file, options, limits).build(g_file);
+}
+
+}  // namespace segman

@@ -1,0 +1,50 @@
+// Imports a rai `.g` scene (the reference implementation's format) into a Scene, so the 15
+// reference tasks and other rai scenes (e.g. procedurally generated ones) need no hand work.
+// Syntax: rai_graph.hpp; frames and poses: rai_frames.hpp. The mapping to the 2D task:
+//
+//   arena       the box of the frame `floor` (centre +- size/2)
+//   agent       the frame named `agent`: an ssCylinder (size [height radius corner]) or cylinder
+//               (size [height radius]); its world x, y and radius
+//   bodies      every frame with `joint: rigid` (other than the agent), in file order, with its
+//               contact shapes and those of its descendants that have no joint of their own as
+//               parts (Lock's obj1 with obj1_s1, obj1_s2); part centres relative to the body frame
+//   walls       every other contact shape (contact != 0) with no joint on its path to the root,
+//               except the floor and the goal
+//   goal        the frame named `goal`: its world x, y and x, y extents
+//   obstacles   `obstacles`, which must all be bodies; the goal object is `object`
+// Shapes: ssBox size [sx sy sz r] -> extents sx, sy and corner radius r; box [sx sy sz] -> r = 0;
+// a cylinder used as a wall or body part becomes the rounded box of size 2r x 2r and corner
+// radius r, which is exactly a disc. Heights (z) are ignored. Frames without a shape, camera and
+// marker frames, and non-contact shapes (goal_visible, goalLarge, ...) are not geometry.
+//
+// Rotations: the 2D world has no orientation. A shape whose world rotation tilts its z axis is
+// rejected; a box rotated about z is accepted only by an exact multiple of 90 degrees (within
+// SceneLimits::rotation_tolerance), applied by swapping its x and y extents; a disc may have any
+// rotation about z. Anything else the importer cannot represent (unsupported shape, a joint other
+// than rigid on a contact shape, unknown agent/object/goal/obstacle frame) is an InputError naming
+// the file and the frame. The result then passes validate_scene() (scene_validation.hpp); initial
+// overlaps are left to world/scene_check.hpp.
+#pragma once
+
+#include "scene/scene.hpp"
+#include "scene/scene_limits.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace segman {
+
+struct RaiImportOptions {
+  std::string agent = "ego", object = "obj", goal = "goal";
+  std::vector<std::string> obstacles;  ///< the movable obstacles the planner may move
+  std::string task;        ///< default: the file's stem
+  std::string paper_name;  ///< default: the task name
+  std::string category;    ///< default: "with-obstacle" if obstacles are given, else "no-obstacle"
+  std::string floor = "floor";  ///< the frame whose box gives the arena bounds
+};
+
+Scene import_rai(const std::filesystem::path& g_file, const RaiImportOptions& options,
+                 const SceneLimits& limits = {});
+
+}  // namespace segman

@@ -1,0 +1,284 @@
+#include "scene/scene_json.hpp"
+
+#include "scene/input_error.hpp"
+#include "scene/input_file.hpp"
+#include "scene/scene_validation.hpp"
+
+#include <set>
+#include <sstream>
+
+namespace segman {
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+/// The value `units` must have: every length in the file is in metres.
+constexpr const char* kUnits = "m";
+
+std::string join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string indexed(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+/// Reads the fields of one JSON object, naming each by its JSON path in errors, and rejects the
+/// fields it was not asked for (a misspelt optional field must not be silently ignored).
+class ObjectReader {
+ public:
+  ObjectReader(const json& j, std::string path, const std::string& file)
+      : j_(j), path_(std::move(path)), file_(file) {
+    if (!j_.is_object())
+      throw InputError(file_, path_.empty() ? "(document)" : path_,
+                       std::string("expected an object, got ") + j_.type_name());
+  }
+
+  const json& get(const std::string& key) {
+    seen_.insert(key);
+    const auto it = j_.find(key);
+    if (it == j_.end()) throw InputError(file_, join(path_, key), "missing field");
+    return *it;
+  }
+
+  std::string field(const std::string& key) const { return join(path_, key); }
+
+  std::string string(const std::string& key) {
+    const json& v = get(key);
+    if (!v.is_string()) mistyped(key, "a string", v);
+    return v.get<std::string>();
+  }
+
+  double number(const std::string& key) { return as_number(get(key), field(key)); }
+
+  Vec2 vec2(const std::string& key) {
+    const json& v = get(key);
+    if (!v.is_array() || v.size() != 2) {
+      const std::string got = v.is_array() ? "an array of " + std::to_string(v.size())
+                                           : std::string(v.type_name());
+      throw InputError(file_, field(key), "expected [x, y], got " + got);
+    }
+    return Vec2(as_number(v[0], indexed(field(key), 0)), as_number(v[1], indexed(field(key), 1)));
+  }
+
+  const json& array(const std::string& key) {
+    const json& v = get(key);
+    if (!v.is_array()) mistyped(key, "an array", v);
+    return v;
+  }
+
+  /// Call after reading every known field.
+  void finish() const {
+    for (const auto& item : j_.items())
+      if (!seen_.count(item.key())) throw InputError(file_, field(item.key()), "unknown field");
+  }
+
+  double as_number(const json& v, const std::string& where) const {
+    if (!v.is_number())
+      throw InputError(file_, where, std::string("expected a number, got ") + v.type_name());
+    return v.get<double>();
+  }
+
+ private:
+  [[noreturn]] void mistyped(const std::string& key, const char* expected, const json& v) const {
+    throw InputError(file_, field(key),
+                     std::string("expected ") + expected + ", got " + v.type_name());
+  }
+
+  const json& j_;
+  std::string path_;
+  const std::string& file_;
+  std::set<std::string> seen_;
+};
+
+NamedBox read_box(const json& j, const std::string& path, const std::string& file,
+                  const char* center_key) {
+  ObjectReader r(j, path, file);
+  NamedBox box;
+  box.name = r.string("name");
+  box.box.center = r.vec2(center_key);
+  box.box.size = r.vec2("size");
+  box.box.corner_radius = r.number("corner_radius");
+  r.finish();
+  return box;
+}
+
+std::vector<std::string> read_names(const json& array, const std::string& path,
+                                    const std::string& file) {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    if (!array[i].is_string())
+      throw InputError(file, indexed(path, i),
+                       std::string("expected a string, got ") + array[i].type_name());
+    names.push_back(array[i].get<std::string>());
+  }
+  return names;
+}
+
+void check_format_version(ObjectReader& root, const std::string& file) {
+  const json& v = root.get("format_version");
+  if (!v.is_number_integer())
+    throw InputError(file, "format_version",
+                     std::string("expected an integer, got ") + v.type_name());
+  const auto version = v.get<long long>();
+  if (version != Scene::kFormatVersion)
+    throw InputError(file, "format_version",
+                     "unsupported version " + std::to_string(version) + " (this build reads " +
+                         std::to_string(Scene::kFormatVersion) + ")");
+}
+
+ordered_json vec2_json(const Vec2& v) { return ordered_json::array({v.x(), v.y()}); }
+
+ordered_json box_json(const NamedBox& b, const char* center_key) {
+  ordered_json j;
+  j["name"] = b.name;
+  j[center_key] = vec2_json(b.box.center);
+  j["size"] = vec2_json(b.box.size);
+  j["corner_radius"] = b.box.corner_radius;
+  return j;
+}
+
+ordered_json to_ordered_json(const Scene& scene) {
+  ordered_json j;
+  j["format_version"] = Scene::kFormatVersion;
+  j["units"] = kUnits;
+  j["task"] = scene.task;
+  j["paper_name"] = scene.paper_name;
+  j["category"] = scene.category;
+  j["source"] = scene.source;
+  j["arena"] = {{"min", vec2_json(scene.arena_min)}, {"max", vec2_json(scene.arena_max)}};
+  j["walls"] = ordered_json::array();
+  for (const auto& w : scene.walls) j["walls"].push_back(box_json(w, "center"));
+  j["agent"] = {{"name", scene.agent.name},
+                {"position", vec2_json(scene.agent.position)},
+                {"radius", scene.agent.radius}};
+  j["bodies"] = ordered_json::array();
+  for (const auto& body : scene.bodies) {
+    ordered_json b;
+    b["name"] = body.name;
+    b["position"] = vec2_json(body.position);
+    b["parts"] = ordered_json::array();
+    for (const auto& part : body.parts) b["parts"].push_back(box_json(part, "center"));
+    j["bodies"].push_back(std::move(b));
+  }
+  j["goal_object"] = scene.goal_object;
+  j["movable_obstacles"] = scene.movable_obstacles;
+  j["goal"] = {{"name", scene.goal.name},
+               {"center", vec2_json(scene.goal.center)},
+               {"size", vec2_json(scene.goal.size)}};
+  return j;
+}
+
+bool is_scalar_array(const ordered_json& j) {
+  for (const auto& e : j)
+    if (e.is_structured()) return false;
+  return true;
+}
+
+/// Pretty printing with numeric arrays kept on one line ("center": [1.5, -0.5]); nlohmann's
+/// dump() would spread every coordinate over its own line.
+void write_pretty(std::ostream& os, const ordered_json& j, int indent) {
+  const std::string pad(static_cast<std::size_t>(indent) + 2, ' ');
+  const std::string close_pad(static_cast<std::size_t>(indent), ' ');
+  if (j.is_object() && !j.empty()) {
+    os << "{\n";
+    std::size_t i = 0;
+    for (const auto& item : j.items()) {
+      os << pad << ordered_json(item.key()).dump() << ": ";
+      write_pretty(os, item.value(), indent + 2);
+      os << (++i < j.size() ? ",\n" : "\n");
+    }
+    os << close_pad << "}";
+  } else if (j.is_array() && !j.empty() && !is_scalar_array(j)) {
+    os << "[\n";
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      os << pad;
+      write_pretty(os, j[i], indent + 2);
+      os << (i + 1 < j.size() ? ",\n" : "\n");
+    }
+    os << close_pad << "]";
+  } else if (j.is_array()) {
+    os << "[";
+    for (std::size_t i = 0; i < j.size(); ++i) os << (i ? ", " : "") << j[i].dump();
+    os << "]";
+  } else {
+    os << j.dump();
+  }
+}
+
+}  // namespace
+
+Scene parse_scene(const json& j, const std::string& file) {
+  ObjectReader root(j, "", file);
+  check_format_version(root, file);
+  if (root.string("units") != kUnits)
+    throw InputError(file, "units", std::string("must be \"") + kUnits + "\" (metres)");
+
+  Scene scene;
+  scene.task = root.string("task");
+  scene.paper_name = root.string("paper_name");
+  scene.category = root.string("category");
+  scene.source = root.string("source");
+
+  ObjectReader arena(root.get("arena"), "arena", file);
+  scene.arena_min = arena.vec2("min");
+  scene.arena_max = arena.vec2("max");
+  arena.finish();
+
+  const json& walls = root.array("walls");
+  for (std::size_t i = 0; i < walls.size(); ++i)
+    scene.walls.push_back(read_box(walls[i], indexed("walls", i), file, "center"));
+
+  ObjectReader agent(root.get("agent"), "agent", file);
+  scene.agent.name = agent.string("name");
+  scene.agent.position = agent.vec2("position");
+  scene.agent.radius = agent.number("radius");
+  agent.finish();
+
+  const json& bodies = root.array("bodies");
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const std::string path = indexed("bodies", i);
+    ObjectReader b(bodies[i], path, file);
+    Body body;
+    body.name = b.string("name");
+    body.position = b.vec2("position");
+    const json& parts = b.array("parts");
+    for (std::size_t k = 0; k < parts.size(); ++k)
+      body.parts.push_back(read_box(parts[k], indexed(path + ".parts", k), file, "center"));
+    b.finish();
+    scene.bodies.push_back(std::move(body));
+  }
+
+  scene.goal_object = root.string("goal_object");
+  scene.movable_obstacles = read_names(root.array("movable_obstacles"), "movable_obstacles", file);
+
+  ObjectReader goal(root.get("goal"), "goal", file);
+  scene.goal.name = goal.string("name");
+  scene.goal.center = goal.vec2("center");
+  scene.goal.size = goal.vec2("size");
+  goal.finish();
+
+  root.finish();
+  validate_scene(scene, file);
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& path) {
+  return parse_scene(read_json_file(path), path.string());
+}
+
+json scene_to_json(const Scene& scene) { return json(to_ordered_json(scene)); }
+
+std::string scene_to_text(const Scene& scene) {
+  std::ostringstream os;
+  write_pretty(os, to_ordered_json(scene), 0);
+  os << "\n";
+  return os.str();
+}
+
+void save_scene(const Scene& scene, const std::filesystem::path& path) {
+  write_text_file(path, scene_to_text(scene));
+}
+
+}  // namespace segman

@@ -1,0 +1,207 @@
+#include "scene/scene_validation.hpp"
+
+#include "scene/input_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace segman {
+namespace {
+
+std::string format_number(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+std::string quoted(const std::string& name) { return "'" + name + "'"; }
+
+/// Applies the rules to one scene; `file` and `limits` are shared by every check.
+class SceneValidator {
+ public:
+  SceneValidator(const std::string& file, const SceneLimits& limits)
+      : file_(file), limits_(limits) {}
+
+  void run(const Scene& scene) {
+    check_metadata(scene);
+    check_arena(scene);
+    for (std::size_t i = 0; i < scene.walls.size(); ++i) check_wall(scene.walls[i], i);
+    check_agent(scene.agent);
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i) check_body(scene.bodies[i], i);
+    check_goal(scene.goal);
+    check_names(scene);
+    check_references(scene);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw InputError(file_, field, problem);
+  }
+
+  void check_number(double x, const std::string& field, const std::string& what) const {
+    if (!std::isfinite(x)) fail(field, what + " is not a finite number");
+    if (std::abs(x) > limits_.max_magnitude)
+      fail(field, what + " has magnitude " + format_number(std::abs(x)) + " m, more than " +
+                      format_number(limits_.max_magnitude) + " m (absurd)");
+  }
+
+  void check_point(const Vec2& p, const std::string& field, const std::string& what) const {
+    check_number(p.x(), field, what + " x");
+    check_number(p.y(), field, what + " y");
+  }
+
+  void check_extent(const Vec2& size, const std::string& field, const std::string& what) const {
+    check_point(size, field, what);
+    if (size.x() <= 0.0 || size.y() <= 0.0)
+      fail(field, what + " must be positive, got [" + format_number(size.x()) + ", " +
+                      format_number(size.y()) + "]");
+  }
+
+  void check_name(const std::string& name, const std::string& field) const {
+    if (name.empty()) fail(field, "empty name");
+  }
+
+  /// A box given in world coordinates: numbers, extents, corner radius, inside the arena.
+  void check_world_box(const RoundedBox& box, const std::string& path,
+                       const std::string& what) const {
+    check_point(box.center, path + ".center", what + " center");
+    check_extent(box.size, path + ".size", what + " size");
+    check_corner_radius(box, path + ".corner_radius", what);
+    check_inside_arena(box.center - box.size / 2, box.center + box.size / 2, path, what);
+  }
+
+  void check_corner_radius(const RoundedBox& box, const std::string& field,
+                           const std::string& what) const {
+    const double r = box.corner_radius;
+    check_number(r, field, what + " corner radius");
+    if (r < 0.0) fail(field, what + " corner radius " + format_number(r) + " is negative");
+    const double half_smallest = box.size.minCoeff() / 2;
+    if (r > half_smallest)
+      fail(field, what + " corner radius " + format_number(r) +
+                      " exceeds half the smallest extent (" + format_number(half_smallest) + ")");
+  }
+
+  void check_inside_arena(const Vec2& lo, const Vec2& hi, const std::string& field,
+                          const std::string& what) const {
+    const double slack = limits_.containment_slack;
+    if ((lo.array() < arena_min_.array() - slack).any() ||
+        (hi.array() > arena_max_.array() + slack).any())
+      fail(field, what + " spans [" + format_number(lo.x()) + ", " + format_number(hi.x()) +
+                      "] x [" + format_number(lo.y()) + ", " + format_number(hi.y()) +
+                      "], outside the arena [" + format_number(arena_min_.x()) + ", " +
+                      format_number(arena_max_.x()) + "] x [" + format_number(arena_min_.y()) +
+                      ", " + format_number(arena_max_.y()) + "]");
+  }
+
+  void check_metadata(const Scene& scene) const {
+    if (scene.task.empty()) fail("task", "empty task name");
+    if (scene.category != "no-obstacle" && scene.category != "with-obstacle")
+      fail("category", "must be \"no-obstacle\" or \"with-obstacle\", got \"" + scene.category +
+                           "\"");
+  }
+
+  void check_arena(const Scene& scene) {
+    check_point(scene.arena_min, "arena.min", "arena minimum");
+    check_point(scene.arena_max, "arena.max", "arena maximum");
+    if ((scene.arena_min.array() >= scene.arena_max.array()).any())
+      fail("arena", "minimum must be below maximum on both axes");
+    arena_min_ = scene.arena_min;
+    arena_max_ = scene.arena_max;
+  }
+
+  void check_wall(const NamedBox& wall, std::size_t i) const {
+    const std::string path = "walls[" + std::to_string(i) + "]";
+    check_name(wall.name, path + ".name");
+    check_world_box(wall.box, path, "wall " + quoted(wall.name));
+  }
+
+  void check_agent(const Agent& agent) const {
+    check_name(agent.name, "agent.name");
+    const std::string what = "agent " + quoted(agent.name);
+    check_point(agent.position, "agent.position", what + " position");
+    check_number(agent.radius, "agent.radius", what + " radius");
+    if (agent.radius <= 0.0)
+      fail("agent.radius", what + " radius must be positive, got " + format_number(agent.radius));
+    const Vec2 r = Vec2::Constant(agent.radius);
+    check_inside_arena(agent.position - r, agent.position + r, "agent.position", what + " disc");
+  }
+
+  void check_body(const Body& body, std::size_t i) const {
+    const std::string path = "bodies[" + std::to_string(i) + "]";
+    check_name(body.name, path + ".name");
+    const std::string what = "body " + quoted(body.name);
+    check_point(body.position, path + ".position", what + " position");
+    if (body.parts.empty()) fail(path + ".parts", what + " has no parts");
+    for (std::size_t k = 0; k < body.parts.size(); ++k) {
+      const NamedBox& part = body.parts[k];
+      const std::string part_path = path + ".parts[" + std::to_string(k) + "]";
+      const std::string part_what = "part " + quoted(part.name) + " of " + what;
+      check_name(part.name, part_path + ".name");
+      check_point(part.box.center, part_path + ".center", part_what + " center offset");
+      // The world footprint at the initial position, which is what must lie in the arena.
+      check_world_box(part_at(part, body.position), part_path, part_what);
+    }
+  }
+
+  void check_goal(const Goal& goal) const {
+    check_name(goal.name, "goal.name");
+    const std::string what = "goal " + quoted(goal.name);
+    check_point(goal.center, "goal.center", what + " center");
+    check_extent(goal.size, "goal.size", what + " size");
+    check_inside_arena(goal.center - goal.size / 2, goal.center + goal.size / 2, "goal", what);
+  }
+
+  /// One namespace for walls, bodies, parts, agent and goal: planners, plans and the validator
+  /// refer to everything by name.
+  void check_names(const Scene& scene) const {
+    std::map<std::string, std::string> owner;  // name -> JSON path of its first use
+    auto claim = [&](const std::string& name, const std::string& path) {
+      const auto [it, inserted] = owner.emplace(name, path);
+      if (!inserted)
+        fail(path, "duplicate name " + quoted(name) + " (already used by " + it->second + ")");
+    };
+    for (std::size_t i = 0; i < scene.walls.size(); ++i)
+      claim(scene.walls[i].name, "walls[" + std::to_string(i) + "].name");
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+      const Body& body = scene.bodies[i];
+      const std::string path = "bodies[" + std::to_string(i) + "]";
+      claim(body.name, path + ".name");
+      for (std::size_t k = 0; k < body.parts.size(); ++k)
+        if (body.parts[k].name != body.name)
+          claim(body.parts[k].name, path + ".parts[" + std::to_string(k) + "].name");
+    }
+    claim(scene.agent.name, "agent.name");
+    claim(scene.goal.name, "goal.name");
+  }
+
+  void check_references(const Scene& scene) const {
+    if (scene.body_index(scene.goal_object) < 0)
+      fail("goal_object", "unknown body " + quoted(scene.goal_object));
+    for (std::size_t i = 0; i < scene.movable_obstacles.size(); ++i) {
+      const std::string& name = scene.movable_obstacles[i];
+      const std::string field = "movable_obstacles[" + std::to_string(i) + "]";
+      if (scene.body_index(name) < 0) fail(field, "unknown body " + quoted(name));
+      if (name == scene.goal_object)
+        fail(field, quoted(name) + " is the goal object, not an obstacle");
+      const auto& listed = scene.movable_obstacles;
+      if (std::find(listed.begin(), listed.end(), name) !=
+          listed.begin() + static_cast<std::ptrdiff_t>(i))
+        fail(field, "obstacle " + quoted(name) + " listed twice");
+    }
+  }
+
+  const std::string& file_;
+  const SceneLimits& limits_;
+  Vec2 arena_min_ = Vec2::Zero();
+  Vec2 arena_max_ = Vec2::Zero();
+};
+
+}  // namespace
+
+void validate_scene(const Scene& scene, const std::string& file, const SceneLimits& limits) {
+  SceneValidator(file, limits).run(scene);
+}
+
+}  // namespace segman
