@@ -1,16 +1,31 @@
 // The collision world: a Box2D world built from a Scene, and the geometric queries that the
 // planners and the validator call in tight loops.
 //
-// Bodies:  walls -> one static b2Body each; every movable Scene body -> one b2Body with one
-//          polygon fixture per part (compound bodies are one body). The agent is not a b2Body:
-//          it is a disc passed to each query, because every query asks "what if it were here".
+// Bodies:  walls -> one static b2Body each; every movable Scene body -> one kinematic b2Body with
+//          one polygon fixture per part (compound bodies are one body; kinematic because only
+//          set_body_position moves them, and Box2D makes no contacts between non-dynamic bodies).
+//          The agent is not a b2Body: it is a disc passed to each query, because every query asks
+//          "what if it were here". Each fixture's user data points at its ShapeRef.
 // Corners: a rounded box is represented exactly: a b2PolygonShape of the core rectangle
-//          (size - 2r) whose skin radius m_radius is the corner radius r. Box2D's distance and
-//          manifold routines include that radius, so distances are to the true rounded shape.
-// Units:   metres. Box2D stores float, so distances are exact to ~1e-6 m at the arena's scale.
+//          (size - 2r) whose skin radius m_radius is the corner radius r (never Box2D's default
+//          1 cm skin; r = 0 gives a sharp box). Box2D's distance and manifold routines include that
+//          radius, so distances are to the true rounded shape: near a corner, the distance from a
+//          disc of radius R at p is |p - core corner| - r - R. (A core thinner than
+//          WorldParameters::min_core_half_extent is widened to it, the radius shrinking as much.)
+// Queries: the broad phase is Box2D's (b2World::QueryAABB over its dynamic tree), the narrow phase
+//          Box2D's GJK and contact manifolds (narrow_phase.hpp), evaluated in a frame centred on
+//          the query shape so that float arithmetic stays accurate.
+// Signs:   a signed distance is positive for a gap and negative for a penetration (its depth);
+//          it is continuous across 0 and its gradient with respect to the query's position is
+//          Proximity::normal, so the optimizer can use it as a constraint with its derivative.
+// Units:   metres. Box2D stores float; in the query's local frame, distances are accurate to
+//          ~1e-7 m (tests/world check 1e-6).
+// Threads: the const queries do not modify anything and may run concurrently with each other, but
+//          not with set_body_position / set_configuration.
 #pragma once
 
 #include "scene/scene.hpp"
+#include "world/world_parameters.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -18,11 +33,14 @@
 
 class b2World;
 class b2Body;
+class b2PolygonShape;
 
 namespace segman {
 
 /// A set of body indices (bit i = Scene::bodies[i]); scenes have far fewer than 64 bodies.
 using BodyMask = std::uint64_t;
+/// The most bodies a World (and so a scene) can hold: one bit each in a BodyMask.
+inline constexpr int kMaxBodies = 64;
 inline constexpr BodyMask body_bit(int body) { return BodyMask{1} << body; }
 
 /// What a shape in the world is: a wall (index into Scene::walls) or a part of a movable body.
@@ -45,12 +63,17 @@ struct Proximity {
 
 class World {
  public:
+  /// Throws std::invalid_argument when the scene has more than kMaxBodies bodies
+  /// (world/scene_check.hpp reports that as an InputError first).
   explicit World(const Scene& scene);
+  /// With non-default numerical settings (world_parameters.hpp).
+  World(const Scene& scene, const WorldParameters& parameters);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
   const Scene& scene() const { return scene_; }
+  const WorldParameters& parameters() const { return parameters_; }
   int body_count() const { return static_cast<int>(scene_.bodies.size()); }
 
   // ---- The current configuration of the movable bodies (the agent is passed to queries). ----
@@ -63,7 +86,7 @@ class World {
 
   // ---- Boolean checks: the hot path of sampling-based planning. ----
   // A shape "collides" when it penetrates a wall or a body not in `ignore` by more than
-  // `tolerance` (metres; 0 = any overlap).
+  // `tolerance` (metres; 0 = any overlap): signed distance < -tolerance. Touching is no collision.
 
   /// A disc of `radius` at `center` (the agent, or the agent with a different radius).
   bool disc_collides(const Vec2& center, double radius, BodyMask ignore = 0,
@@ -75,28 +98,59 @@ class World {
   bool box_collides(const RoundedBox& box, BodyMask ignore = 0, double tolerance = 0.0) const;
 
   // ---- Signed distances: constraints of the trajectory optimization. ----
+  // Each Proximity found is appended (out is not cleared); "within margin" = distance <= margin,
+  // so margin 0 lists exactly the shapes touched or penetrated.
+
   /// Every wall/body shape (not in `ignore`) within `margin` of the disc, appended to `out`.
   void disc_proximities(const Vec2& center, double radius, BodyMask ignore, double margin,
                         std::vector<Proximity>& out) const;
   /// Every shape within `margin` of any part of `body` placed at `position`, appended to `out`
-  /// (the body itself and bodies in `ignore` excluded). point_on_query lies on that body.
+  /// (the body itself and bodies in `ignore` excluded). point_on_query lies on that body. One entry
+  /// per (part, shape) pair, so a compound body may report the same wall once per part.
   void body_proximities(int body, const Vec2& position, BodyMask ignore, double margin,
                         std::vector<Proximity>& out) const;
   /// Signed distance from the disc to body `body` at its current position (closest part):
-  /// the touch constraint of a grasp is disc_body_distance(...).distance == 0.
+  /// the touch constraint of a grasp is disc_body_distance(...).distance == 0. No margin: exact at
+  /// any distance. `other.part` names the closest part (+infinity for a body without parts).
   Proximity disc_body_distance(const Vec2& center, double radius, int body) const;
 
   // ---- Stability (the paper's stableOn after a release). ----
   /// True when, with the bodies at `config` made dynamic and the agent as a static disc at
   /// config.agent, one Box2D step moves no body by more than `max_motion` metres (i.e. nothing
   /// overlaps enough for the solver to push it out). Does not change this world.
+  /// The test uses a dynamic copy built WorldParameters::stability_length_scale times larger
+  /// (see there why); with the default parameters, overlaps under ~2 mm pass (~3 mm between two
+  /// bodies): the validator's penetration check at 1 mm is the finer test, this one asks whether
+  /// the physics would push anything.
   bool is_stable(const Configuration& config, double max_motion = 1e-3) const;
+  /// The largest displacement (metres) of any body in that step: what is_stable compares.
+  double release_motion(const Configuration& config) const;
 
  private:
+  struct ShapeEntry;  // one fixture: its ShapeRef, Box2D polygon and local bounds (world.cpp)
+  template <class Visit>
+  void for_each_shape_near(const Vec2& lower, const Vec2& upper, BodyMask ignore, Visit&& visit) const;
+  template <class OnProximity>
+  void for_each_polygon_proximity(const b2PolygonShape& polygon, const Vec2& lower, const Vec2& upper,
+                                  const Vec2& origin, BodyMask ignore, double margin, OnProximity&& on) const;
+  template <class OnProximity>
+  void for_each_part_proximity(int body, const Vec2& position, BodyMask ignore, double margin,
+                               OnProximity&& on) const;
+  /// A narrow-phase result (in the frame centred at `origin`) as a world-frame Proximity.
+  static Proximity in_world_frame(Proximity proximity, const ShapeRef& other, const Vec2& origin);
+  /// Where the owner (wall or body) of a shape is: the origin of the shape's polygon.
+  Vec2 owner_position(const ShapeRef& ref) const;
+  /// Flushes the broad phase's move buffer after bodies were moved (see world.cpp).
+  void commit_moves();
+
   Scene scene_;
+  WorldParameters parameters_;
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> wall_bodies_;
   std::vector<b2Body*> movable_bodies_;
+  std::vector<Vec2> body_positions_;  ///< in double; the b2Bodies hold them in float
+  std::vector<ShapeEntry> shapes_;    ///< walls, then body parts; fixtures point into it: never resized
+  std::vector<std::size_t> body_first_shape_;  ///< index in shapes_ of each body's first part
 };
 
 }  // namespace segman

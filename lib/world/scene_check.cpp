@@ -1,0 +1,70 @@
+#include "world/scene_check.hpp"
+
+#include "scene/input_error.hpp"
+#include "scene/scene_json.hpp"
+#include "world/world.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+namespace segman {
+namespace {
+
+/// "wall 'w3'", "body 'obj2'", or "body 'obj1' (part 'obj1_s1')" for a part of a compound body.
+std::string describe(const Scene& scene, const ShapeRef& ref) {
+  if (ref.kind == ShapeRef::Kind::Wall) return "wall '" + scene.walls[ref.index].name + "'";
+  const Body& body = scene.bodies[ref.index];
+  std::string text = "body '" + body.name + "'";
+  if (body.parts.size() > 1) text += " (part '" + body.parts[ref.part].name + "')";
+  return text;
+}
+
+/// The deepest of `found` that penetrates deeper than `tolerance`, if any.
+std::optional<Proximity> deepest_overlap(const std::vector<Proximity>& found, double tolerance) {
+  const auto deepest = std::min_element(found.begin(), found.end(), [](const Proximity& a, const Proximity& b) {
+    return a.distance < b.distance;
+  });
+  if (deepest == found.end() || deepest->distance >= -tolerance) return std::nullopt;
+  return *deepest;
+}
+
+std::string overlap_problem(const std::string& what, const Scene& scene, const Proximity& overlap) {
+  char depth[32];
+  std::snprintf(depth, sizeof depth, "%.3g", -overlap.distance * 1e3);
+  return what + " overlaps " + describe(scene, overlap.other) + " by " + depth + " mm in the initial state";
+}
+
+}  // namespace
+
+void check_initial_state(const Scene& scene, const std::string& file, const WorldParameters& parameters) {
+  if (scene.bodies.size() > static_cast<std::size_t>(kMaxBodies)) {
+    throw InputError(file, "bodies",
+                     std::to_string(scene.bodies.size()) + " bodies, at most " + std::to_string(kMaxBodies) + " supported");
+  }
+  const World world(scene, parameters);
+  const double tolerance = parameters.initial_overlap_tolerance;
+  std::vector<Proximity> found;
+
+  world.disc_proximities(scene.agent.position, scene.agent.radius, 0, 0.0, found);
+  if (const auto overlap = deepest_overlap(found, tolerance)) {
+    throw InputError(file, "agent", overlap_problem("agent '" + scene.agent.name + "'", scene, *overlap));
+  }
+  for (int i = 0; i < world.body_count(); ++i) {
+    found.clear();
+    world.body_proximities(i, scene.bodies[i].position, 0, 0.0, found);
+    if (const auto overlap = deepest_overlap(found, tolerance)) {
+      throw InputError(file, "bodies[" + std::to_string(i) + "]",
+                       overlap_problem("body '" + scene.bodies[i].name + "'", scene, *overlap));
+    }
+  }
+}
+
+Scene load_task_scene(const std::filesystem::path& file) {
+  Scene scene = load_scene(file);
+  check_initial_state(scene, file.string());
+  return scene;
+}
+
+}  // namespace segman
