@@ -24,6 +24,10 @@ struct Segment {
 
 struct Plan {
   static constexpr int kFormatVersion = 1;
+  /// Largest plausible |coordinate| in metres (the arenas are ~4 m): beyond it a value is a typo
+  /// or garbage. The JSON reader rejects it and the validator reports it, which also keeps every
+  /// interpolation step count finite.
+  static constexpr double kMaxCoordinate = 1e6;
   std::string task;
   std::string planner;
   std::uint64_t seed = 0;

@@ -1,0 +1,31 @@
+#include "plan/plan.hpp"
+
+#include <algorithm>
+#include <iterator>
+#include <utility>
+
+namespace segman {
+
+int Plan::pnp_count() const {
+  return static_cast<int>(std::count_if(segments.begin(), segments.end(), [](const Segment& s) {
+    return s.kind == Segment::Kind::Transfer;
+  }));
+}
+
+void Plan::append(Segment segment) {
+  const bool both_transits = !segments.empty() && segment.kind == Segment::Kind::Transit &&
+                             segments.back().kind == Segment::Kind::Transit;
+  if (!both_transits) {
+    segments.push_back(std::move(segment));
+    return;
+  }
+  // Two transits in a row are one agent motion: join the polylines, dropping the shared point
+  // (consecutive segments share their end/start point) so that no zero-length step appears.
+  std::vector<Vec2>& path = segments.back().agent_path;
+  auto first = segment.agent_path.begin();
+  if (!path.empty() && first != segment.agent_path.end() && *first == path.back()) ++first;
+  path.insert(path.end(), std::make_move_iterator(first),
+              std::make_move_iterator(segment.agent_path.end()));
+}
+
+}  // namespace segman

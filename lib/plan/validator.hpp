@@ -1,0 +1,101 @@
+// The independent plan validator: the source of truth for "solved" (issue 2, SPEC.md section 1).
+//
+// It shares no code with any planner: it replays the plan against the scene using only the World
+// queries (signed distances, stability) and decides by the paper's logical constraints:
+//   - continuity: the plan starts where the agent is and consecutive segments meet;
+//   - collisions (stableOn/collisions): at every point interpolated along each segment the agent
+//     disc and the carried body penetrate no wall and no other body (agent vs the held object is
+//     exempt), and both stay inside the arena;
+//   - touch: a transfer starts with the agent touching the object it carries;
+//   - stable (grasp): the carried body keeps its offset to the agent; bodies not carried never
+//     move, so a transfer must pick its object up where the previous transfers left it;
+//   - stableOn at release: after every transfer nothing overlaps enough to be pushed;
+//   - positionDiff(goal): the goal object's centre ends at the goal centre.
+// The checks run in plan order and the first failure is reported.
+#pragma once
+
+#include "plan/plan.hpp"
+#include "scene/scene.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace segman {
+
+/// Every tolerance of the validator, in metres. The defaults are the benchmark's stated
+/// tolerances (issue 2): a plan is "solved" only if it passes with these.
+struct ValidatorTolerances {
+  /// Segments are checked at points at most this far apart along the agent polyline (the carried
+  /// body moves rigidly with it): crossing anything that the disc or the body would penetrate by
+  /// more than step + penetration tolerance (1.1 cm) is caught even between two free vertices.
+  /// 1 cm.
+  double interpolation_step = 0.01;
+  /// Largest accepted penetration between the agent or the carried body and a wall or another
+  /// body. Covers Box2D's float geometry (~1e-6 m) and optimizer constraint residuals. 1 mm.
+  double penetration = 1e-3;
+  /// touch (grasp): the agent-object signed distance at the first point of a transfer must be at
+  /// most this (and not below -penetration). 1 mm.
+  double touch = 1e-3;
+  /// Largest gap between the end of a segment and the start of the next one (and between the
+  /// plan's start and the agent's initial position): the plan is one continuous motion.
+  double continuity = 1e-6;
+  /// A transfer's offset must equal (object position - first agent point) to this: the object is
+  /// picked up where it lies, not somewhere else.
+  double offset = 1e-6;
+  /// The goal object's centre must end this close to the goal centre. 2 cm.
+  double goal = 0.02;
+  /// At a release, one physics step may move no body further than this (World::is_stable). 1 mm.
+  double stability_max_motion = 1e-3;
+};
+
+/// Names of the violation kinds (Violation::kind), one per check.
+namespace violation_kind {
+inline constexpr std::string_view kEmptySegment = "empty_segment";    ///< a segment has no point
+inline constexpr std::string_view kBadCoordinate = "bad_coordinate";  ///< NaN/Inf, > kMaxCoordinate
+inline constexpr std::string_view kDiscontinuity = "discontinuity";   ///< the agent jumps
+inline constexpr std::string_view kUnknownObject = "unknown_object";
+inline constexpr std::string_view kNotMovable = "not_movable";  ///< neither goal object nor listed
+inline constexpr std::string_view kObjectMoved = "object_moved";  ///< picked up where it is not
+inline constexpr std::string_view kNoTouch = "no_touch";          ///< grasp without contact
+inline constexpr std::string_view kPenetration = "penetration";
+inline constexpr std::string_view kOutOfArena = "out_of_arena";
+inline constexpr std::string_view kUnstable = "unstable";        ///< release that gets pushed
+inline constexpr std::string_view kGoalMissed = "goal_missed";
+}  // namespace violation_kind
+
+/// The first constraint a plan breaks.
+struct Violation {
+  int segment = -1;   ///< index into Plan::segments (-1: the plan as a whole)
+  int waypoint = -1;  ///< index into that segment's agent_path (start of the interpolated step)
+  std::string kind;   ///< one of violation_kind
+  std::string bodies;  ///< the bodies involved, e.g. "agent, wall 'wall2_h'"
+  double depth = 0.0;  ///< metres: penetration depth, gap, jump, goal distance (0: not geometric)
+  std::string message;  ///< "segment 3 waypoint 17: agent penetrates wall 'wall2_h' by 0.0123 m"
+};
+
+struct ValidationResult {
+  bool valid = false;
+  std::optional<Violation> first_violation;  ///< set iff !valid
+  /// One line without a verdict prefix (the caller prints valid/invalid): the plan's figures when
+  /// valid ("3 segments, 2 PnP, agent path 7.12 m, ..."), else the first violation's message.
+  std::string summary;
+  int pnp_count = 0;    ///< number of transfers
+  double path_length = 0.0;  ///< length of the agent's polyline over all segments, metres
+};
+
+/// Replays `plan` on `scene` and checks every constraint above. Never throws on a bad plan (that
+/// is a violation); throws std::invalid_argument only for non-positive tolerances.
+ValidationResult validate_plan(const Scene& scene, const Plan& plan,
+                               const ValidatorTolerances& tolerances = {});
+
+/// The same checks for a piece of plan that continues from `start` (agent and body positions,
+/// e.g. a planner's current state), without the final goal check: a planner can vet a motion
+/// with the validator's own rules before appending it. Segment indices in violations count from
+/// the first of `segments`. Throws std::invalid_argument if `start` does not fit the scene.
+ValidationResult validate_continuation(const Scene& scene, const Configuration& start,
+                                       const std::vector<Segment>& segments,
+                                       const ValidatorTolerances& tolerances = {});
+
+}  // namespace segman
