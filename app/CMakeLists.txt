@@ -1,0 +1,11 @@
+# The command line only: every piece of logic lives in lib/.
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(segman_bench ${app_sources})
+set(app_links "")
+foreach(lib segman_benchmark segman_planner segman_optimization segman_motion segman_plan segman_world segman_scene)
+  if(TARGET ${lib})
+    list(APPEND app_links ${lib})
+  endif()
+endforeach()
+target_link_libraries(segman_bench PRIVATE ${app_links} CLI11::CLI11 spdlog::spdlog)
+target_compile_definitions(segman_bench PRIVATE SEGMAN_SCENES_DIR="${SEGMAN_SCENES_DIR}")

@@ -1,0 +1,105 @@
+// Scene commands: --list, import-rai, inspect.
+#include "commands.hpp"
+#include "scene/rai_import.hpp"
+#include "scene/scene_json.hpp"
+#include "world/scene_check.hpp"
+#include "world/world.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace segman::app {
+
+void add_list_option(CLI::App& app, Action& action) {
+  app.add_flag_callback(
+      "--list",
+      [&action] {
+        action = [] {
+          for (const auto& name : task_names()) {
+            const Scene scene = load_task_scene(resolve_scene(name));
+            std::cout << fmt::format("{:<12} {:<12} {:<14} {} movable obstacles\n", scene.task,
+                                     scene.paper_name, scene.category,
+                                     scene.movable_obstacles.size());
+          }
+          return kExitOk;
+        };
+      },
+      "list the tasks: file name, paper name, category, number of movable obstacles");
+}
+
+void add_import_rai_command(CLI::App& app, Action& action) {
+  struct Options {
+    std::string input, output, obstacles;
+    RaiImportOptions rai;
+  };
+  auto opts = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("import-rai", "convert a rai .g scene to the JSON scene format");
+  sub->add_option("file", opts->input, "the .g file")->required();
+  sub->add_option("--agent", opts->rai.agent, "frame of the disc agent")->capture_default_str();
+  sub->add_option("--object", opts->rai.object, "frame of the goal object")->capture_default_str();
+  sub->add_option("--goal", opts->rai.goal, "frame of the goal region")->capture_default_str();
+  sub->add_option("--obstacles", opts->obstacles,
+                  "comma-separated movable obstacles the planner may move");
+  sub->add_option("--task", opts->rai.task, "task name (default: the file's stem)");
+  sub->add_option("--paper-name", opts->rai.paper_name, "name of the task in the paper");
+  sub->add_option("--category", opts->rai.category, "no-obstacle or with-obstacle");
+  sub->add_option("--out", opts->output, "the JSON scene to write")->required();
+  sub->callback([&action, opts] {
+    action = [opts] {
+      opts->rai.obstacles.clear();
+      std::stringstream list(opts->obstacles);
+      for (std::string name; std::getline(list, name, ',');)
+        if (!name.empty()) opts->rai.obstacles.push_back(name);
+      const Scene scene = import_rai(opts->input, opts->rai);
+      check_initial_state(scene, opts->input);
+      save_scene(scene, opts->output);
+      std::cout << fmt::format("{}: {} walls, {} bodies, {} movable obstacles -> {}\n",
+                               opts->input, scene.walls.size(), scene.bodies.size(),
+                               scene.movable_obstacles.size(), opts->output);
+      return kExitOk;
+    };
+  });
+}
+
+void add_inspect_command(CLI::App& app, Action& action) {
+  auto scene_arg = std::make_shared<std::string>();
+  CLI::App* sub = app.add_subcommand("inspect", "load and check a scene, print a summary");
+  sub->add_option("--scene", *scene_arg, "task name or scene file")->required();
+  sub->callback([&action, scene_arg] {
+    action = [scene_arg] {
+      const auto path = resolve_scene(*scene_arg);
+      const Scene scene = load_task_scene(path);
+      const World world(scene);
+      std::cout << fmt::format("{} ({}, {}) from {}\n", scene.task, scene.paper_name,
+                               scene.category, path.string());
+      std::cout << fmt::format("  arena [{:.3f}, {:.3f}] x [{:.3f}, {:.3f}] m, {} walls\n",
+                               scene.arena_min.x(), scene.arena_max.x(), scene.arena_min.y(),
+                               scene.arena_max.y(), scene.walls.size());
+      std::cout << fmt::format("  agent '{}' at ({:.3f}, {:.3f}), radius {:.3f} m\n",
+                               scene.agent.name, scene.agent.position.x(),
+                               scene.agent.position.y(), scene.agent.radius);
+      for (int b = 0; b < world.body_count(); ++b) {
+        const Body& body = scene.bodies[b];
+        const bool goal_object = body.name == scene.goal_object;
+        bool movable = goal_object;
+        for (const auto& m : scene.movable_obstacles) movable = movable || m == body.name;
+        std::cout << fmt::format("  body '{}' at ({:.3f}, {:.3f}), {} part(s){}\n", body.name,
+                                 body.position.x(), body.position.y(), body.parts.size(),
+                                 goal_object ? ", goal object"
+                                             : (movable ? ", movable obstacle" : ", fixed"));
+      }
+      const int goal_object = scene.goal_object_index();
+      const bool goal_free = !world.body_collides(goal_object, scene.goal.center);
+      std::cout << fmt::format("  goal '{}' at ({:.3f}, {:.3f})\n", scene.goal.name,
+                               scene.goal.center.x(), scene.goal.center.y());
+      std::cout << "  initial state: collision-free\n";
+      std::cout << fmt::format("  goal object fits at the goal: {}\n", goal_free ? "yes" : "no");
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace segman::app

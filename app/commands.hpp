@@ -1,0 +1,34 @@
+// The subcommands of segman_bench. Each add_* registers its options on `app` and, when the
+// subcommand is given, sets `action` to the code that runs it. An action returns the process exit
+// code: 0 success, 1 a negative but valid answer (plan invalid, not solved), 2 bad input.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace segman::app {
+
+using Action = std::function<int()>;
+
+/// Exit codes shared by every command.
+enum ExitCode : int { kExitOk = 0, kExitNegative = 1, kExitBadInput = 2 };
+
+/// Where `--scene NAME` looks: $SEGMAN_SCENES_DIR, else <exe>/../scenes, else the source tree's.
+std::filesystem::path scenes_directory();
+/// A scene argument is a file path (it exists, or it names a .json) or a task name in
+/// scenes_directory(). Throws InputError for an unknown task, listing the known ones.
+std::filesystem::path resolve_scene(const std::string& name_or_file);
+/// The task files in Table I order (scenes/index.json).
+std::vector<std::string> task_names();
+
+void add_list_option(CLI::App& app, Action& action);
+void add_import_rai_command(CLI::App& app, Action& action);
+void add_inspect_command(CLI::App& app, Action& action);
+void add_validate_command(CLI::App& app, Action& action);
+
+}  // namespace segman::app
