@@ -1,0 +1,255 @@
+#include "motion/bi_rrt.hpp"
+
+#include "motion/polyline.hpp"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+namespace segman {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using Clock = std::chrono::steady_clock;
+
+/// OMPL logs every solve at INFO level; a benchmark runs thousands of queries. Raised once, and
+/// only if nobody asked for a quieter level: warnings and errors still show (they mean a bug).
+void quiet_ompl_console() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (ompl::msg::getLogLevel() < ompl::msg::LOG_WARN) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  });
+}
+
+/// Streams of derive_seed within a try: state samplers take 0, 1, ... in allocation order.
+constexpr std::uint64_t kPlannerStream = ~std::uint64_t{0} - 1;
+constexpr std::uint64_t kSimplifierStream = ~std::uint64_t{0};
+
+/// splitmix64: decorrelated 32-bit seeds for the generators of one call (try t, generator k).
+std::uint32_t derive_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return static_cast<std::uint32_t>(z ^ (z >> 31));
+}
+
+Vec2 to_vec2(const ob::State* state) {
+  const double* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+  return {values[0], values[1]};
+}
+
+/// A uniform sampler with its own generator seeded by the query (OMPL's default samplers draw
+/// their seeds from a process-wide generator, so results would depend on every earlier query).
+/// It counts the samples: RRTConnect draws one per iteration, the deterministic budget.
+class SeededStateSampler final : public ob::RealVectorStateSampler {
+ public:
+  SeededStateSampler(const ob::StateSpace* space, std::uint32_t seed, long& drawn)
+      : RealVectorStateSampler(space), drawn_(drawn) {
+    rng_.setLocalSeed(seed);
+  }
+  void sampleUniform(ob::State* state) override {
+    ++drawn_;
+    RealVectorStateSampler::sampleUniform(state);
+  }
+
+ private:
+  long& drawn_;
+};
+
+/// RRTConnect whose own generator is seeded by the query too. OMPL 1.5's RRTConnect draws every
+/// random number through sampler_, but its rng_ member exists: seeding it keeps the call
+/// deterministic should a version use it. (Its nearest-neighbour structure, GNAT, picks pivots
+/// from an unseeded generator; that changes the tree's layout, not the exact nearest neighbour,
+/// so results could only differ on exact distance ties.)
+class SeededRRTConnect final : public og::RRTConnect {
+ public:
+  SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint32_t seed) : RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+/// OMPL's shortcutting with a generator seeded by the query.
+class SeededPathSimplifier final : public og::PathSimplifier {
+ public:
+  SeededPathSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed)
+      : PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+/// Validity of a state: the true shape at the endpoint tolerance for the start and the goal, the
+/// shape grown by half the motion resolution elsewhere (see RrtParameters::motion_resolution).
+class FreeSpaceValidityChecker final : public ob::StateValidityChecker {
+ public:
+  FreeSpaceValidityChecker(const ob::SpaceInformationPtr& si, const FreeSpace& space,
+                           const Vec2& start, const Vec2& goal, const RrtParameters& parameters)
+      : StateValidityChecker(si),
+        space_(space),
+        start_(start),
+        goal_(goal),
+        margin_(parameters.motion_resolution / 2),
+        endpoint_tolerance_(parameters.endpoint_tolerance) {}
+
+  bool isValid(const ob::State* state) const override {
+    const Vec2 q = to_vec2(state);
+    if (q == start_ || q == goal_) return space_.is_free(q, 0.0, endpoint_tolerance_);
+    return space_.is_free(q, margin_, 0.0);
+  }
+
+ private:
+  const FreeSpace& space_;
+  Vec2 start_, goal_;
+  double margin_;
+  double endpoint_tolerance_;
+};
+
+/// One RRTConnect try with its own seed and budget; `drawn` accumulates the samples.
+std::vector<Vec2> run_try(const FreeSpace& space, const Vec2& start, const Vec2& goal,
+                          const RrtParameters& parameters, int try_index, long& drawn) {
+  auto state_space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  for (int axis = 0; axis < 2; ++axis) {
+    bounds.setLow(axis, space.lower()[axis]);
+    bounds.setHigh(axis, space.upper()[axis]);
+  }
+  state_space->setBounds(bounds);
+  const std::uint64_t try_seed =
+      derive_seed(parameters.seed, static_cast<std::uint64_t>(try_index));
+  std::uint64_t samplers = 0;
+  state_space->setStateSamplerAllocator([&](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededStateSampler>(s, derive_seed(try_seed, samplers++), drawn);
+  });
+
+  auto si = std::make_shared<ob::SpaceInformation>(state_space);
+  si->setStateValidityChecker(
+      std::make_shared<FreeSpaceValidityChecker>(si, space, start, goal, parameters));
+  // OMPL's resolution is a fraction of the maximum extent; this makes the discrete motion
+  // validator check states at most motion_resolution metres apart.
+  si->setStateValidityCheckingResolution(parameters.motion_resolution /
+                                         state_space->getMaximumExtent());
+  si->setup();
+
+  ob::ScopedState<ob::RealVectorStateSpace> start_state(state_space), goal_state(state_space);
+  start_state[0] = start.x();
+  start_state[1] = start.y();
+  goal_state[0] = goal.x();
+  goal_state[1] = goal.y();
+  auto problem = std::make_shared<ob::ProblemDefinition>(si);
+  problem->setStartAndGoalStates(start_state, goal_state);
+
+  SeededRRTConnect planner(si, derive_seed(try_seed, kPlannerStream));
+  planner.setRange(parameters.range);
+  planner.setProblemDefinition(problem);
+  planner.setup();
+
+  const long cap = drawn + parameters.max_samples_per_try;
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(parameters.time_budget_per_try));
+  const ob::PlannerTerminationCondition budget(
+      [&] { return drawn >= cap || Clock::now() >= deadline; });
+  if (planner.solve(budget) != ob::PlannerStatus::EXACT_SOLUTION) return {};
+
+  auto& path = *problem->getSolutionPath()->as<og::PathGeometric>();
+  if (parameters.simplify) {
+    SeededPathSimplifier simplifier(si, derive_seed(try_seed, kSimplifierStream));
+    simplifier.shortcutPath(path);
+  }
+  std::vector<Vec2> waypoints;
+  waypoints.reserve(path.getStateCount());
+  for (const ob::State* state : path.getStates()) waypoints.push_back(to_vec2(state));
+  return waypoints;
+}
+
+/// Parameters are set by code, not read from user input: a bad value is a programming error.
+void check_parameters(const RrtParameters& p) {
+  const auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("RrtParameters: ") + what);
+  };
+  require(p.range > 0, "range must be positive");
+  require(p.motion_resolution > 0, "motion_resolution must be positive");
+  require(p.tries >= 1, "tries must be at least 1");
+  require(p.max_samples_per_try >= 1, "max_samples_per_try must be at least 1");
+  require(p.time_budget_per_try > 0, "time_budget_per_try must be positive");
+  require(p.endpoint_tolerance >= 0, "endpoint_tolerance must not be negative");
+}
+
+PathResult make_result(PathResult::Status status, std::vector<Vec2> waypoints,
+                       Clock::time_point begin) {
+  PathResult result;
+  result.status = status;
+  result.found = status == PathResult::Status::Found;
+  if (!result.found) result.failure = to_string(status);
+  result.waypoints = std::move(waypoints);
+  result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
+  return result;
+}
+
+}  // namespace
+
+const char* to_string(PathResult::Status status) {
+  switch (status) {
+    case PathResult::Status::Found: return "found";
+    case PathResult::Status::StartInvalid: return "start invalid";
+    case PathResult::Status::GoalInvalid: return "goal invalid";
+    case PathResult::Status::NoPathWithinBudget: return "no path within budget";
+  }
+  return "unknown";
+}
+
+PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal,
+                     const RrtParameters& parameters) {
+  const auto begin = Clock::now();
+  check_parameters(parameters);
+  quiet_ompl_console();
+  // Checked here rather than left to OMPL, which would log an error and report it less plainly.
+  const auto in_arena = [&](const Vec2& q) {
+    return (q.array() >= space.lower().array()).all() && (q.array() <= space.upper().array()).all();
+  };
+  if (!in_arena(start) || !space.is_free(start, 0.0, parameters.endpoint_tolerance))
+    return make_result(PathResult::Status::StartInvalid, {}, begin);
+  if (!in_arena(goal) || !space.is_free(goal, 0.0, parameters.endpoint_tolerance))
+    return make_result(PathResult::Status::GoalInvalid, {}, begin);
+  if (start == goal) return make_result(PathResult::Status::Found, {start}, begin);
+
+  long drawn = 0;
+  int tries = 0;
+  std::vector<Vec2> waypoints;
+  while (waypoints.empty() && tries < parameters.tries)
+    waypoints = run_try(space, start, goal, parameters, tries++, drawn);
+
+  const auto status =
+      waypoints.empty() ? PathResult::Status::NoPathWithinBudget : PathResult::Status::Found;
+  PathResult result =
+      make_result(status, densify(waypoints, parameters.interpolate_max_step), begin);
+  result.tries = tries;
+  result.samples = drawn;
+  return result;
+}
+
+PathResult plan_agent_path(const World& world, const Vec2& start, const Vec2& goal,
+                           BodyMask passable, const RrtParameters& parameters) {
+  return plan_path(AgentFreeSpace(world, passable), start, goal, parameters);
+}
+
+PathResult plan_object_path(const World& world, int body, const Vec2& goal,
+                            const ObjectSpaceOptions& options, const RrtParameters& parameters) {
+  return plan_path(ObjectFreeSpace(world, body, goal, options, parameters),
+                   world.body_position(body), goal, parameters);
+}
+
+}  // namespace segman

@@ -1,0 +1,98 @@
+#include "motion/free_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace segman {
+
+AgentFreeSpace::AgentFreeSpace(const World& world, BodyMask passable)
+    : FreeSpace(world.scene().arena_min, world.scene().arena_max),
+      world_(world),
+      radius_(world.scene().agent.radius),
+      passable_(passable) {}
+
+bool AgentFreeSpace::is_free(const Vec2& q, double margin, double tolerance) const {
+  return !world_.disc_collides(q, radius_ + margin, passable_, tolerance);
+}
+
+RoundedBox object_as_agent_footprint(const Scene& scene, int body,
+                                     double min_side_in_agent_diameters) {
+  if (body < 0 || body >= static_cast<int>(scene.bodies.size()) || scene.bodies[body].parts.empty())
+    throw std::invalid_argument("object_as_agent_footprint: no body " + std::to_string(body));
+  Vec2 low = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 high = -low;
+  double corner_radius = std::numeric_limits<double>::infinity();
+  for (const NamedBox& part : scene.bodies[body].parts) {
+    low = low.cwiseMin(part.box.center - part.box.size / 2);
+    high = high.cwiseMax(part.box.center + part.box.size / 2);
+    corner_radius = std::min(corner_radius, part.box.corner_radius);
+  }
+  const double min_side = min_side_in_agent_diameters * 2.0 * scene.agent.radius;
+  return RoundedBox{(low + high) / 2, (high - low).cwiseMax(Vec2::Constant(min_side)),
+                    corner_radius};
+}
+
+ObjectFreeSpace::ObjectFreeSpace(const World& world, int body, const Vec2& goal,
+                                 const ObjectSpaceOptions& options, const RrtParameters& parameters)
+    : FreeSpace(world.scene().arena_min, world.scene().arena_max),
+      world_(world),
+      body_(body),
+      start_(world.body_position(body)),
+      goal_(goal),
+      own_zone_radius_(parameters.object_own_footprint_zone_in_agent_diameters * 2.0 *
+                       world.scene().agent.radius),
+      own_(object_as_agent_footprint(world.scene(), body, 0.0)),
+      inflated_(object_as_agent_footprint(world.scene(), body,
+                                          parameters.object_min_side_in_agent_diameters)),
+      ignore_(options.passable | body_bit(body)),
+      blockers_(options.blockers) {}
+
+RoundedBox ObjectFreeSpace::footprint_at(const Vec2& q, double margin) const {
+  const bool in_own_zone =
+      (q - start_).norm() < own_zone_radius_ || (q - goal_).norm() < own_zone_radius_;
+  RoundedBox box = grown(in_own_zone ? own_ : inflated_, margin);
+  box.center += q;
+  return box;
+}
+
+bool ObjectFreeSpace::is_free(const Vec2& q, double margin, double tolerance) const {
+  const RoundedBox box = footprint_at(q, margin);
+  // The blockers are few plain boxes outside the World: an exact analytic test is cheaper and
+  // simpler than a second Box2D world built from a modified Scene copy.
+  for (const RoundedBox& blocker : blockers_)
+    if (rounded_box_distance(box, blocker) < -tolerance) return false;
+  return !world_.box_collides(box, ignore_, tolerance);
+}
+
+double rounded_box_distance(const RoundedBox& a, const RoundedBox& b) {
+  // Core rectangles (size - 2r): the rounded boxes are their Minkowski sums with discs.
+  const Vec2 half_cores = (a.size + b.size) / 2 - Vec2::Constant(a.corner_radius + b.corner_radius);
+  const Vec2 gap = (a.center - b.center).cwiseAbs() - half_cores;  // per axis; < 0 = overlap
+  const double core_distance = (gap.x() > 0 || gap.y() > 0)
+                                   ? gap.cwiseMax(Vec2::Zero()).norm()
+                                   : std::max(gap.x(), gap.y());  // minus the smallest overlap
+  return core_distance - a.corner_radius - b.corner_radius;
+}
+
+RoundedBox grown(const RoundedBox& box, double margin) {
+  return RoundedBox{box.center, box.size + Vec2::Constant(2 * margin), box.corner_radius + margin};
+}
+
+bool path_is_free(const FreeSpace& space, const std::vector<Vec2>& path, double step,
+                  double margin, double tolerance) {
+  if (step <= 0) throw std::invalid_argument("path_is_free: step must be positive");
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (!space.is_free(path[i], margin, tolerance)) return false;
+    if (i + 1 == path.size()) break;
+    const Vec2 delta = path[i + 1] - path[i];
+    const int pieces = static_cast<int>(std::ceil(delta.norm() / step));
+    for (int k = 1; k < pieces; ++k)
+      if (!space.is_free(path[i] + delta * (static_cast<double>(k) / pieces), margin, tolerance))
+        return false;
+  }
+  return true;
+}
+
+}  // namespace segman

@@ -1,0 +1,106 @@
+// The configuration spaces that Bi-RRT searches (SPEC.md section 3): which positions of the
+// moving shape are collision-free. Both are R^2 (every task is axis-aligned, nothing rotates).
+//
+//  - Agent space: the agent disc against the walls and every body at its current World position,
+//    except the bodies of a `passable` mask (obstacles the obstacle-subset search removes).
+//  - Object-as-agent space (*ref* make_agent): the agent removed, one body (the goal object)
+//    translating freely with an inflated footprint, against the walls and the other bodies except
+//    the passable ones, plus extra blocking boxes (where a subgoal got stuck, SPEC.md section 4
+//    step 4) that are not part of the World.
+//
+// The spaces only read the World; they hold a reference to it, so it must outlive them.
+#pragma once
+
+#include "motion/rrt_parameters.hpp"
+#include "scene/scene.hpp"
+#include "world/world.hpp"
+
+#include <vector>
+
+namespace segman {
+
+/// A collision-free region of R^2 bounded by the arena.
+class FreeSpace {
+ public:
+  FreeSpace(const Vec2& lower, const Vec2& upper) : lower_(lower), upper_(upper) {}
+  virtual ~FreeSpace() = default;
+
+  /// True when the moving shape placed at `q` and grown by `margin` (its Minkowski sum with a disc
+  /// of that radius) penetrates no obstacle by more than `tolerance`. Touching is free.
+  virtual bool is_free(const Vec2& q, double margin = 0.0, double tolerance = 0.0) const = 0;
+
+  /// The box the configuration ranges over: the arena floor.
+  const Vec2& lower() const { return lower_; }
+  const Vec2& upper() const { return upper_; }
+
+ private:
+  Vec2 lower_;
+  Vec2 upper_;
+};
+
+/// Agent space: q is the agent's centre.
+class AgentFreeSpace final : public FreeSpace {
+ public:
+  AgentFreeSpace(const World& world, BodyMask passable);
+  bool is_free(const Vec2& q, double margin = 0.0, double tolerance = 0.0) const override;
+
+ private:
+  const World& world_;
+  double radius_;
+  BodyMask passable_;
+};
+
+/// What the object-as-agent space leaves out of, or adds to, the World.
+struct ObjectSpaceOptions {
+  /// Bodies removed from the space (the moving body is always excluded).
+  BodyMask passable = 0;
+  /// Extra obstacles in world coordinates, e.g. where the object got stuck following a path.
+  std::vector<RoundedBox> blockers;
+};
+
+/// The object-as-agent footprint of `body`, relative to the body origin: the axis-aligned bound of
+/// its parts (exactly the part for a one-part body), each side raised to at least
+/// `min_side_in_agent_diameters` x 2 x agent radius about the bound's centre. The corner radius
+/// is kept (a compound body's is the smallest of its parts', so the bound still contains them).
+RoundedBox object_as_agent_footprint(const Scene& scene, int body,
+                                     double min_side_in_agent_diameters);
+
+/// Object-as-agent space of one query: q is the moving body's origin, from where the body is now
+/// to `goal`. The footprint is the inflated one (object_as_agent_footprint) except within the
+/// own-footprint zone around the start and the goal (RrtParameters).
+class ObjectFreeSpace final : public FreeSpace {
+ public:
+  ObjectFreeSpace(const World& world, int body, const Vec2& goal,
+                  const ObjectSpaceOptions& options, const RrtParameters& parameters);
+  bool is_free(const Vec2& q, double margin = 0.0, double tolerance = 0.0) const override;
+
+  /// The footprint used with the body origin at q, grown by `margin`, in world coordinates.
+  RoundedBox footprint_at(const Vec2& q, double margin = 0.0) const;
+  int body() const { return body_; }
+
+ private:
+  const World& world_;
+  int body_;
+  Vec2 start_, goal_;
+  double own_zone_radius_;  ///< around start_ and goal_
+  RoundedBox own_;          ///< the body's own footprint, relative to its origin
+  RoundedBox inflated_;     ///< the object-as-agent footprint, relative to its origin
+  BodyMask ignore_;         ///< passable bodies and the moving body itself
+  std::vector<RoundedBox> blockers_;
+};
+
+/// Signed distance between two axis-aligned rounded boxes: positive = gap, negative = penetration
+/// depth (exact for axis-aligned shapes: the core rectangles' distance or minus their smallest
+/// overlap, less both corner radii).
+double rounded_box_distance(const RoundedBox& a, const RoundedBox& b);
+
+/// The Minkowski sum of `box` with a disc of radius `margin` (sides + 2 margin, radius + margin).
+RoundedBox grown(const RoundedBox& box, double margin);
+
+/// True when every point of the polyline, checked at most `step` apart along each segment (both
+/// ends included), is free in `space` with the given margin/tolerance. The check a planner runs
+/// on a path it modified (e.g. after smoothing) before trusting it.
+bool path_is_free(const FreeSpace& space, const std::vector<Vec2>& path, double step,
+                  double margin = 0.0, double tolerance = 0.0);
+
+}  // namespace segman

@@ -1,0 +1,87 @@
+// Every constant of the Bi-RRT primitive (SPEC.md section 3, paper ref. [26]) in one place.
+#pragma once
+
+#include <cstdint>
+
+namespace segman {
+
+/// Parameters of one Bi-RRT (OMPL RRTConnect) query. Defaults are the reference values for a pick
+/// path; `object_path(level)` gives the reference values for the object-as-agent path.
+struct RrtParameters {
+  // ---- Reference constants (SPEC.md section 3, *ref*). ----
+  /// RRTConnect range of pick paths (agent space): 0.03 m.
+  static constexpr double kPickPathRange = 0.03;
+  /// RRTConnect range of object paths on granularity level 0: 0.03 m ...
+  static constexpr double kObjectPathRangeCoarse = 0.03;
+  /// ... and on the finer levels: 0.02 m.
+  static constexpr double kObjectPathRangeFine = 0.02;
+
+  /// RRTConnect range: the longest motion added to a tree in one extension, metres. The raw
+  /// waypoints of a path are therefore at most this far apart.
+  double range = kPickPathRange;
+
+  /// Largest spacing of the states checked along a motion, metres (0.5 cm). OMPL takes this as a
+  /// fraction of the state space's maximum extent (its L2 diagonal): the planner passes
+  /// motion_resolution / getMaximumExtent() to setStateValidityCheckingResolution, so for the
+  /// 4.1 m x 4.1 m arena (extent 5.80 m) the fraction is 8.6e-4. To make the discrete check
+  /// conservative for the continuous motion, every state between the endpoints is checked with
+  /// the moving shape grown by motion_resolution / 2: any point of a checked motion lies within
+  /// that distance of a checked state, so it is collision-free for the true shape.
+  double motion_resolution = 0.005;
+
+  /// Independent restarts, each with its own seed and budget (*ref* N = 1-3 tries per call).
+  int tries = 3;
+
+  /// Deterministic budget of one try: RRTConnect draws one uniform sample per iteration, so this
+  /// caps the iterations. The cap (not the clock) ends a failing try on any machine, which keeps
+  /// the result a function of the seed alone. Sized from the sample counts of successful queries
+  /// on the 15 tasks (agent and object-as-agent paths, median 1-3500, 99th percentile <= 11000:
+  /// Maze Hard's object path has a heavy tail through its 4.5 cm-wide slot of object positions).
+  /// A restart beats waiting in such a tail, and a failing query costs tries x this.
+  int max_samples_per_try = 10000;
+
+  /// Wall-clock safety net of one try, seconds. It only bites when the sample cap would take
+  /// longer than this; then results depend on machine speed (documented trade-off: a slow machine
+  /// may report "no path within budget" where a fast one finds one).
+  double time_budget_per_try = 1.0;
+
+  /// Seed of the query. Every random number of the call (state sampler, path simplifier) comes
+  /// from generators seeded from it; OMPL's global seed is not used.
+  std::uint64_t seed = 0;
+
+  /// Start and goal may penetrate obstacles by at most this, metres: a grasp computed by the
+  /// trajectory optimization touches its object only to the optimizer's tolerance. Equal to the
+  /// validator's penetration tolerance (plan/validator.hpp, ValidatorTolerances::penetration).
+  double endpoint_tolerance = 1e-3;
+
+  /// Object-as-agent footprint (*ref* make_agent): each side of the goal object's footprint is
+  /// raised to at least this many agent diameters. One diameter is the narrowest cross-section of
+  /// agent + carried object (agent in line behind the object), so a passage that the inflated
+  /// footprint cannot cross cannot be crossed while carrying the object either. The reference
+  /// only inflates objects whose largest side is below its agent size value (0.2 m).
+  double object_min_side_in_agent_diameters = 1.0;
+  /// ... except within this many agent diameters of the start and of the goal, where the object's
+  /// own footprint is used: the task puts the object there whatever room it leaves (PCG 1/2 put
+  /// the goal 0.15 m from a wall, less than an inflated half side), and the agent reaches it from
+  /// the open side. The inflation is a heuristic for the agent's room; collision-freedom of the
+  /// object itself holds everywhere, since its own footprint is inside the inflated one.
+  double object_own_footprint_zone_in_agent_diameters = 1.0;
+
+  /// Post-processing (off by default: the raw RRTConnect waypoints are reported). When true, the
+  /// path is shortened with OMPL's PathSimplifier::shortcutPath (seeded, motion-checked).
+  bool simplify = false;
+  /// When > 0, the path is densified so that no two consecutive waypoints are farther apart than
+  /// this, metres. Inserted points lie on checked motions, so the path stays valid.
+  double interpolate_max_step = 0.0;
+
+  /// Reference parameters of a pick path (agent space).
+  static RrtParameters pick_path() { return RrtParameters{}; }
+  /// Reference parameters of the object path on granularity level `level` (0 = coarsest).
+  static RrtParameters object_path(int level) {
+    RrtParameters p;
+    p.range = level <= 0 ? kObjectPathRangeCoarse : kObjectPathRangeFine;
+    return p;
+  }
+};
+
+}  // namespace segman

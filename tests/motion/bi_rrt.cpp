@@ -1,0 +1,263 @@
+// Bi-RRT (OMPL RRTConnect) in the agent and object-as-agent spaces: paths exist where they should,
+// are collision-free between their waypoints, fail cleanly where no path exists, honour the
+// passable mask and the blockers, and depend on the seed alone.
+#include "motion/bi_rrt.hpp"
+#include "motion/polyline.hpp"
+#include "motion_scenes.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace segman;
+
+namespace {
+
+/// Every point of the polyline at most `step` apart, both ends of each segment included.
+std::vector<Vec2> points_along(const std::vector<Vec2>& path, double step) {
+  return densify(path, step);
+}
+
+/// The agent disc at every millimetre of the path penetrates nothing (World::disc_collides at
+/// zero tolerance). 1 mm is finer than the 5 mm the planner checks at: the planner's margin of
+/// half its resolution must make the whole segment free, not just its checked states.
+bool agent_path_collision_free(const World& world, const std::vector<Vec2>& path,
+                               BodyMask ignore = 0) {
+  for (const Vec2& p : points_along(path, 0.001))
+    if (world.disc_collides(p, world.scene().agent.radius, ignore)) return false;
+  return true;
+}
+
+/// The same for body `body` along its path: the body itself (World::body_collides) at every
+/// millimetre, and its inflated object-as-agent footprint (World::box_collides) wherever it is
+/// farther than one agent diameter from both ends (the own-footprint zones, RrtParameters).
+bool object_path_collision_free(const World& world, int body, const std::vector<Vec2>& path,
+                                BodyMask ignore = 0) {
+  const RoundedBox inflated = object_as_agent_footprint(world.scene(), body, 1.0);
+  const double zone = 2.0 * world.scene().agent.radius;
+  for (const Vec2& p : points_along(path, 0.001)) {
+    if (world.body_collides(body, p, ignore)) return false;
+    if ((p - path.front()).norm() < zone || (p - path.back()).norm() < zone) continue;
+    RoundedBox placed = inflated;
+    placed.center += p;
+    if (world.box_collides(placed, ignore | body_bit(body))) return false;
+  }
+  return true;
+}
+
+bool segments_within(const std::vector<Vec2>& path, double range) {
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if ((path[i] - path[i - 1]).norm() > range + 1e-9) return false;
+  return true;
+}
+
+RrtParameters small_budget() {
+  RrtParameters p;
+  p.tries = 2;
+  p.max_samples_per_try = 3000;
+  p.time_budget_per_try = 30.0;  // far beyond 3000 samples: the cap decides, on any machine
+  return p;
+}
+
+const Vec2 kMazeAgentStart(0.0, 0.0);
+const Vec2 kMazeGoal(-1.5, 1.5);
+
+/// The agent query across Maze Hard: from the agent's start to the goal centre in the maze room.
+PathResult plan_across_maze(const World& world, const RrtParameters& parameters) {
+  return plan_agent_path(world, kMazeAgentStart, kMazeGoal, 0, parameters);
+}
+
+}  // namespace
+
+TEST_CASE("agent path across Maze Hard is found and collision-free between waypoints") {
+  const Scene scene = test::maze_hard();
+  const World world(scene);
+  RrtParameters parameters = RrtParameters::pick_path();
+  parameters.seed = 11;
+  const PathResult result = plan_across_maze(world, parameters);
+  REQUIRE(result.found);
+  CHECK(result.status == PathResult::Status::Found);
+  CHECK(result.failure.empty());
+  REQUIRE(result.waypoints.size() >= 2);
+  CHECK(result.waypoints.front() == kMazeAgentStart);
+  CHECK(result.waypoints.back() == kMazeGoal);
+  // Raw RRTConnect waypoints: no extension longer than the range. The straight line is blocked
+  // (wall2_h/wall4_h), so the path is longer than the 2.12 m distance.
+  CHECK(segments_within(result.waypoints, parameters.range));
+  CHECK(path_length(result.waypoints) > (kMazeGoal - kMazeAgentStart).norm() + 0.1);
+  CHECK(agent_path_collision_free(world, result.waypoints));
+}
+
+TEST_CASE("object-as-agent path from the goal object to the goal in Maze Hard") {
+  const Scene scene = test::maze_hard();
+  const World world(scene);
+  const int obj = scene.goal_object_index();
+  RrtParameters parameters = RrtParameters::object_path(0);
+  parameters.seed = 5;
+  const PathResult result = plan_object_path(world, obj, scene.goal.center, {}, parameters);
+  REQUIRE(result.found);
+  CHECK(result.waypoints.front() == scene.bodies[obj].position);
+  CHECK(result.waypoints.back() == scene.goal.center);
+  CHECK(segments_within(result.waypoints, RrtParameters::kObjectPathRangeCoarse));
+  CHECK(object_path_collision_free(world, obj, result.waypoints));
+  // The object enters the goal room through the 0.45 m gap between wall8_h (ends at x = -1.5)
+  // and wall1_v (starts at x = -1.05) at y = 1.0: its centre crosses y = 1.0 within x in
+  // [-1.5 + 0.2, -1.05 - 0.2] (0.4 m wide footprint).
+  bool crossed = false;
+  for (const Vec2& p : points_along(result.waypoints, 0.001))
+    if (std::abs(p.y() - 1.0) < 0.0006) {
+      crossed = true;
+      CHECK(p.x() >= -1.3);
+      CHECK(p.x() <= -1.25);
+    }
+  CHECK(crossed);
+}
+
+TEST_CASE("a walled-in start reports no path within the sample budget") {
+  const Scene scene = test::walled_in_agent();
+  const World world(scene);
+  const RrtParameters parameters = small_budget();
+  const PathResult result = plan_agent_path(world, Vec2::Zero(), Vec2(1.5, 1.5), 0, parameters);
+  CHECK_FALSE(result.found);
+  CHECK(result.status == PathResult::Status::NoPathWithinBudget);
+  CHECK(result.failure == "no path within budget");
+  CHECK(result.waypoints.empty());
+  // Every try ran to its sample cap: the budget, not the clock, ended the call.
+  CHECK(result.tries == 2);
+  CHECK(result.samples == 2L * parameters.max_samples_per_try);
+}
+
+TEST_CASE("invalid start and goal are reported as such") {
+  const Scene scene = test::empty_arena();
+  const World world(scene);
+  const RrtParameters parameters = small_budget();
+  const Vec2 in_wall(1.98, 0.0);
+  const PathResult start = plan_agent_path(world, in_wall, Vec2::Zero(), 0, parameters);
+  CHECK(start.status == PathResult::Status::StartInvalid);
+  CHECK(start.failure == "start invalid");
+  const PathResult goal = plan_agent_path(world, Vec2::Zero(), in_wall, 0, parameters);
+  CHECK(goal.status == PathResult::Status::GoalInvalid);
+  CHECK(goal.failure == "goal invalid");
+  CHECK(plan_agent_path(world, Vec2::Zero(), Vec2(5.0, 0.0), 0, parameters).failure ==
+        "goal invalid");
+  const PathResult same = plan_agent_path(world, Vec2::Zero(), Vec2::Zero(), 0, parameters);
+  REQUIRE(same.found);
+  CHECK(same.waypoints == std::vector<Vec2>{Vec2::Zero()});
+}
+
+TEST_CASE("nonsensical parameters are rejected") {
+  const Scene scene = test::empty_arena();
+  const World world(scene);
+  RrtParameters parameters;
+  parameters.range = 0.0;
+  CHECK_THROWS_AS(plan_agent_path(world, Vec2::Zero(), Vec2(1, 1), 0, parameters),
+                  std::invalid_argument);
+  parameters = RrtParameters{};
+  parameters.tries = 0;
+  CHECK_THROWS_AS(plan_agent_path(world, Vec2::Zero(), Vec2(1, 1), 0, parameters),
+                  std::invalid_argument);
+}
+
+TEST_CASE("an endpoint may touch an obstacle within the endpoint tolerance") {
+  const Scene scene = test::empty_arena();
+  const World world(scene);
+  RrtParameters parameters = small_budget();
+  // The back wall's inner face is at x = 1.95: the disc (r = 0.2) touches it at x = 1.75, and
+  // penetrates by 0.5 mm / 2 mm at x = 1.7505 / 1.752 (tolerance 1 mm).
+  const PathResult touching = plan_agent_path(world, Vec2(1.75, 0.0), Vec2::Zero(), 0, parameters);
+  REQUIRE(touching.found);
+  // Every point but the touching start itself is collision-free.
+  const std::vector<Vec2> after_start(touching.waypoints.begin() + 1, touching.waypoints.end());
+  CHECK(agent_path_collision_free(world, after_start));
+  CHECK(plan_agent_path(world, Vec2::Zero(), Vec2(1.7505, 0.0), 0, parameters).found);
+  CHECK(plan_agent_path(world, Vec2(1.752, 0.0), Vec2::Zero(), 0, parameters).failure ==
+        "start invalid");
+}
+
+TEST_CASE("the same seed gives the same path, another seed another path") {
+  const Scene scene = test::maze_hard();
+  const World world(scene);
+  RrtParameters parameters;
+  parameters.seed = 42;
+  const PathResult first = plan_across_maze(world, parameters);
+  // An unrelated query in between must not change the next result (no shared generator).
+  RrtParameters other = parameters;
+  other.seed = 3;
+  REQUIRE(plan_object_path(world, scene.goal_object_index(), scene.goal.center, {}, other).found);
+  const PathResult second = plan_across_maze(world, parameters);
+  REQUIRE(first.found);
+  REQUIRE(second.found);
+  CHECK(first.waypoints == second.waypoints);
+  CHECK(first.samples == second.samples);
+
+  parameters.seed = 43;
+  const PathResult third = plan_across_maze(world, parameters);
+  REQUIRE(third.found);
+  CHECK(third.waypoints != first.waypoints);
+}
+
+TEST_CASE("the passable mask lets the agent through an obstacle that closes the corridor") {
+  const Scene scene = test::blocked_corridor();
+  const World world(scene);
+  const int obj1 = scene.body_index("obj1");
+  const Vec2 start(-1.0, 0.0), goal(1.0, 0.0);
+  RrtParameters parameters = small_budget();
+  parameters.tries = 1;
+  // The two halves are connected only through the corridor obj1 fills: no path exists.
+  const PathResult blocked = plan_agent_path(world, start, goal, 0, parameters);
+  CHECK(blocked.failure == "no path within budget");
+
+  parameters.max_samples_per_try = 20000;
+  const PathResult through = plan_agent_path(world, start, goal, body_bit(obj1), parameters);
+  REQUIRE(through.found);
+  CHECK(agent_path_collision_free(world, through.waypoints, body_bit(obj1)));
+  // ... and it does go through obj1: with obj1 an obstacle again, some point of it collides.
+  CHECK_FALSE(agent_path_collision_free(world, through.waypoints));
+}
+
+TEST_CASE("object-as-agent space honours passable bodies and extra blockers") {
+  Scene scene = test::blocked_corridor();
+  scene.bodies[0].position = Vec2(-1.5, -1.5);  // the goal object, left of the divider
+  const World world(scene);
+  const int obj = 0, obj1 = 1;
+  const Vec2 goal(1.5, -1.5);
+  RrtParameters parameters = RrtParameters::object_path(0);
+  parameters.max_samples_per_try = 20000;
+  parameters.tries = 1;
+
+  CHECK(plan_object_path(world, obj, goal, {}, parameters).failure == "no path within budget");
+  const ObjectSpaceOptions obj1_removed{body_bit(obj1), {}};
+  const PathResult through = plan_object_path(world, obj, goal, obj1_removed, parameters);
+  REQUIRE(through.found);
+  CHECK(object_path_collision_free(world, obj, through.waypoints, body_bit(obj1)));
+  // A blocker where obj1 was closes the corridor again, though obj1 itself is removed.
+  const RoundedBox where_obj1_was{Vec2(0.0, 1.6), Vec2(0.3, 0.6), 0.02};
+  const ObjectSpaceOptions blocked{body_bit(obj1), {where_obj1_was}};
+  CHECK(plan_object_path(world, obj, goal, blocked, parameters).failure ==
+        "no path within budget");
+}
+
+TEST_CASE("optional shortcutting and interpolation keep the path valid") {
+  const Scene scene = test::maze_hard();
+  const World world(scene);
+  RrtParameters parameters;
+  parameters.seed = 9;
+  const PathResult raw = plan_across_maze(world, parameters);
+  REQUIRE(raw.found);
+
+  parameters.simplify = true;
+  const PathResult shortcut = plan_across_maze(world, parameters);
+  REQUIRE(shortcut.found);
+  CHECK(shortcut.waypoints.front() == kMazeAgentStart);
+  CHECK(shortcut.waypoints.back() == kMazeGoal);
+  CHECK(path_length(shortcut.waypoints) < path_length(raw.waypoints));
+  CHECK(agent_path_collision_free(world, shortcut.waypoints));
+
+  parameters.simplify = false;
+  parameters.interpolate_max_step = 0.01;
+  const PathResult dense = plan_across_maze(world, parameters);
+  REQUIRE(dense.found);
+  CHECK(segments_within(dense.waypoints, 0.01));
+  CHECK(dense.waypoints.size() > raw.waypoints.size());
+  CHECK(path_length(dense.waypoints) == Approx(path_length(raw.waypoints)));
+}
