@@ -1,0 +1,88 @@
+#include "optimization/dense_refinement.hpp"
+
+#include <algorithm>
+
+namespace segman {
+
+namespace {
+
+/// True when every point of the trajectory keeps the agent inside the arena. A diverged SQP
+/// iterate can leave it by kilometres; it is rejected before the dense check would sample it.
+bool inside_arena(const World& world, const std::vector<Vec2>& trajectory) {
+  const Scene& scene = world.scene();
+  const Vec2 radius = Vec2::Constant(scene.agent.radius);
+  const Vec2 lo = scene.arena_min + radius;
+  const Vec2 hi = scene.arena_max - radius;
+  return std::all_of(trajectory.begin(), trajectory.end(), [&](const Vec2& p) {
+    return p.allFinite() && (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+  });
+}
+
+}  // namespace
+
+std::vector<PenetrationSite> motion_penetrations(const KOrderProgram& program,
+                                                 const std::vector<Vec2>& trajectory,
+                                                 const TrajectoryMotion& motion,
+                                                 const World& world, const KomoParameters& params) {
+  const int id = motion.check_shape >= 0 ? motion.check_shape : motion.shape;
+  MovingShape shape = program.shape(id);
+  shape.body_offset = program.shape_offset(id, trajectory);
+  return find_penetrations(world, shape, trajectory, motion.first_edge, motion.last_edge,
+                           params.check_step, params.penetration_tolerance);
+}
+
+RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<Vec2>& trajectory,
+                                           const std::vector<TrajectoryMotion>& motions,
+                                           const World& world, const KomoParameters& params) {
+  RefinementOutcome outcome;
+  const std::vector<Vec2> initial = trajectory;
+  for (int round = 0;; ++round) {
+    const KOrderProgram::Outcome run = program.optimize(trajectory);
+    ++outcome.solver_runs;
+    outcome.evaluations += run.evaluations;
+    outcome.last_nlopt_code = run.nlopt_code;
+    // The solver stopped short of feasibility at its own constraints: run it again from there
+    // (its quasi-Newton matrix restarts; that alone often finishes the job).
+    if (run.violation > params.resolve_violation && round < params.refinement_rounds) continue;
+    outcome.left_arena = !inside_arena(world, trajectory);
+    if (outcome.left_arena) {
+      // Diverged where no checkpoint was active (pruned): retry from the initial guess with all
+      // of them; with all of them active already there is nothing left to try.
+      outcome.collision_free = false;
+      if (round >= params.refinement_rounds || program.activate_edges(0, program.steps()) == 0) {
+        return outcome;
+      }
+      trajectory = initial;
+      continue;
+    }
+
+    int activated = 0;
+    int added = 0;
+    bool penetrates = false;
+    for (const TrajectoryMotion& motion : motions) {
+      for (const PenetrationSite& site :
+           motion_penetrations(program, trajectory, motion, world, params)) {
+        penetrates = true;
+        // The checkpoints pruned near the penetration come back (the solver may have moved the
+        // trajectory there), and the penetrating sample itself becomes one unless a checkpoint
+        // is already there: then the solver could not satisfy it, and a copy would only make the
+        // SQP degenerate.
+        activated += program.activate_edges(site.edge - 1, site.edge + 1);
+        // s = 0 only occurs on a motion's first edge: the motion's given start, not a variable.
+        if (site.s > 0.0 && !program.has_checkpoint(site.edge, site.s, motion.shape)) {
+          const int relieved = site.edge == motion.relieved_edge ? motion.relieved_body : -1;
+          program.add_checkpoint(site.edge, site.s, motion.shape, relieved);
+          ++added;
+        }
+      }
+    }
+    outcome.collision_free = !penetrates;
+    if (!penetrates || activated + added == 0 || round >= params.refinement_rounds) return outcome;
+    // Pruned checkpoints came back: the solver went where its constraints did not reach (e.g. it
+    // switched to another grasp), so its solution is no better a start than the initial guess.
+    // Only new checkpoints between steps: the solution is nearly right, start from it.
+    if (activated > 0) trajectory = initial;
+  }
+}
+
+}  // namespace segman

@@ -1,0 +1,84 @@
+#include "optimization/grasp.hpp"
+
+#include "optimization/clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace segman {
+
+namespace {
+
+/// Newton iterations of project_to_touch; the signed distance to a rounded box is exact after one
+/// (two when the closest feature changes), the rest are a safety net for compound bodies.
+constexpr int kProjectionIterations = 4;
+/// Candidates closer than this are the same grasp (metres).
+constexpr double kSameGrasp = 1e-6;
+
+}  // namespace
+
+Vec2 project_to_touch(const World& world, int body, double radius, Vec2 point) {
+  for (int i = 0; i < kProjectionIterations; ++i) {
+    const Proximity p = world.disc_body_distance(point, radius, body);
+    if (std::abs(p.distance) < 1e-9) break;
+    point -= p.distance * p.normal;
+  }
+  return point;
+}
+
+BodyBounds body_bounds(const World& world, int body) {
+  const Body& b = world.scene().bodies[body];
+  const Vec2 origin = world.body_position(body);
+  Vec2 lo = Vec2::Constant(INFINITY);
+  Vec2 hi = Vec2::Constant(-INFINITY);
+  for (const NamedBox& part : b.parts) {
+    const RoundedBox box = part_at(part, origin);
+    lo = lo.cwiseMin(box.center - box.size / 2.0);
+    hi = hi.cwiseMax(box.center + box.size / 2.0);
+  }
+  return {(lo + hi) / 2.0, (hi - lo) / 2.0};
+}
+
+std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, const Vec2& agent,
+                                   double tolerance) {
+  const Body& b = world.scene().bodies[body];
+  const Vec2 origin = world.body_position(body);
+  std::vector<Vec2> raw;
+  for (const NamedBox& part : b.parts) {
+    const RoundedBox box = part_at(part, origin);
+    const Vec2 reach = box.size / 2.0 + Vec2::Constant(radius);
+    raw.push_back(box.center + Vec2(-reach.x(), 0.0));
+    raw.push_back(box.center + Vec2(reach.x(), 0.0));
+    raw.push_back(box.center + Vec2(0.0, -reach.y()));
+    raw.push_back(box.center + Vec2(0.0, reach.y()));
+  }
+  raw.push_back(project_to_touch(world, body, radius, agent));
+
+  std::vector<Vec2> candidates;
+  const MovingShape disc = MovingShape::agent(radius);
+  for (const Vec2& g : raw) {
+    const bool duplicate = std::any_of(candidates.begin(), candidates.end(),
+                                       [&](const Vec2& c) { return (c - g).norm() < kSameGrasp; });
+    if (!duplicate && is_free(world, disc, g, tolerance)) candidates.push_back(g);
+  }
+  return candidates;
+}
+
+Vec2 random_grasp(const World& world, int body, double radius, std::mt19937_64& rng,
+                  double tolerance, int draws) {
+  const BodyBounds bounds = body_bounds(world, body);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * std::numbers::pi);
+  const double distance = bounds.half_size.norm() + radius;
+  const MovingShape disc = MovingShape::agent(radius);
+  Vec2 grasp = bounds.center;
+  for (int draw = 0; draw < std::max(1, draws); ++draw) {
+    const double a = angle(rng);
+    grasp = project_to_touch(world, body, radius,
+                             bounds.center + distance * Vec2(std::cos(a), std::sin(a)));
+    if (is_free(world, disc, grasp, tolerance)) break;
+  }
+  return grasp;
+}
+
+}  // namespace segman

@@ -1,0 +1,38 @@
+// Grasp geometry (SPEC.md grasp model, touch): agent positions that touch a body, used as
+// initial guesses of the pick and pick-and-place problems.
+#pragma once
+
+#include "world/world.hpp"
+
+#include <random>
+#include <vector>
+
+namespace segman {
+
+/// The agent position nearest to `point` at which the agent disc of `radius` touches `body`
+/// (signed distance 0): Newton steps point -= d * normal on the signed distance, exact in one
+/// step wherever the closest feature does not change.
+Vec2 project_to_touch(const World& world, int body, double radius, Vec2 point);
+
+/// Candidate grasps of `body` at its current position: the middle of every side of every part
+/// pushed out by the agent radius (a flat contact, the most stable for a rigid carry), followed by
+/// the touch point nearest `agent` (where an agent that already holds the body stays). Candidates
+/// where the agent penetrates anything by more than `tolerance` are dropped; duplicates merged.
+std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, const Vec2& agent,
+                                   double tolerance);
+
+/// A random touch point of `body`: the projection of a point drawn uniformly on a circle around
+/// the body's bounding box (a random initial state of the pick problem). Draws where the agent
+/// would penetrate something by more than `tolerance` are redrawn, up to `draws` times in all
+/// (the last draw is returned if none is free): a grasp facing a wall is a wasted restart.
+Vec2 random_grasp(const World& world, int body, double radius, std::mt19937_64& rng,
+                  double tolerance, int draws);
+
+/// Centre and half extents of the bounding box of `body`'s parts at its current position.
+struct BodyBounds {
+  Vec2 center = Vec2::Zero();
+  Vec2 half_size = Vec2::Zero();
+};
+BodyBounds body_bounds(const World& world, int body);
+
+}  // namespace segman

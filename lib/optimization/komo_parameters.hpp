@@ -1,0 +1,105 @@
+// Every constant of the k-order trajectory optimization primitive (SPEC.md section 3, paper eq. 1)
+// in one place: cost weights, constraint margins, solver settings and the dense verdict.
+#pragma once
+
+namespace segman {
+
+/// Parameters of the KOMO-style (k = 2) optimization problems: pick, pick-and-place and path
+/// smoothing. Values marked *ref* are those of the public reference implementation; the others
+/// are this implementation's numerical choices, each explained.
+struct KomoParameters {
+  // ---- Cost: sum_t |w_2 (x_t - 2 x_{t-1} + x_{t-2})|^2 + |w_1 (x_t - x_{t-1})|^2 (eq. 1). ----
+  // Weights multiply the residual before squaring (KOMO's convention); differences are in metres
+  // per time step (no time scaling), with x_{-1} = x_0: the motion starts at rest.
+  /// Order-2 control weight (squared accelerations), *ref* 1e-1.
+  double acceleration_weight = 1e-1;
+  /// Order-1 control weight (squared velocities), *ref* 1e-1. It keeps the steps evenly spaced,
+  /// which keeps the per-step collision checkpoints meaningful.
+  double velocity_weight = 1e-1;
+  /// Weight of the soft positionDiff (carried object centre -> subgoal) used for obstacle
+  /// relocation (paper IV-B.5), *ref* 1e1: the default of PickAndPlaceProblem::placement_weight.
+  /// Residual in metres: stopping 1 cm short costs 1e-2, ~100x the control cost of a 0.5 m
+  /// carry, so the object gets as close to the subgoal as the world allows.
+  static constexpr double kReferencePlacementWeight = 1e1;
+
+  // ---- Constraints. ----
+  /// Required signed clearance at every optimizer checkpoint (agent vs walls/bodies, carried
+  /// body vs walls/other bodies). The validator allows 1 mm penetration but checks every 1 cm
+  /// while the optimizer only sees its checkpoints; 2 mm absorbs the chord sag between
+  /// checkpoints (~h^2 / (8 rho) for checkpoint spacing h around a corner of radius rho).
+  double collision_margin = 2e-3;
+  /// Shapes farther than this from a checkpoint are not part of its constraint (metres). It must
+  /// exceed one SQP step so that obstacles are seen before they are hit.
+  double proximity_range = 0.15;
+  /// Lazy constraints: a checkpoint whose clearance slack along the initial guess exceeds this
+  /// (metres) starts inactive (see KOrderProgram::prune_checkpoints); the dense check revives it
+  /// if the solution moves there. It must exceed the distance the solver typically moves a point.
+  double checkpoint_activation = 0.1;
+  /// Sharpness beta (1/m) of the soft-min that aggregates the signed distances d_i of one
+  /// checkpoint into one smooth constraint, -1/beta log sum exp(-beta d_i). The soft-min never
+  /// exceeds the true minimum (so it is conservative) and underestimates it by at most
+  /// ln(n)/beta: 3.5 mm for two equally close shapes.
+  double softmin_sharpness = 200.0;
+
+  // ---- The solver: NLopt SLSQP (see k_order_program.hpp for why). ----
+  /// Absolute tolerance of the equality constraints (touch, hard positionDiff), metres.
+  double equality_tolerance = 1e-6;
+  /// Absolute tolerance of the collision inequalities, metres.
+  double inequality_tolerance = 1e-6;
+  /// Relative decrease of the cost between two feasible SQP iterations below which the solver
+  /// stops. The cost is secondary to feasibility here, so a loose value saves iterations.
+  double cost_tolerance = 1e-4;
+  /// Evaluation budget of one SLSQP run (an evaluation = cost + all constraints at one point).
+  /// Feasible pick-and-places on the reference scenes need a median of 4 and a 90th percentile
+  /// of 14 evaluations; a run that needs more is almost always heading for an infeasible point,
+  /// and SLSQP's dense QP makes every further evaluation cost ~0.5 ms at 20 slices.
+  int max_evaluations = 40;
+  /// A run that ends with a constraint violated by more than this (metres) is run again from its
+  /// result (counted as a refinement round).
+  double resolve_violation = 1e-4;
+  /// After a run, the trajectory is checked densely; where the motion between two checkpoints
+  /// penetrates, a checkpoint is added there and the solver runs again from its last solution,
+  /// at most this many times.
+  int refinement_rounds = 2;
+
+  // ---- The verdict: checked densely, not taken from the optimizer's flag. ----
+  /// Spacing of the dense check along every motion, metres (the validator uses 1 cm).
+  double check_step = 5e-3;
+  /// Largest accepted penetration in the dense check (validator: 1 mm).
+  double penetration_tolerance = 5e-4;
+  /// touch: |agent-object signed distance| at the grasp (validator: 1 mm).
+  double touch_tolerance = 5e-4;
+  /// Hard positionDiff: |carried object centre - subgoal| at the last step, metres.
+  double placement_tolerance = 1e-3;
+
+  // ---- The problems. ----
+  /// Slices per phase of pick-and-place, *ref* 20 at granularity level 0 (then 30 and 50): the
+  /// default of PickAndPlaceProblem::slices.
+  static constexpr int kReferenceSlices = 20;
+  /// Tries of the pick problem, the later ones from random initial states (*ref* K = 3-4).
+  int pick_tries = 3;
+  /// Draws of a random initial grasp until one is collision-free (see random_grasp).
+  int random_grasp_draws = 16;
+  /// Extra attempts of a failed pick-and-place (*ref* K = 2 more, the second from a random
+  /// initialisation; the first retry uses the next best grasp side).
+  int pick_and_place_retries = 2;
+  /// An agent within this distance of the object already holds it (metres; the validator's
+  /// touch tolerance): pick-and-place tries its current grasp first.
+  double holding_distance = 1e-3;
+  /// Clearance of the initial reach guess from the object when it has to go around it (metres).
+  double reach_detour_clearance = 0.02;
+  /// Standard deviation of the noise added to the interior of a random initialisation, metres.
+  double random_initialisation_noise = 0.03;
+  /// Path smoothing: target spacing of the optimized steps along the RRT path, metres (~2 RRT
+  /// steps of 3 cm; coarser steps cut the corners of tight passages too deeply to repair) ...
+  double smoothing_step = 0.05;
+  /// ... at least this many steps for a whole path ...
+  int smoothing_min_steps = 4;
+  /// ... optimized in windows of at most this many steps (1 m at 5 cm, 2 x 19 variables) ...
+  int smoothing_window_steps = 20;
+  /// ... in this many passes, each with the window boundaries shifted by 1/passes of a window
+  /// (the second pass smooths across the first one's fixed window ends).
+  int smoothing_passes = 2;
+};
+
+}  // namespace segman

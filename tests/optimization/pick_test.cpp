@@ -1,0 +1,94 @@
+// The pick problem on Corner: the grasp nearest the initial guess, restarts from random states,
+// and the touch/no-penetration verdict.
+#include "optimization/clearance.hpp"
+#include "optimization/grasp.hpp"
+#include "optimization/pick.hpp"
+#include "optimization_scenes.hpp"
+#include "scene/input_error.hpp"
+#include "world/world.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace segman;
+
+namespace {
+
+void require_grasp(const World& world, const PickResult& result) {
+  INFO(result.reason);
+  REQUIRE(result.feasible);
+  const double radius = world.scene().agent.radius;
+  CHECK(std::abs(world.disc_body_distance(result.grasp, radius, result.body).distance) <= 1e-3);
+  CHECK(std::abs(result.touch_distance) <= 1e-3);
+  // Penetrates nothing: no wall, and not the object either (beyond the touch tolerance).
+  CHECK_FALSE(world.disc_collides(result.grasp, radius, 0, 1e-3));
+  CHECK(result.offset == world.body_position(result.body) - result.grasp);
+}
+
+}  // namespace
+
+TEST_CASE("pick finds the grasp on the face nearest the guess", "[optimization][pick]") {
+  const Scene scene = test::corner();
+  const World world(scene);
+  const int obj = scene.goal_object_index();
+  // Guess left of the object: the nearest touching position is on the left face's normal,
+  // x = 1.6 - 0.15 - 0.2 = 1.25 (the cost |x - guess|^2 is minimal there).
+  const PickResult left = solve_pick(world, obj, Vec2(0.9, -1.6), KomoParameters{});
+  require_grasp(world, left);
+  CHECK(left.grasp.x() == Approx(1.25).margin(1e-4));
+  CHECK(left.grasp.y() == Approx(-1.6).margin(1e-4));
+  CHECK(left.offset.x() == Approx(0.35).margin(1e-4));
+  // Guess above: y = -1.6 + 0.35 = -1.25.
+  const PickResult above = solve_pick(world, obj, Vec2(1.55, -0.8), KomoParameters{});
+  require_grasp(world, above);
+  CHECK(above.grasp.x() == Approx(1.55).margin(1e-4));
+  CHECK(above.grasp.y() == Approx(-1.25).margin(1e-4));
+}
+
+TEST_CASE("pick from a guess in the wall gap slides to a free face", "[optimization][pick]") {
+  const Scene scene = test::corner();
+  const World world(scene);
+  const int obj = scene.goal_object_index();
+  // Right of the object the gap to the wall is 0.2 m < the agent's 0.4 m diameter: the touch
+  // point nearest the guess is inside the wall, so the solution must leave that face.
+  std::mt19937_64 rng(3);
+  const PickResult result = solve_pick(world, PickProblem{obj, Vec2(1.85, -1.6)}, rng,
+                                       KomoParameters{});
+  require_grasp(world, result);
+  CHECK(result.tries >= 1);
+  CHECK(result.tries <= KomoParameters{}.pick_tries);
+  CHECK((result.grasp.x() <= 1.25 + 1e-3 || result.grasp.y() >= -1.25 - 1e-3));
+}
+
+TEST_CASE("pick with restarts is deterministic for a seed", "[optimization][pick]") {
+  const Scene scene = test::corner();
+  const World world(scene);
+  const PickProblem problem{scene.goal_object_index(), Vec2(1.9, -1.9)};
+  std::mt19937_64 a(11);
+  std::mt19937_64 b(11);
+  const PickResult first = solve_pick(world, problem, a, KomoParameters{});
+  const PickResult second = solve_pick(world, problem, b, KomoParameters{});
+  CHECK(first.feasible == second.feasible);
+  CHECK(first.grasp == second.grasp);
+  CHECK(first.tries == second.tries);
+}
+
+TEST_CASE("grasp candidates of the Corner object are its two free faces", "[optimization][pick]") {
+  const Scene scene = test::corner();
+  const World world(scene);
+  const std::vector<Vec2> candidates =
+      grasp_candidates(world, scene.goal_object_index(), 0.2, Vec2(0.0, 0.0), 5e-4);
+  // Left (1.25, -1.6) and top (1.6, -1.25) face midpoints; the right and bottom ones are in the
+  // walls; the point nearest the agent at the origin is the top-left corner's touch point.
+  REQUIRE(candidates.size() == 3u);
+  CHECK((candidates[0] - Vec2(1.25, -1.6)).norm() < 1e-9);
+  CHECK((candidates[1] - Vec2(1.6, -1.25)).norm() < 1e-9);
+  const Vec2 corner_centre(1.6 - 0.13, -1.6 + 0.13);  // centre of the rounded corner's arc
+  CHECK((candidates[2] - corner_centre).norm() == Approx(0.22).margin(1e-6));
+  CHECK(std::abs(world.disc_body_distance(candidates[2], 0.2, 0).distance) < 1e-6);
+}
+
+TEST_CASE("pick rejects an unknown body", "[optimization][pick]") {
+  const Scene scene = test::corner();
+  const World world(scene);
+  CHECK_THROWS_AS(solve_pick(world, 3, Vec2::Zero(), KomoParameters{}), InputError);
+}
