@@ -1,0 +1,75 @@
+#include "planner/phase2/blocked_path.hpp"
+
+#include "planner/phase2/grasp_neighbourhood.hpp"
+
+namespace segman {
+
+const char* to_string(BlockedPath path) {
+  switch (path) {
+    case BlockedPath::AgentToGoalObject: return "type 0: the agent cannot reach the goal object";
+    case BlockedPath::GoalObjectToGoal: break;
+  }
+  return "type 1: the goal object has no path to the goal";
+}
+
+int blockage_type(BlockedPath path) { return path == BlockedPath::AgentToGoalObject ? 0 : 1; }
+
+PickPlan find_pick_plan_if_approachable(const World& world, const Vec2& agent, int body,
+                                        const SegmanParameters& params, std::mt19937_64& rng,
+                                        const Deadline& deadline) {
+  if (deadline.expired()) return PickPlan{false, {}, 0, "deadline expired"};
+  RrtParameters rrt = params.pick_path;
+  rrt.seed = rng();
+  const PathResult approach = plan_path_to_grasp_neighbourhood(world, agent, body, 0, rrt);
+  if (!approach.found)
+    return PickPlan{false, {}, 0, "no agent path to the object: " + approach.failure};
+  return find_pick_plan(world, agent, body, 0, params, rng, deadline);
+}
+
+SegmanParameters reachability_parameters(const SegmanParameters& params) {
+  SegmanParameters reach = params;
+  reach.pick_plan_trials = params.phase2.reach_grasp_trials;
+  reach.pick_path.tries = params.phase2.reach_rrt_tries;
+  return reach;
+}
+
+BlockedPathQuery::BlockedPathQuery(const World& world, BlockedPath path,
+                                   const SegmanParameters& params)
+    : world_(world),
+      path_(path),
+      params_(params),
+      reach_params_(reachability_parameters(params)),
+      goal_object_(world.scene().goal_object_index()) {}
+
+PathResult BlockedPathQuery::path_with_removed(const Vec2& agent, const ObjectSet& removed,
+                                               std::mt19937_64& rng) const {
+  const BodyMask passable = body_mask(removed);
+  if (path_ == BlockedPath::AgentToGoalObject) {
+    RrtParameters rrt = params_.pick_path;
+    rrt.tries = params_.phase2.elimination_rrt_tries;
+    rrt.seed = rng();
+    return plan_path_to_grasp_neighbourhood(world_, agent, goal_object_, passable, rrt);
+  }
+  ObjectSpaceOptions space;
+  space.passable = passable;
+  RrtParameters rrt = RrtParameters::object_path(0);
+  rrt.tries = params_.phase2.elimination_rrt_tries;
+  rrt.seed = rng();
+  return plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt);
+}
+
+bool BlockedPathQuery::is_clear(const Vec2& agent, std::mt19937_64& rng,
+                                const Deadline& deadline) const {
+  if (deadline.expired()) return false;
+  if (path_ == BlockedPath::AgentToGoalObject) {
+    return find_pick_plan_if_approachable(world_, agent, goal_object_, reach_params_, rng,
+                                          deadline)
+        .found;
+  }
+  RrtParameters rrt = RrtParameters::object_path(0);
+  rrt.tries = params_.phase2.termination_rrt_tries;
+  rrt.seed = rng();
+  return plan_object_path(world_, goal_object_, world_.scene().goal.center, {}, rrt).found;
+}
+
+}  // namespace segman

@@ -1,0 +1,77 @@
+// The path that Phase II (obstacle removal, paper IV-B) has to clear, and the two questions the
+// forward search asks about it:
+//   preliminary elimination (IV-B.2): would the path exist if the objects of o_set were deleted?
+//   termination (IV-B.1): does a node's configuration x have the path?
+// The path is the one Phase I found blocked (paper IV-A.1, IV-A.2; SPEC.md sections 4-5):
+//   type 0: the agent cannot reach the goal object (no pick plan);
+//   type 1: the goal object has no path to the goal in the object-as-agent space.
+#pragma once
+
+#include "motion/bi_rrt.hpp"
+#include "planner/phase1/pick_plan.hpp"
+#include "planner/phase2/object_subsets.hpp"
+#include "planner/planner.hpp"
+#include "planner/segman_parameters.hpp"
+#include "world/world.hpp"
+
+#include <random>
+#include <vector>
+
+namespace segman {
+
+enum class BlockedPath {
+  AgentToGoalObject,  ///< type 0: no pick plan for the goal object
+  GoalObjectToGoal,   ///< type 1: no object path from the goal object to the goal
+};
+
+/// "type 0: agent cannot reach the goal object" / "type 1: ...", for logs and dumps.
+const char* to_string(BlockedPath path);
+/// The paper's number of the blockage: 0 or 1.
+int blockage_type(BlockedPath path);
+
+/// Queries about one blocked path in the World's current configuration (the caller puts the
+/// World in the configuration asked about). Every random choice comes from the caller's rng.
+class BlockedPathQuery {
+ public:
+  BlockedPathQuery(const World& world, BlockedPath path, const SegmanParameters& params);
+
+  BlockedPath path() const { return path_; }
+
+  /// Preliminary elimination: the blocked path with the objects of `removed` deleted (passable).
+  ///   type 0: an agent path from `agent` into the grasp neighbourhood of the goal object,
+  ///           ending at its centre (*ref* find_collision_pairs sets the goal object's contact
+  ///           off and plans to its centre; here the disc may also not fit at the centre).
+  ///   type 1: an object-as-agent path of the goal object to the goal.
+  /// Bi-RRT with Phase2Parameters::elimination_rrt_tries restarts.
+  PathResult path_with_removed(const Vec2& agent, const ObjectSet& removed,
+                               std::mt19937_64& rng) const;
+
+  /// Termination: the blocked path exists in the current configuration.
+  ///   type 0: a pick plan for the goal object (find_pick_plan_if_approachable with
+  ///           reach_grasp_trials grasps of reach_rrt_tries Bi-RRT restarts);
+  ///   type 1: an object path to the goal (termination_rrt_tries restarts).
+  bool is_clear(const Vec2& agent, std::mt19937_64& rng, const Deadline& deadline) const;
+
+ private:
+  const World& world_;
+  BlockedPath path_;
+  const SegmanParameters& params_;
+  SegmanParameters reach_params_;  ///< reachability_parameters(params_)
+  int goal_object_;
+};
+
+/// A pick plan of `body` (find_pick_plan), tried only when a cheaper necessary condition holds:
+/// a Bi-RRT of the agent into the body's grasp neighbourhood (grasp_neighbourhood.hpp). An
+/// unreachable object then costs one failing Bi-RRT instead of one per grasp tried (Phase II
+/// asks this for every object of o_set in every child it scores). `params` are the
+/// reachability parameters.
+PickPlan find_pick_plan_if_approachable(const World& world, const Vec2& agent, int body,
+                                        const SegmanParameters& params, std::mt19937_64& rng,
+                                        const Deadline& deadline);
+
+/// The parameters of a reachability pick plan in Phase II (SPEC.md section 5, *ref*
+/// is_reachable): the planner's, with Phase2Parameters::reach_grasp_trials grasps of
+/// reach_rrt_tries Bi-RRT restarts each.
+SegmanParameters reachability_parameters(const SegmanParameters& params);
+
+}  // namespace segman

@@ -1,0 +1,75 @@
+// The registry of planners and its built-in entries.
+#include "planner/diagnostic_planners.hpp"
+#include "planner/planner.hpp"
+#include "planner/segman_planner.hpp"
+
+#include <algorithm>
+
+namespace segman {
+
+namespace {
+
+/// Every built-in planner, listed explicitly (see planner.hpp: no static self-registration).
+/// The planners of Table I go first, in the table's order; the hidden diagnostics last.
+void register_builtin_planners(PlannerRegistry& registry) {
+  registry.add("segman",
+               "SeGMan: adaptive subgoal selection (Phase I) + guided obstacle removal (Phase II)",
+               [] { return std::make_unique<SegmanPlanner>(); });
+  // The baselines of Table I follow here.
+  const auto diagnostic = [&registry](const char* name, const char* what, auto make) {
+    registry.add(name, what, make, /*hidden=*/true);
+  };
+  diagnostic("diag-crash", "test double: aborts (SIGABRT)",
+             [] { return std::make_unique<CrashingPlanner>(); });
+  diagnostic("diag-hang", "test double: sleeps forever, ignoring the deadline",
+             [] { return std::make_unique<HangingPlanner>(); });
+  diagnostic("diag-fail", "test double: fails at once with a reason",
+             [] { return std::make_unique<FailingPlanner>(); });
+  diagnostic("diag-invalid", "test double: claims a plan the validator rejects",
+             [] { return std::make_unique<InvalidPlanPlanner>(); });
+  diagnostic("diag-oom", "test double: allocates until memory runs out",
+             [] { return std::make_unique<OutOfMemoryPlanner>(); });
+}
+
+}  // namespace
+
+PlannerRegistry& PlannerRegistry::instance() {
+  static PlannerRegistry registry = [] {
+    PlannerRegistry built_in;
+    register_builtin_planners(built_in);
+    return built_in;
+  }();
+  return registry;
+}
+
+void PlannerRegistry::add(const std::string& name, const std::string& description, Factory factory,
+                          bool hidden) {
+  const auto same = [&name](const Entry& e) { return e.name == name; };
+  const auto existing = std::find_if(entries_.begin(), entries_.end(), same);
+  Entry entry{name, description, std::move(factory), hidden};
+  if (existing != entries_.end())
+    *existing = std::move(entry);  // a later registration replaces an earlier one
+  else
+    entries_.push_back(std::move(entry));
+}
+
+std::unique_ptr<Planner> PlannerRegistry::make(const std::string& name) const {
+  for (const auto& e : entries_)
+    if (e.name == name) return e.factory();
+  return nullptr;
+}
+
+std::vector<std::string> PlannerRegistry::names() const {
+  std::vector<std::string> visible;
+  for (const auto& e : entries_)
+    if (!e.hidden) visible.push_back(e.name);
+  return visible;
+}
+
+std::string PlannerRegistry::description(const std::string& name) const {
+  for (const auto& e : entries_)
+    if (e.name == name) return e.description;
+  return {};
+}
+
+}  // namespace segman

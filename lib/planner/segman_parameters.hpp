@@ -1,0 +1,47 @@
+// Every constant of the SeGMan planner (paper IV-A, IV-B; SPEC.md sections 4 and 5) in one place.
+// The primitives keep their own parameter structs (RrtParameters, KomoParameters,
+// Phase2Parameters); this struct holds them plus the constants of the planner's own loops.
+#pragma once
+
+#include "motion/rrt_parameters.hpp"
+#include "optimization/komo_parameters.hpp"
+#include "planner/phase2/phase2_parameters.hpp"
+
+#include <array>
+
+namespace segman {
+
+struct SegmanParameters {
+  // ---- Phase I: hybrid manipulation with adaptive subgoal selection (paper IV-A). ----
+  /// theta of Algorithm 1: consecutive feasible subgoals before the step doubles (*ref* 3).
+  int step_increment_threshold = 3;
+  /// Granularity levels of the object path (*ref* L = 3). Level l resamples the object path with
+  /// subgoal_spacing[l] between subgoals and solves each pick-and-place with slices[l] steps per
+  /// phase; a finer path makes each pick-and-place shorter, so easier, at the cost of more PnPs.
+  static constexpr int kGranularityLevels = 3;
+  /// Arc length between consecutive subgoals of the resampled object path, metres. The reference
+  /// resamples the raw RRT path; these spacings are this implementation's choice: at level 0 a
+  /// subgoal every 0.5 m (several agent diameters, so open stretches take few PnPs; Algorithm 1
+  /// tries the goal first anyway), halved at each finer level.
+  std::array<double, kGranularityLevels> subgoal_spacing = {0.5, 0.25, 0.125};
+  /// Steps per phase of the pick-and-place problem on each level (*ref* 20, 30, 50).
+  std::array<int, kGranularityLevels> slices = {20, 30, 50};
+  /// Outer iterations of Phase I: a new pick plan and object path each (*ref* 20).
+  int max_outer_iterations = 20;
+  /// Grasps tried for the pick plan, each connected to the agent by Bi-RRT (paper IV-A.1 "trial
+  /// limit"; *ref* K = 3-4 grasp tries).
+  int pick_plan_trials = 4;
+  /// Side of the square blocker put where the goal object got stuck at the last granularity
+  /// level, so that the next object path takes another route (SPEC.md section 4 step 4), metres.
+  double stuck_blocker_side = 0.2;
+  /// A failed pick-and-place is retried from every free grasp side of the goal object reached by
+  /// a Bi-RRT transit; grasps closer than this to the agent are the one just tried, metres.
+  double regrasp_min_distance = 0.05;
+
+  // ---- The primitives. ----
+  RrtParameters pick_path = RrtParameters::pick_path();
+  KomoParameters komo;
+  Phase2Parameters phase2;
+};
+
+}  // namespace segman
