@@ -31,4 +31,25 @@ void add_import_rai_command(CLI::App& app, Action& action);
 void add_inspect_command(CLI::App& app, Action& action);
 void add_validate_command(CLI::App& app, Action& action);
 
+/// --seed, --timeout, --planner: shared by the single run (--scene) and the protocol (--all ...).
+/// Registered once on the top-level app by add_planning_options (cmd_run.cpp); the option
+/// pointers let the protocol tell given flags from defaults.
+struct PlanningOptions {
+  std::uint64_t seed = 0;
+  double timeout_s = 0.0;
+  std::string planner;
+  CLI::Option* seed_option = nullptr;
+  CLI::Option* timeout_option = nullptr;
+  CLI::Option* planner_option = nullptr;
+};
+std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app);
+/// `--scene NAME_OR_FILE [--plan-out FILE]`: one planning run (cmd_run.cpp).
+void add_run_option(CLI::App& app, Action& action, std::shared_ptr<const PlanningOptions> planning);
+/// `--all | --tasks | --filter | --resume` with --repeats, --jobs, --out, --shard: the benchmark
+/// protocol (cmd_protocol.cpp). Register after add_run_option (it excludes --scene).
+void add_protocol_options(CLI::App& app, Action& action,
+                          std::shared_ptr<const PlanningOptions> planning);
+/// `table DIR... [--out DIR]`: rebuild or merge the tables of run folders (cmd_protocol.cpp).
+void add_table_command(CLI::App& app, Action& action);
+
 }  // namespace segman::app

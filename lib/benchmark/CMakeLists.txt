@@ -2,3 +2,9 @@ file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(segman_benchmark STATIC ${sources})
 target_include_directories(segman_benchmark PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(segman_benchmark PUBLIC segman_planner spdlog::spdlog)
+# What manifest.json records about the build: the source tree (for `git rev-parse` at run time),
+# the compiler and the build type.
+target_compile_definitions(segman_benchmark PRIVATE
+  SEGMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SEGMAN_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  SEGMAN_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -1,0 +1,233 @@
+// The benchmark protocol (issue 5): `--all | --tasks a,b | --filter REGEX | --resume DIR` with
+// --repeats, --jobs, --out, --shard (and the shared --seed, --timeout, --planner), and the
+// `table DIR...` subcommand. Parsing and selection only; the protocol lives in lib/benchmark.
+#include "benchmark/child_process.hpp"
+#include "benchmark/protocol.hpp"
+#include "benchmark/protocol_parameters.hpp"
+#include "benchmark/single_run.hpp"
+#include "commands.hpp"
+#include "planner/planner.hpp"
+#include "scene/input_error.hpp"
+#include "world/scene_check.hpp"
+
+#include <fmt/format.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+namespace segman::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Exit code of an interrupted protocol: the shell's 128 + signal number (130 for Ctrl-C).
+constexpr int kExitInterruptedBase = 128;
+
+struct ProtocolOptions {
+  bool all = false;
+  std::string tasks, filter, out, shard, resume;
+  int repeats = benchmark::ProtocolParameters{}.repeats;
+  int jobs = 0;  ///< 0: the number of cores
+};
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');)
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+template <typename T>
+void reject_duplicates(const std::vector<T>& items, const std::string& flag) {
+  for (std::size_t i = 0; i < items.size(); ++i)
+    for (std::size_t j = i + 1; j < items.size(); ++j)
+      if (items[i] == items[j]) throw InputError(flag, "", fmt::format("'{}' is listed twice", items[i]));
+}
+
+/// The tasks of --all, --tasks or --filter, with their scene files.
+std::vector<benchmark::ProtocolConfig::Task> select_tasks(const ProtocolOptions& o) {
+  std::vector<std::string> names;
+  if (o.all) {
+    names = task_names();
+  } else if (!o.tasks.empty()) {
+    names = split_list(o.tasks);
+    if (names.empty()) throw InputError("--tasks", "", "no task given");
+    reject_duplicates(names, "--tasks");
+  } else {
+    std::regex pattern;
+    try {
+      pattern = std::regex(o.filter, std::regex::ECMAScript);
+    } catch (const std::regex_error& e) {
+      throw InputError("--filter", "", "'" + o.filter + "' is not a valid regular expression");
+    }
+    for (const auto& task : task_names())
+      if (std::regex_search(task, pattern)) names.push_back(task);
+    if (names.empty()) throw InputError("--filter", "", "'" + o.filter + "' matches no task");
+  }
+  std::vector<benchmark::ProtocolConfig::Task> tasks;
+  for (const auto& name : names) {
+    const fs::path file = fs::absolute(resolve_scene(name));
+    tasks.push_back({load_task_scene(file).task, file});
+  }
+  return tasks;
+}
+
+/// The planners of --planner: one name, a comma-separated list, or `all` (every listed planner).
+std::vector<std::string> select_planners(const std::string& text) {
+  std::vector<std::string> planners =
+      text == "all" ? PlannerRegistry::instance().names() : split_list(text);
+  if (planners.empty())
+    throw InputError("--planner", "", text == "all" ? "no planner is registered yet" : "no planner given");
+  reject_duplicates(planners, "--planner");
+  for (const auto& p : planners) benchmark::make_planner(p);  // unknown names: InputError
+  return planners;
+}
+
+std::vector<std::string> own_command_line() {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::vector<std::string> argv;
+  for (std::string arg; std::getline(in, arg, '\0');) argv.push_back(arg);
+  return argv;
+}
+
+fs::path paper_table_path() {
+  if (const char* env = std::getenv("SEGMAN_PAPER_TABLE"); env && *env) return env;
+  return scenes_directory().parent_path() / "results" / "paper" / "table1.csv";
+}
+
+benchmark::SessionOptions session_options(const ProtocolOptions& o) {
+  benchmark::SessionOptions session;
+  // The runs execute this very binary, even if build/segman_bench is rebuilt during a long
+  // protocol: /proc/self/exe stays the runner's own image.
+  session.executable = "/proc/self/exe";
+  session.jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  session.argv = own_command_line();
+  session.paper_table = paper_table_path();
+  session.progress_stream = stderr;
+  session.interactive = ::isatty(STDERR_FILENO) == 1;
+  return session;
+}
+
+int report(const benchmark::ProtocolOutcome& outcome) {
+  const std::string dir = outcome.run_dir.string();
+  if (outcome.session.interrupted) {
+    std::cerr << fmt::format(
+        "segman_bench: interrupted by {}: {} of {} runs recorded in {}; continue with:\n"
+        "  segman_bench --resume {}\n",
+        benchmark::describe_signal(outcome.session.stop_signal),
+        outcome.runs_recorded, outcome.runs_total, dir, dir);
+    return kExitInterruptedBase + outcome.session.stop_signal;
+  }
+  std::cout << fmt::format("{} of {} runs recorded in {}; table: {}\n", outcome.runs_recorded,
+                           outcome.runs_total, dir, (outcome.run_dir / "table.md").string());
+  return kExitOk;
+}
+
+int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
+  const benchmark::SessionOptions session = session_options(o);
+  if (!o.resume.empty()) return report(benchmark::resume_protocol(o.resume, session));
+
+  benchmark::ProtocolConfig config;
+  config.shard = o.shard.empty() ? benchmark::Shard{} : benchmark::Shard::parse(o.shard);
+  config.planners = select_planners(planning.planner);
+  config.tasks = select_tasks(o);
+  config.repeats = o.repeats;
+  config.base_seed = planning.seed;
+  config.timeout_s = planning.timeout_s;
+  const benchmark::ProtocolParameters defaults;
+  const fs::path dir = o.out.empty() ? benchmark::default_run_dir(defaults.out_root, config.shard)
+                                     : fs::path(o.out);
+  std::cerr << fmt::format(
+      "segman_bench: {} runs ({} tasks x {} planners x {} repeats{}), seeds {}..{}, timeout {} s, "
+      "{} jobs -> {}\n",
+      config.run_list().size(), config.tasks.size(), config.planners.size(), config.repeats,
+      config.shard.whole() ? "" : ", shard " + config.shard.to_string(), config.base_seed,
+      benchmark::seed_for_repeat(config.base_seed, config.repeats - 1), config.timeout_s,
+      session.jobs, dir.string());
+  return report(benchmark::start_protocol(config, dir, session));
+}
+
+}  // namespace
+
+void add_protocol_options(CLI::App& app, Action& action,
+                          std::shared_ptr<const PlanningOptions> planning) {
+  auto o = std::make_shared<ProtocolOptions>();
+  const auto select = [&action, o, planning] {
+    action = [o, planning] { return run_protocol(*o, *planning); };
+  };
+  const std::string group = "Protocol (issue 5)";
+  CLI::Option* all = app.add_flag_callback(
+      "--all", [o, select] { o->all = true; select(); },
+      "run the protocol on every task (scenes/index.json)");
+  CLI::Option* tasks = app.add_option_function<std::string>(
+      "--tasks", [o, select](const std::string& v) { o->tasks = v; select(); },
+      "run the protocol on these tasks (comma-separated names or scene files)");
+  CLI::Option* filter = app.add_option_function<std::string>(
+      "--filter", [o, select](const std::string& v) { o->filter = v; select(); },
+      "run the protocol on the tasks whose name matches this regular expression");
+  CLI::Option* resume = app.add_option_function<std::string>(
+      "--resume", [o, select](const std::string& v) { o->resume = v; select(); },
+      "continue the interrupted protocol of this run folder (its manifest.json sets the runs)");
+  CLI::Option* repeats = app.add_option("--repeats", o->repeats, "runs per task and planner")
+                             ->check(CLI::PositiveNumber)
+                             ->capture_default_str();
+  CLI::Option* jobs =
+      app.add_option("--jobs", o->jobs, "runs in parallel (default: the number of cores)")
+          ->check(CLI::PositiveNumber);
+  CLI::Option* out = app.add_option(
+      "--out", o->out, "the new run folder (default: results/runs/<YYYYmmdd-HHMMSS>); must not exist");
+  CLI::Option* shard = app.add_option(
+      "--shard", o->shard, "K/N: run only the K-th of N disjoint slices of the run list");
+  for (CLI::Option* opt : {all, tasks, filter, resume, repeats, jobs, out, shard}) {
+    opt->group(group);
+    opt->excludes("--scene");
+  }
+  all->excludes(tasks, filter, resume);
+  tasks->excludes(filter, resume);
+  filter->excludes(resume);
+  // A resumed protocol is the one recorded in its manifest: nothing may redefine it.
+  resume->excludes(repeats, out, shard);
+  resume->excludes(planning->seed_option, planning->timeout_option, planning->planner_option);
+}
+
+void add_table_command(CLI::App& app, Action& action) {
+  struct Options {
+    std::vector<std::string> dirs;
+    std::string out;
+  };
+  auto opts = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "table", "rebuild table.csv and table.md from run folders' runs.csv; several folders "
+               "(shards) are merged into --out");
+  sub->add_option("dirs", opts->dirs, "run folders")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("--out", opts->out, "folder for the merged runs.csv and tables");
+  sub->callback([&action, opts] {
+    action = [opts] {
+      std::vector<fs::path> dirs(opts->dirs.begin(), opts->dirs.end());
+      const std::optional<fs::path> out =
+          opts->out.empty() ? std::nullopt : std::optional<fs::path>(opts->out);
+      const benchmark::MergedRuns merged = benchmark::build_tables(dirs, out, paper_table_path());
+      const fs::path where = out ? *out : dirs.front();
+      if (merged.duplicates > 0)
+        std::cerr << fmt::format("segman_bench: {} duplicate runs (same task, planner, repeat, "
+                                 "seed) kept once\n",
+                                 merged.duplicates);
+      std::cout << fmt::format("{} runs from {} folder(s) -> {}, {}\n", merged.records.size(),
+                               dirs.size(), (where / "table.csv").string(),
+                               (where / "table.md").string());
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace segman::app

@@ -1,0 +1,48 @@
+// A run's own process: started by fork + exec, in its own process group (a Ctrl-C at the terminal
+// reaches the runner only, which then stops the runs itself), killed by the kernel if the runner
+// dies (PR_SET_PDEATHSIG: a `kill -9` of the runner leaves no orphan planning on), with stdout
+// and stderr going to a log file. Reaped with wait4 for its exit status and peak memory.
+#pragma once
+
+#include <signal.h>
+#include <sys/types.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace segman::benchmark {
+
+/// How a child ended.
+struct ChildExit {
+  bool signaled = false;     ///< killed by a signal (then `signal` is set), else exited
+  int exit_code = 0;         ///< when exited
+  int signal = 0;            ///< when signaled
+  double peak_rss_mib = 0.0; ///< max resident set size (wait4's ru_maxrss)
+};
+
+/// "SIGABRT (Aborted)" for a signal number.
+std::string describe_signal(int signal);
+
+class ChildProcess {
+ public:
+  /// Starts `argv` (argv[0] is the executable path) with stdin from /dev/null and stdout+stderr
+  /// appended to `log_file`; `signal_mask` is the mask the child starts with (the caller's
+  /// unblocked mask, since the runner blocks the signals it waits for). Throws std::system_error
+  /// when fork fails or the log cannot be opened; an exec failure shows as exit code 127.
+  static ChildProcess spawn(const std::vector<std::string>& argv,
+                            const std::filesystem::path& log_file, const sigset_t& signal_mask);
+
+  pid_t pid() const { return pid_; }
+  /// Sends `signal` to the child's process group (the child and anything it started).
+  void signal_group(int signal) const;
+  /// Reaps the child if it has ended (wait4, WNOHANG); nullopt while it runs.
+  std::optional<ChildExit> try_reap();
+
+ private:
+  explicit ChildProcess(pid_t pid) : pid_(pid) {}
+  pid_t pid_;
+};
+
+}  // namespace segman::benchmark

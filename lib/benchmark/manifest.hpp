@@ -1,0 +1,87 @@
+// manifest.json of a run folder: what was run (the protocol, enough to resume it), how (command
+// line, build, machine) and when. The first session's fields are at the top level; each
+// `--resume` appends its own session to "resumes".
+//
+//   {"format_version": 1, "command_line": "segman_bench --all --repeats 10",
+//    "seed": 1, "seed_rule": "...", "repeats": 10, "timeout_s": 1000, "shard": "1/1",
+//    "planners": ["segman"], "tasks": [{"task": "corner", "scene_file": "/.../corner.json"}],
+//    "runs": 150, "jobs": 2, "git_commit": "...", "git_dirty": false, "compiler": "GNU 12.2.0",
+//    "build_type": "Release", "machine": {"hostname": "...", "cores": 2, "cpu_model": "..."},
+//    "start_time": "2025-01-01T12:00:00+0100", "end_time": "...", "interrupted": false,
+//    "resumes": []}
+#pragma once
+
+#include "benchmark/protocol_parameters.hpp"
+#include "benchmark/run_list.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace segman::benchmark {
+
+/// What defines the protocol's run list; a resume reads it back.
+struct ProtocolConfig {
+  struct Task {
+    std::string task;
+    std::filesystem::path scene_file;
+  };
+  std::vector<Task> tasks;
+  std::vector<std::string> planners;
+  int repeats = ProtocolParameters{}.repeats;
+  std::uint64_t base_seed = ProtocolParameters{}.base_seed;
+  double timeout_s = ProtocolParameters{}.timeout_s;
+  Shard shard;
+
+  std::vector<std::string> task_names() const;
+  std::vector<RunSpec> run_list() const;
+};
+
+/// One invocation of the runner: its command line, the build and machine it ran on, its times.
+struct Session {
+  std::vector<std::string> argv;
+  int jobs = 1;
+  std::string git_commit = "unknown";
+  bool git_dirty = false;
+  std::string compiler, build_type;
+  std::string hostname, cpu_model;
+  int cores = 0;
+  std::string start_time, end_time;
+  bool interrupted = false;
+
+  /// A session starting now: build facts from compile definitions, git from `git rev-parse`
+  /// on the source tree at run time ("unknown" when that fails), machine from /proc/cpuinfo.
+  static Session starting_now(std::vector<std::string> argv, int jobs);
+};
+
+/// The local time now through strftime `format`.
+std::string local_time_now(const char* format);
+/// Local time as ISO 8601 with offset, e.g. "2025-01-01T12:00:00+0100".
+inline std::string iso_time_now() { return local_time_now("%Y-%m-%dT%H:%M:%S%z"); }
+
+class Manifest {
+ public:
+  /// A new manifest for `protocol`, first session `session`.
+  Manifest(const ProtocolConfig& protocol, const Session& session);
+  /// Reads `path`; InputError when missing or malformed.
+  static Manifest load(const std::filesystem::path& path);
+
+  const ProtocolConfig& protocol() const { return protocol_; }
+  /// Appends a resume session.
+  void add_resume(const Session& session);
+  /// Sets end_time and interrupted on the latest session.
+  void end_session(const std::string& end_time, bool interrupted);
+  /// Writes atomically.
+  void save(const std::filesystem::path& path) const;
+  const nlohmann::ordered_json& json() const { return json_; }
+
+ private:
+  Manifest() = default;
+  ProtocolConfig protocol_;
+  nlohmann::ordered_json json_;
+};
+
+}  // namespace segman::benchmark

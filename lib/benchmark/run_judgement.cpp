@@ -1,0 +1,97 @@
+#include "benchmark/run_judgement.hpp"
+
+#include "benchmark/single_run.hpp"
+#include "plan/plan_json.hpp"
+#include "scene/input_error.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+
+namespace segman::benchmark {
+
+namespace fs = std::filesystem;
+
+RunFiles RunFiles::in(const fs::path& run_dir, const RunSpec& run) {
+  const std::string stem = run.stem();
+  return {run_dir / relative_plan(run), run_dir / "logs" / (stem + ".result.json"),
+          run_dir / "logs" / (stem + ".log")};
+}
+
+std::string RunFiles::relative_plan(const RunSpec& run) { return "plans/" + run.stem() + ".json"; }
+
+std::string last_log_line(const fs::path& log) {
+  constexpr std::size_t kMaxLength = 200;
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  if (last.size() > kMaxLength) last = last.substr(0, kMaxLength) + "...";
+  return last;
+}
+
+namespace {
+
+std::string with_log(std::string reason, const fs::path& log) {
+  const std::string last = last_log_line(log);
+  if (!last.empty()) reason += "; last output: " + last;
+  return reason;
+}
+
+}  // namespace
+
+RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& files,
+                    const EndedRun& ended) {
+  RunRecord record;
+  record.run = run;
+  record.paper_name = task.scene.paper_name;
+  record.category = task.scene.category;
+  record.wall_s = ended.wall_s;
+  record.time_s = ended.wall_s;
+  record.peak_rss_mib = ended.exit.peak_rss_mib;
+  if (fs::exists(files.plan)) record.plan_file = RunFiles::relative_plan(run);
+
+  if (ended.cut_off) {
+    record.status = RunStatus::Timeout;
+    record.reason = fmt::format("cut off by the runner at the {} s timeout", ended.timeout_s);
+    return record;
+  }
+  if (ended.exit.signaled) {
+    record.status = RunStatus::Crashed;
+    record.reason = with_log("killed by " + describe_signal(ended.exit.signal), files.log);
+    return record;
+  }
+  if (ended.exit.exit_code != 0 && ended.exit.exit_code != 1) {
+    record.status = RunStatus::Crashed;
+    record.reason = with_log(fmt::format("exit code {}", ended.exit.exit_code), files.log);
+    return record;
+  }
+  SingleRunResult report;
+  try {
+    report = load_run_report(files.report);
+  } catch (const InputError& e) {
+    record.status = RunStatus::Crashed;
+    record.reason = with_log(std::string("no usable run report: ") + e.what(), files.log);
+    return record;
+  }
+  record.time_s = report.planning_time_s;
+  record.pnp = report.pnp;
+  record.status = report.status;
+  record.reason = report.reason;
+  if (report.status != RunStatus::Solved) return record;
+
+  // The child says solved: check it independently on the plan file it wrote.
+  try {
+    const PlanVerdict verdict = judge_claimed_plan(task.scene, load_plan(files.plan));
+    record.pnp = verdict.pnp;
+    record.status = verdict.status;
+    if (verdict.status != RunStatus::Solved)
+      record.reason = "runner's re-validation: " + verdict.reason;
+  } catch (const InputError& e) {
+    record.status = RunStatus::Invalid;
+    record.reason = std::string("runner's re-validation: unreadable plan: ") + e.what();
+  }
+  return record;
+}
+
+}  // namespace segman::benchmark

@@ -1,0 +1,69 @@
+// One row of runs.csv: a finished run and what the runner recorded about it, and the file itself.
+//
+// Columns, in order:
+//   task, paper_name, category, planner, repeat, seed, status, time_s, wall_s, pnp, peak_rss_mib,
+//   plan_file, reason
+// time_s is the planning time the run reported (the paper's "computation time"); for a run that
+// reported nothing (timeout cut by the runner, crash) it is the runner's wall time. wall_s is the
+// runner's own clock from the start of the run's process to its end (process start and scene
+// loading included). pnp is empty unless the run produced a plan. plan_file is relative to the
+// run folder (plans/<stem>.json), empty when there is no plan. reason says why a run is not
+// solved (empty when solved).
+#pragma once
+
+#include "benchmark/run_list.hpp"
+#include "benchmark/run_status.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace segman::benchmark {
+
+struct RunRecord {
+  RunSpec run;
+  std::string paper_name;
+  std::string category;
+  RunStatus status = RunStatus::Failed;
+  double time_s = 0.0;
+  double wall_s = 0.0;
+  std::optional<int> pnp;
+  double peak_rss_mib = 0.0;
+  std::string plan_file;
+  std::string reason;
+};
+
+/// The header line of runs.csv.
+const std::vector<std::string>& runs_csv_columns();
+/// The CSV line of `record` (reason flattened to one line).
+std::string runs_csv_line(const RunRecord& record);
+
+struct RunsCsvContents {
+  std::vector<RunRecord> records;
+  /// A last row cut short by a killed writer was dropped.
+  bool dropped_truncated_row = false;
+};
+/// Reads runs.csv. A missing file reads as empty; malformed rows are an InputError naming the
+/// file, line and column. Columns are found by name, so extra columns are ignored.
+RunsCsvContents read_runs_csv(const std::filesystem::path& path);
+/// Rewrites runs.csv with exactly `records` (atomically).
+void write_runs_csv(const std::filesystem::path& path, const std::vector<RunRecord>& records);
+
+/// Appends rows to runs.csv, writing the header first when the file is new or empty, and pushes
+/// every row to the operating system the moment it is written: a killed runner loses no row.
+class RunsCsvWriter {
+ public:
+  explicit RunsCsvWriter(const std::filesystem::path& path);
+  ~RunsCsvWriter();
+  RunsCsvWriter(const RunsCsvWriter&) = delete;
+  RunsCsvWriter& operator=(const RunsCsvWriter&) = delete;
+  void write(const RunRecord& record);
+
+ private:
+  std::filesystem::path path_;
+  std::FILE* file_ = nullptr;
+};
+
+}  // namespace segman::benchmark

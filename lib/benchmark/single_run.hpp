@@ -1,0 +1,63 @@
+// One planning run, judged: what `segman_bench --scene T --seed S` does, and what the protocol
+// runs in a child process per row of runs.csv.
+//
+// Only a validated plan is solved: a plan the planner claims is replayed by validate_plan
+// (plan/validator.hpp) before it counts; a rejected plan is `invalid`. The protocol runner
+// repeats that check itself on the plan file the child wrote (run_judgement.hpp), so a row's
+// `solved` never rests on the child's word alone.
+#pragma once
+
+#include "benchmark/run_status.hpp"
+#include "plan/plan.hpp"
+#include "planner/planner.hpp"
+#include "scene/scene.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace segman::benchmark {
+
+/// The planner registered as `name`; InputError("--planner", ...) naming the registered planners
+/// when there is none.
+std::unique_ptr<Planner> make_planner(const std::string& name);
+
+/// The verdict on a plan a planner claims solves `scene`.
+struct PlanVerdict {
+  RunStatus status = RunStatus::Invalid;  ///< Solved or Invalid
+  std::string reason;                     ///< the validator's first violation when Invalid
+  int pnp = 0;
+};
+PlanVerdict judge_claimed_plan(const Scene& scene, const Plan& plan);
+
+/// How one planning run ended.
+struct SingleRunResult {
+  RunStatus status = RunStatus::Failed;  ///< Solved, Failed, Timeout or Invalid
+  std::string reason;                    ///< why not solved; empty when solved
+  double planning_time_s = 0.0;          ///< wall time of Planner::solve
+  std::optional<Plan> plan;              ///< the claimed plan (Solved, Invalid, or late)
+  std::optional<int> pnp;                ///< its PnP count
+};
+
+/// Runs `planner` once on `scene` with `seed` and a deadline of `timeout_s` (<= 0: none), then
+/// judges the outcome: a claimed plan is validated (judge_claimed_plan); a claimed plan delivered
+/// after the deadline is a timeout (the protocol counts runs past the cutoff as failures).
+SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::string& planner_name,
+                          std::uint64_t seed, double timeout_s);
+
+/// The run report: how a child process hands its SingleRunResult (without the plan, which goes to
+/// its own file) to the protocol runner. JSON:
+///   {"status": "solved", "reason": "", "planning_time_s": 0.53, "pnp": 3}   (pnp may be null)
+void save_run_report(const SingleRunResult& result, const std::filesystem::path& file);
+/// Reads a run report; InputError when missing or malformed. `plan` is left empty.
+SingleRunResult load_run_report(const std::filesystem::path& file);
+
+/// The one line the single run prints, e.g.
+///   "corner seed=1 planner=segman solved time=0.532s pnp=3"
+///   "corner seed=1 planner=diag-fail failed (diag-fail gives up on purpose) time=0.000s"
+std::string single_run_line(const std::string& task, std::uint64_t seed,
+                            const std::string& planner_name, const SingleRunResult& result);
+
+}  // namespace segman::benchmark

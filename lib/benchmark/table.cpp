@@ -1,0 +1,183 @@
+#include "benchmark/table.hpp"
+
+#include "benchmark/csv.hpp"
+#include "scene/input_error.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <numeric>
+
+namespace segman::benchmark {
+
+std::optional<SampleStatistics> sample_statistics(const std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  const double n = static_cast<double>(values.size());
+  SampleStatistics s;
+  s.mean = std::accumulate(values.begin(), values.end(), 0.0) / n;
+  if (values.size() > 1) {
+    double squares = 0.0;
+    for (const double v : values) squares += (v - s.mean) * (v - s.mean);
+    s.standard_deviation = std::sqrt(squares / (n - 1.0));
+  }
+  return s;
+}
+
+std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
+                                 const std::vector<std::string>& task_order,
+                                 const std::vector<std::string>& planner_order) {
+  std::vector<std::string> tasks = task_order, planners = planner_order;
+  for (const auto& r : records) {
+    if (std::find(tasks.begin(), tasks.end(), r.run.task) == tasks.end()) tasks.push_back(r.run.task);
+    if (std::find(planners.begin(), planners.end(), r.run.planner) == planners.end())
+      planners.push_back(r.run.planner);
+  }
+  std::vector<TableRow> rows;
+  for (const auto& task : tasks) {
+    for (const auto& planner : planners) {
+      TableRow row;
+      std::vector<double> times, pnps;
+      for (const auto& r : records) {
+        if (r.run.task != task || r.run.planner != planner) continue;
+        row.task = task;
+        row.planner = planner;
+        row.paper_name = r.paper_name;
+        row.category = r.category;
+        ++row.runs;
+        ++row.statuses[r.status];
+        if (r.status != RunStatus::Solved) continue;
+        times.push_back(r.time_s);
+        if (r.pnp) pnps.push_back(*r.pnp);
+      }
+      if (row.runs == 0) continue;
+      if (const auto t = sample_statistics(times)) {
+        row.mean_s = t->mean;
+        row.std_s = t->standard_deviation;
+      }
+      if (const auto p = sample_statistics(pnps)) row.pnp_count = p->mean;
+      row.solved_pct = 100.0 * static_cast<double>(times.size()) / row.runs;
+      rows.push_back(std::move(row));
+    }
+  }
+  return rows;
+}
+
+namespace {
+
+const std::vector<std::string> kColumns{"task",  "paper_name", "category",   "planner",
+                                        "mean_s", "std_s",     "solved_pct", "pnp_count"};
+
+std::string optional_number(const std::optional<double>& v, const char* format) {
+  return v ? fmt::format(fmt::runtime(format), *v) : "";
+}
+
+std::optional<double> read_optional(const std::string& text, const std::string& file,
+                                    std::size_t line, const std::string& column) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(v))
+    throw InputError(file, fmt::format("line {} {}", line, column),
+                     "'" + text + "' is not a number");
+  return v;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string time_cell(const TableRow& r, const char* format) {
+  if (!r.mean_s) return "—";
+  return fmt::format(fmt::runtime(format), *r.mean_s, r.std_s.value_or(0.0));
+}
+
+std::string percent_cell(double pct) {
+  return std::abs(pct - std::round(pct)) < 1e-9 ? fmt::format("{:.0f}", pct)
+                                                : fmt::format("{:.1f}", pct);
+}
+
+}  // namespace
+
+std::string table_csv(const std::vector<TableRow>& rows) {
+  std::string text = csv_line(kColumns);
+  for (const auto& r : rows)
+    text += csv_line({r.task, r.paper_name, r.category, r.planner, optional_number(r.mean_s, "{:.4f}"),
+                      optional_number(r.std_s, "{:.4f}"), fmt::format("{:.4g}", r.solved_pct),
+                      optional_number(r.pnp_count, "{:.4g}")});
+  return text;
+}
+
+std::vector<TableRow> read_table_csv(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const CsvDocument doc = read_csv_file(path);
+  std::vector<std::size_t> column;
+  for (const auto& name : kColumns) column.push_back(csv_column(doc, name, file));
+  std::vector<TableRow> rows;
+  for (std::size_t i = 0; i < doc.rows.size(); ++i) {
+    const auto& f = doc.rows[i];
+    const std::size_t line = i + 2;
+    TableRow r;
+    r.task = f[column[0]];
+    r.paper_name = f[column[1]];
+    r.category = f[column[2]];
+    r.planner = f[column[3]];
+    r.mean_s = read_optional(f[column[4]], file, line, kColumns[4]);
+    r.std_s = read_optional(f[column[5]], file, line, kColumns[5]);
+    const auto pct = read_optional(f[column[6]], file, line, kColumns[6]);
+    if (!pct) throw InputError(file, fmt::format("line {} solved_pct", line), "missing");
+    r.solved_pct = *pct;
+    r.pnp_count = read_optional(f[column[7]], file, line, kColumns[7]);
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+std::string table_markdown(const std::vector<TableRow>& ours, const std::vector<TableRow>& paper,
+                           const std::string& title) {
+  const auto paper_row = [&paper](const TableRow& r) -> const TableRow* {
+    const TableRow* segman = nullptr;
+    for (const auto& p : paper) {
+      if (p.task != r.task) continue;
+      if (lower(p.planner) == lower(r.planner)) return &p;
+      if (lower(p.planner) == "segman") segman = &p;
+    }
+    return segman;
+  };
+  std::string md = "# " + title + "\n\n";
+  md += "Time: mean ± sample standard deviation of the planning time over solved runs (s); "
+        "PnP: mean pick-and-place count over solved runs; — : no run solved.\n\n";
+  const bool with_paper = !paper.empty();
+  md += "| Task | Category | Planner | Runs | Solved % | Time (s) | PnP |";
+  md += with_paper ? " Paper planner | Paper solved % | Paper time (s) | Paper PnP |\n" : "\n";
+  md += "|---|---|---|---:|---:|---:|---:|";
+  md += with_paper ? "---|---:|---:|---:|\n" : "\n";
+  std::map<RunStatus, int> totals;
+  int runs = 0;
+  for (const auto& r : ours) {
+    runs += r.runs;
+    for (const auto& [status, n] : r.statuses) totals[status] += n;
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |", r.paper_name.empty() ? r.task : r.paper_name,
+                      r.category, r.planner, r.runs, percent_cell(r.solved_pct),
+                      time_cell(r, "{:.3f} ± {:.3f}"),
+                      r.pnp_count ? fmt::format("{:.1f}", *r.pnp_count) : "—");
+    if (with_paper) {
+      if (const TableRow* p = paper_row(r))
+        md += fmt::format(" {} | {} | {} | {} |", p->planner, percent_cell(p->solved_pct),
+                          time_cell(*p, "{:.2f} ± {:.2f}"),
+                          p->pnp_count ? fmt::format("{}", *p->pnp_count) : "—");
+      else
+        md += " — | — | — | — |";
+    }
+    md += "\n";
+  }
+  md += fmt::format("\n{} runs", runs);
+  for (const auto& [status, n] : totals) md += fmt::format(", {} {}", n, to_string(status));
+  md += ".\n";
+  return md;
+}
+
+}  // namespace segman::benchmark

@@ -1,0 +1,54 @@
+// The results table in the layout of the paper's Table I: one row per task and planner with the
+// mean and standard deviation of the planning time over solved runs, the solved percentage and
+// the mean PnP count over solved runs. Written as table.csv (the columns of the paper's
+// table1.csv, so the two can be joined) and table.md (ours beside the paper's figures).
+#pragma once
+
+#include "benchmark/run_record.hpp"
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace segman::benchmark {
+
+struct TableRow {
+  std::string task, paper_name, category, planner;
+  std::optional<double> mean_s;     ///< mean planning time over solved runs (none solved: empty)
+  std::optional<double> std_s;      ///< its sample standard deviation (n-1; 0 for one solved run)
+  double solved_pct = 0.0;          ///< 100 * solved / runs
+  std::optional<double> pnp_count;  ///< mean PnP count over solved runs
+  // Not in table.csv (0 / empty when read back from a file):
+  int runs = 0;
+  std::map<RunStatus, int> statuses;
+};
+
+/// Mean and sample standard deviation (divisor n-1). One value: std 0, as the paper prints for a
+/// single solved run (e.g. Four Blocks, Levit-Random: 877.18 ± 0.0 at 10 %). Empty input: nullopt.
+struct SampleStatistics {
+  double mean = 0.0;
+  double standard_deviation = 0.0;
+};
+std::optional<SampleStatistics> sample_statistics(const std::vector<double>& values);
+
+/// Aggregates runs per (task, planner). Rows follow `task_order`, then within a task
+/// `planner_order`; tasks and planners not in those come after, in the order they first appear.
+/// (The protocol passes its manifest's orders: runs finish in no fixed order.)
+std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
+                                 const std::vector<std::string>& task_order,
+                                 const std::vector<std::string>& planner_order = {});
+
+/// The CSV text: header task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count.
+std::string table_csv(const std::vector<TableRow>& rows);
+/// Reads a table in that layout (the paper's table1.csv); InputError on malformed input.
+std::vector<TableRow> read_table_csv(const std::filesystem::path& path);
+
+/// The Markdown table: our figures, then for each row the paper's figures of the same planner
+/// (names compared case-insensitively) or, when the paper has no such planner, of SeGMan.
+/// `paper` may be empty (no paper columns). `title` becomes the heading.
+std::string table_markdown(const std::vector<TableRow>& ours, const std::vector<TableRow>& paper,
+                           const std::string& title);
+
+}  // namespace segman::benchmark

@@ -1,0 +1,67 @@
+// Bad input to the protocol's command line: one line on stderr, exit code 2, nothing written and
+// nothing already computed touched.
+#include "bench_process.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace segman::benchmark::testing;
+
+namespace {
+
+void check_rejected(const std::vector<std::string>& args, const std::string& message) {
+  TempDir tmp;
+  const BenchResult result = run_bench(args, tmp.path());
+  INFO(result.err);
+  CHECK(result.exit_code == 2);
+  CHECK_THAT(result.err, Catch::Contains(message));
+  CHECK(line_count(tmp / "stderr.txt") == 1);
+  CHECK(result.out.empty());
+}
+
+}  // namespace
+
+TEST_CASE("protocol CLI: bad input is exit 2 with one line", "[benchmark]") {
+  check_rejected({"--all", "--planner", "no-such-planner", "--out", "/nonexistent/x"},
+                 "unknown planner 'no-such-planner'");
+  check_rejected({"--tasks", "corner,nowhere", "--planner", "diag-fail"}, "unknown task 'nowhere'");
+  check_rejected({"--filter", "^zzz", "--planner", "diag-fail"}, "matches no task");
+  check_rejected({"--filter", "(", "--planner", "diag-fail"}, "not a valid regular expression");
+  check_rejected({"--all", "--planner", "diag-fail", "--shard", "4/3"}, "--shard");
+  check_rejected({"--all", "--repeats", "0"}, "--repeats");
+  check_rejected({"--all", "--scene", "corner"}, "excludes");
+  check_rejected({"--resume", "/nonexistent-run-folder"}, "not a folder");
+  check_rejected({"--scene", "corner", "--planner", "diag-fail,diag-hang"}, "one planner");
+}
+
+TEST_CASE("protocol CLI: the default planner is SeGMan, an error until it is registered",
+          "[benchmark]") {
+  // Until issue 4's planner registers as "segman", the default must fail clearly, not pretend.
+  TempDir tmp;
+  const BenchResult result = run_bench({"--scene", "corner"}, tmp.path());
+  if (result.exit_code == 2) CHECK_THAT(result.err, Catch::Contains("unknown planner 'segman'"));
+  else CHECK(result.out.rfind("corner seed=1 planner=segman ", 0) == 0);
+}
+
+TEST_CASE("protocol CLI: an existing --out folder is never overwritten", "[benchmark]") {
+  TempDir tmp;
+  const fs::path out = tmp / "earlier";
+  fs::create_directory(out);
+  { std::ofstream(out / "runs.csv") << "precious\n"; }
+  const BenchResult result =
+      run_bench({"--tasks", "corner", "--planner", "diag-fail", "--out", out.string()}, tmp.path());
+  CHECK(result.exit_code == 2);
+  CHECK_THAT(result.err, Catch::Contains("already exists"));
+  CHECK(read_text(out / "runs.csv") == "precious\n");
+  CHECK(fs::directory_iterator(out) != fs::directory_iterator());
+  CHECK(std::distance(fs::directory_iterator(out), fs::directory_iterator()) == 1);
+}
+
+TEST_CASE("protocol CLI: an unwritable --out is exit 2", "[benchmark]") {
+  TempDir tmp;
+  { std::ofstream(tmp / "file") << "x"; }
+  const BenchResult result = run_bench(
+      {"--tasks", "corner", "--planner", "diag-fail", "--out", (tmp / "file" / "run").string()},
+      tmp.path());
+  CHECK(result.exit_code == 2);
+  CHECK_THAT(result.err, Catch::Contains("--out"));
+}

@@ -1,0 +1,70 @@
+// runs.csv: round trip, quoting, and what a killed writer leaves (benchmark/run_record.hpp).
+#include "bench_process.hpp"
+
+#include "benchmark/run_record.hpp"
+#include "scene/input_error.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+using namespace segman::benchmark;
+using segman::benchmark::testing::read_text;
+using segman::benchmark::testing::TempDir;
+
+namespace {
+
+RunRecord sample(int repeat, RunStatus status, std::string reason) {
+  RunRecord r;
+  r.run = {"corner", "segman", repeat, static_cast<std::uint64_t>(1 + repeat)};
+  r.paper_name = "Corner";
+  r.category = "no-obstacle";
+  r.status = status;
+  r.time_s = 0.25 * (repeat + 1);
+  r.wall_s = 0.5 * (repeat + 1);
+  if (status == RunStatus::Solved) r.pnp = 3;
+  r.peak_rss_mib = 12.5;
+  r.reason = std::move(reason);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("runs.csv: rows written one by one read back equal", "[benchmark]") {
+  TempDir dir;
+  {
+    RunsCsvWriter writer(dir / "runs.csv");
+    writer.write(sample(0, RunStatus::Solved, ""));
+    // Already on disk before the writer is closed: a killed runner keeps it.
+    CHECK(read_text(dir / "runs.csv").find("corner,Corner") != std::string::npos);
+    writer.write(sample(1, RunStatus::Failed, "said \"no\", then\nstopped"));
+  }
+  const auto contents = read_runs_csv(dir / "runs.csv");
+  CHECK_FALSE(contents.dropped_truncated_row);
+  REQUIRE(contents.records.size() == 2);
+  const RunRecord& failed = contents.records[1];
+  CHECK(failed.run == RunSpec{"corner", "segman", 1, 2});
+  CHECK(failed.status == RunStatus::Failed);
+  CHECK(failed.reason == "said \"no\", then stopped");  // one line
+  CHECK(failed.time_s == Approx(0.5));
+  CHECK(failed.wall_s == Approx(1.0));
+  CHECK_FALSE(failed.pnp);
+  CHECK(contents.records[0].pnp == 3);
+  CHECK(contents.records[0].peak_rss_mib == Approx(12.5));
+}
+
+TEST_CASE("runs.csv: a last row cut short is dropped, a malformed one is an error", "[benchmark]") {
+  TempDir dir;
+  write_runs_csv(dir / "runs.csv", {sample(0, RunStatus::Solved, "")});
+  const std::string complete = read_text(dir / "runs.csv");
+  { std::ofstream(dir / "runs.csv", std::ios::app) << "corner,Corner,no-obstacle,seg"; }
+  const auto contents = read_runs_csv(dir / "runs.csv");
+  CHECK(contents.dropped_truncated_row);
+  CHECK(contents.records.size() == 1);
+
+  { std::ofstream(dir / "bad.csv") << complete << "corner,Corner,no-obstacle,segman,x,2,solved,1,1,3,1,,\n"; }
+  CHECK_THROWS_WITH(read_runs_csv(dir / "bad.csv"), Catch::Contains("line 3 repeat"));
+  { std::ofstream(dir / "status.csv") << complete << "corner,Corner,no-obstacle,segman,1,2,great,1,1,3,1,,\n"; }
+  CHECK_THROWS_AS(read_runs_csv(dir / "status.csv"), segman::InputError);
+  CHECK(read_runs_csv(dir / "missing.csv").records.empty());
+}
