@@ -25,6 +25,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Freetype REQUIRED)  # plot text (DejaVu Sans)
 
 add_compile_options(-Wall -Wextra)
 
@@ -32,10 +33,8 @@ add_compile_options(-Wall -Wextra)
 set(SEGMAN_SCENES_DIR ${CMAKE_SOURCE_DIR}/scenes)
 
 add_subdirectory(lib)
+add_subdirectory(tools/plot)  # before app/: segman_bench draws its own plots
 add_subdirectory(app)
-if(EXISTS ${CMAKE_SOURCE_DIR}/tools/plot/CMakeLists.txt)
-  add_subdirectory(tools/plot)
-endif()
 
 enable_testing()
 add_subdirectory(tests)

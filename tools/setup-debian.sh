@@ -12,6 +12,8 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev
   libspdlog-dev libcli11-dev catch2 nlohmann-json3-dev
   libpng-dev libosmesa6-dev
+  # Text in the plots: DejaVu Sans through FreeType.
+  libfreetype-dev fonts-dejavu-core
 )
 
 if [ "$(id -u)" -eq 0 ]; then

@@ -1,0 +1,187 @@
+// Result charts: axis ranges and ticks worked out by hand, and a chart rendered from a
+// hand-made table.csv whose bars are found, one per task and planner, at the heights the
+// log-scale formula of bar_chart.hpp gives.
+#include "plot/bar_chart.hpp"
+#include "plot/result_charts.hpp"
+#include "plot/result_files.hpp"
+#include "plot/text_format.hpp"
+#include "plot_test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace segman::plot;
+using segman::plot_test::describe;
+using segman::plot_test::near_colour;
+
+namespace {
+
+BarChart one_series(AxisScale scale, std::vector<std::optional<Bar>> bars) {
+  BarChart chart;
+  chart.scale = scale;
+  for (std::size_t i = 0; i < bars.size(); ++i) chart.groups.push_back(std::to_string(i));
+  chart.series.push_back(BarSeries{"s", Rgba::hex(0x000000), std::move(bars)});
+  return chart;
+}
+
+// Three tasks, two planners; alpha did not solve task-c (empty mean).
+constexpr const char* kTable =
+    "task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count\n"
+    "task-a,Task A,no-obstacle,alpha,1.0,,100,3\n"
+    "task-a,Task A,no-obstacle,beta,10.0,,50,6\n"
+    "task-b,Task B,no-obstacle,alpha,100,,100,2.5\n"
+    "task-b,Task B,no-obstacle,beta,0.5,,100,4\n"
+    "task-c,Task C,with-obstacle,alpha,,,0,\n"
+    "task-c,Task C,with-obstacle,beta,300,,20,8\n";
+
+}  // namespace
+
+TEST_CASE("value axis: log range spans the decades around every value, error ends included") {
+  const BarChart chart = one_series(
+      AxisScale::Logarithmic,
+      {Bar{0.62, 0.08, {}}, Bar{4.0, 3.53, {}}, Bar{378.93, 326.51, {}}, std::nullopt});
+  const ValueAxis axis = value_axis(chart);
+  // lowest positive end 0.54 -> 0.1; highest 378.93 + 326.51 = 705.44 -> 1000
+  CHECK(axis.min == Approx(0.1));
+  CHECK(axis.max == Approx(1000.0));
+  const auto major = axis.major_ticks();
+  REQUIRE(major.size() == 5);
+  CHECK(major.front() == Approx(0.1));
+  CHECK(major.back() == Approx(1000.0));
+  CHECK(axis.minor_ticks().size() == 4 * 8);  // 2..9 in each of the 4 decades
+  CHECK(axis.tick_label(0.1) == "0.1");
+  CHECK(axis.tick_label(1000.0) == "1000");
+  CHECK(axis.fraction(10.0) == Approx(0.5));  // 2 of 4 decades
+  CHECK(axis.fraction(0.01) == 0.0);          // clamped
+  CHECK(axis.fraction(0.0) == 0.0);
+}
+
+TEST_CASE("value axis: linear range from 0 to the nice number above the largest value") {
+  const ValueAxis axis =
+      value_axis(one_series(AxisScale::Linear, {Bar{18.2, {}, {}}, Bar{4.7, {}, {}}}));
+  CHECK(axis.min == 0.0);
+  CHECK(axis.max == Approx(20.0));
+  // step: the nice number above 20 / 5 = 4, i.e. 5
+  const std::vector<double> expected{0, 5, 10, 15, 20};
+  const auto ticks = axis.major_ticks();
+  REQUIRE(ticks.size() == expected.size());
+  for (std::size_t i = 0; i < ticks.size(); ++i) CHECK(ticks[i] == Approx(expected[i]));
+  CHECK(value_axis(one_series(AxisScale::Linear, {Bar{51.0, {}, {}}})).max == Approx(100.0));
+  CHECK(value_axis(one_series(AxisScale::Linear, {Bar{2.1, {}, {}}})).max == Approx(2.5));
+}
+
+TEST_CASE("number formats of titles and axes") {
+  CHECK(format_seconds(0.624) == "0.62 s");
+  CHECK(format_seconds(46.73) == "46.7 s");
+  CHECK(format_seconds(378.93) == "379 s");
+  CHECK(format_seconds(0.001) == "<0.01 s");
+  CHECK(format_number(2.50, 2) == "2.5");
+  CHECK(format_number(100.0, 2) == "100");
+  CHECK(format_number(-0.001, 2) == "0");
+  CHECK(format_power_of_ten(-2) == "0.01");
+  CHECK(format_power_of_ten(3) == "1000");
+  CHECK(format_power_of_ten(7) == "1e7");
+}
+
+TEST_CASE("time chart of a hand-made table.csv: one bar per task and planner at its log height") {
+  segman::plot_test::ScratchDir dir("chart");
+  dir.write("table.csv", kTable);
+  ResultData data;
+  data.ours = read_result_table(dir.path / "table.csv");
+  REQUIRE(data.ours.size() == 6);
+
+  ChartStyle style;  // default geometry: 560 px high, margins 84 (top) and 62 (bottom)
+  BarChart chart = time_chart(data, style);
+  REQUIRE(chart.groups == std::vector<std::string>{"Task A", "Task B", "Task C"});
+  REQUIRE(chart.series.size() == 2);  // alpha, beta; no paper
+  CHECK(chart.series[0].label == "alpha (this run)");
+  CHECK_FALSE(chart.series[0].bars[2].has_value());  // alpha did not solve task-c
+  chart.y_min = 0.1;
+  chart.y_max = 1000.0;
+
+  const BarChartLayout layout(chart, style);
+  REQUIRE(layout.plot_bottom() == 498.0);
+  REQUIRE(layout.plot_top() == 84.0);
+  // y(v) = 498 - 414 (log10 v + 1) / 4
+  const auto expected_y = [](double v) { return 498.0 - 414.0 * (std::log10(v) + 1.0) / 4.0; };
+  CHECK(layout.value_y(10.0) == Approx(291.0));
+  CHECK(layout.value_y(1.0) == Approx(394.5));
+
+  Renderer& renderer = segman::plot_test::shared_renderer();
+  const TextStyle text;
+  const Image image = renderer.render(bar_chart_picture(chart, style, text, renderer.fonts()));
+  REQUIRE(image.width() == layout.width());
+  REQUIRE(image.height() == 560);
+
+  // Along a row just above the x axis, the coloured runs are the bars: alpha, beta, alpha,
+  // beta, beta (alpha's task-c bar is missing), each within its own bar span.
+  const int row = static_cast<int>(layout.plot_bottom()) - 3;
+  struct Run {
+    int series, first, last;
+  };
+  std::vector<Run> runs;
+  for (int x = static_cast<int>(layout.plot_left()) + 2; x < static_cast<int>(layout.plot_right());
+       ++x) {
+    int series = -1;
+    for (int s = 0; s < 2; ++s)
+      if (near_colour(image.pixel(x, row), chart.series[s].colour)) series = s;
+    if (series < 0) continue;
+    if (!runs.empty() && runs.back().series == series && runs.back().last == x - 1)
+      runs.back().last = x;
+    else
+      runs.push_back({series, x, x});
+  }
+  const std::vector<std::pair<int, int>> bars{{0, 0}, {0, 1}, {1, 0}, {1, 1}, {2, 1}};
+  REQUIRE(runs.size() == bars.size());
+  const std::vector<double> values{1.0, 10.0, 100.0, 0.5, 300.0};
+  for (std::size_t i = 0; i < bars.size(); ++i) {
+    const auto [group, series] = bars[i];
+    INFO("bar " << i << ": group " << group << ", series " << series);
+    CHECK(runs[i].series == series);
+    const auto [x0, x1] = layout.bar_span(group, series);
+    CHECK(std::abs(runs[i].first - x0) <= 1.0);
+    CHECK(std::abs(runs[i].last + 1 - x1) <= 1.0);
+    // Its top: the first row, from the top of the plot down, in the series colour.
+    const int column = static_cast<int>(0.75 * x0 + 0.25 * x1);
+    int top = -1;
+    for (int y = static_cast<int>(layout.plot_top()); y <= row && top < 0; ++y)
+      if (near_colour(image.pixel(column, y), chart.series[series].colour)) top = y;
+    INFO("top row " << top << ", expected " << expected_y(values[i]) << ", pixel above "
+                    << describe(image.pixel(column, top - 1)));
+    CHECK(std::abs(top - expected_y(values[i])) <= 1.0);
+  }
+}
+
+TEST_CASE("result charts: the paper's figures of the same planner are a second, lighter series") {
+  segman::plot_test::ScratchDir dir("paper");
+  dir.write("table.csv",
+            "task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count\n"
+            "corner,Corner,no-obstacle,segman,0.5,0.1,100,3\n");
+  dir.write("paper.csv",
+            "task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count\n"
+            "corner,Corner,no-obstacle,SeGMan,0.62,0.08,100,3.7\n"
+            "corner,Corner,no-obstacle,H-MaP,0.20,0.02,100,51.1\n");
+  dir.write("runs.csv",
+            "task,paper_name,category,planner,repeat,seed,status,time_s,wall_s,pnp,peak_rss_mib,"
+            "plan_file,reason\n"
+            "corner,Corner,no-obstacle,segman,0,1,solved,0.4,0.6,3,20,plans/a.json,\n"
+            "corner,Corner,no-obstacle,segman,1,2,failed,0.9,1.0,,20,,no grasp\n"
+            "corner,Corner,no-obstacle,segman,2,3,solved,0.6,0.8,3,20,plans/b.json,\n");
+  ResultData data{read_result_table(dir.path / "table.csv"),
+                  read_result_table(dir.path / "paper.csv"), read_runs(dir.path / "runs.csv")};
+  const ChartStyle style;
+  const BarChart time = time_chart(data, style);
+  REQUIRE(time.series.size() == 2);
+  CHECK(time.series[0].label == "SeGMan (this run)");
+  CHECK(time.series[1].label == "SeGMan (paper)");
+  CHECK(time.series[1].colour == mix(style.palette[0], Rgba::hex(0xFFFFFF), style.paper_tint));
+  REQUIRE(time.series[1].bars[0].has_value());
+  CHECK(time.series[1].bars[0]->value == 0.62);
+  CHECK(time.series[1].bars[0]->error == 0.08);
+  // The solved runs' times are the dots; the failed run is not.
+  CHECK(time.series[0].bars[0]->samples == std::vector<double>{0.4, 0.6});
+  CHECK(solved_chart(data, style).series[1].bars[0]->value == 100.0);
+  CHECK(pnp_chart(data, style).series[1].bars[0]->value == 3.7);
+  CHECK(pnp_chart(data, style).series[0].bars[0]->samples == std::vector<double>{3.0, 3.0});
+}

@@ -1,0 +1,169 @@
+#include "plot/plot.hpp"
+
+#include "plot/montage.hpp"
+#include "plot/renderer.hpp"
+#include "plot/result_charts.hpp"
+#include "plot/run_folder.hpp"
+#include "plot/scene_picture.hpp"
+#include "plot/search_dump.hpp"
+#include "scene/input_error.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+namespace segman::plot {
+
+namespace fs = std::filesystem;
+
+PlotPaths PlotPaths::defaults() {
+  PlotPaths paths;
+  const char* env = std::getenv("SEGMAN_SCENES_DIR");
+  paths.scenes_dir = env && *env ? fs::path(env) : fs::path(SEGMAN_SCENES_DIR);
+  if (fs::is_regular_file(SEGMAN_PAPER_TABLE)) paths.paper_table = SEGMAN_PAPER_TABLE;
+  return paths;
+}
+
+namespace {
+
+void create_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw InputError(dir.string(), "", "cannot create the folder");
+}
+
+std::vector<fs::path> write_charts(Renderer& renderer, const fs::path& run_dir,
+                                   const fs::path& out_dir, const PlotOptions& options) {
+  ResultData data;
+  data.ours = read_result_table(run_dir / "table.csv");
+  if (data.ours.empty()) throw InputError((run_dir / "table.csv").string(), "", "no rows");
+  data.runs = read_runs(run_dir / "runs.csv");
+  if (!options.paths.paper_table.empty()) data.paper = read_result_table(options.paths.paper_table);
+  create_folder(out_dir);
+  const ChartStyle& style = options.parameters.chart;
+  std::vector<fs::path> written;
+  for (const auto& [name, chart] : {std::pair{"time.png", time_chart(data, style)},
+                                    std::pair{"solved.png", solved_chart(data, style)},
+                                    std::pair{"pnp.png", pnp_chart(data, style)}}) {
+    renderer.render_png(bar_chart_picture(chart, style, options.parameters.text, renderer.fonts()),
+                        out_dir / name);
+    written.push_back(out_dir / name);
+  }
+  return written;
+}
+
+std::string montage_title(const fs::path& run_dir, const std::string& planner) {
+  const std::string folder = fs::absolute(run_dir).lexically_normal().filename().string();
+  return "Run " + folder + (planner.empty() ? "" : " \u00B7 " + planner) +
+         ": initial configurations and first solved plans (green: goal object moves, "
+         "turquoise: obstacle relocations)";
+}
+
+}  // namespace
+
+void render_scene_png(const Scene& scene, const std::optional<Plan>& plan, const fs::path& out,
+                      const PlotOptions& options) {
+  Renderer renderer(options.parameters);
+  renderer.render_png(
+      scene_picture(scene, plan ? &*plan : nullptr, options.parameters, renderer.fonts()), out);
+}
+
+void render_montage(const fs::path& run_dir, const fs::path& out, const PlotOptions& options) {
+  const RunFolder folder = RunFolder::open(run_dir, options.paths.scenes_dir);
+  Renderer renderer(options.parameters);
+  renderer.render_png(montage_picture(montage_cells(folder, options.planner),
+                                      montage_title(run_dir, options.planner), options.parameters,
+                                      renderer.fonts()),
+                      out);
+}
+
+std::vector<fs::path> render_charts(const fs::path& run_dir, const fs::path& out_dir,
+                                    const PlotOptions& options) {
+  Renderer renderer(options.parameters);
+  return write_charts(renderer, run_dir, out_dir, options);
+}
+
+RunPlots render_run_plots(const fs::path& run_dir, const fs::path& out_dir,
+                          const PlotOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  RunPlots result;
+  const RunFolder folder = RunFolder::open(run_dir, options.paths.scenes_dir);
+  create_folder(out_dir);
+  Renderer renderer(options.parameters);
+  if (fs::exists(folder.table_csv())) {
+    try {
+      const auto charts = write_charts(renderer, run_dir, out_dir, options);
+      result.written.insert(result.written.end(), charts.begin(), charts.end());
+    } catch (const InputError& e) {
+      result.skipped.push_back(std::string("charts: ") + e.what());
+    }
+  } else {
+    result.skipped.push_back("charts: " + folder.table_csv().string() + " does not exist");
+  }
+  // Cells one by one, so that one unreadable scene or plan costs only its own pictures.
+  std::vector<MontageCell> cells;
+  for (const RunTask& task : folder.tasks()) {
+    try {
+      MontageCell cell = montage_cell(folder, task, options.planner);
+      if (cell.plan) {
+        const fs::path file = out_dir / ("plan-" + task.task + ".png");
+        renderer.render_png(
+            scene_picture(cell.scene, &*cell.plan, options.parameters, renderer.fonts()), file);
+        result.written.push_back(file);
+      }
+      cells.push_back(std::move(cell));
+    } catch (const InputError& e) {
+      result.skipped.push_back(task.task + ": " + e.what());
+    }
+  }
+  if (!cells.empty()) {
+    const fs::path file = out_dir / "montage.png";
+    renderer.render_png(montage_picture(cells, montage_title(run_dir, options.planner),
+                                        options.parameters, renderer.fonts()),
+                        file);
+    result.written.push_back(file);
+  }
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void render_log_png(const fs::path& search_dump, const fs::path& out,
+                    const LogSelection& selection, const std::optional<Scene>& scene,
+                    const PlotOptions& options) {
+  const SearchDump dump = read_search_dump(search_dump);
+  const SelectedLog selected = select_log(dump, selection, search_dump.string());
+  Renderer renderer(options.parameters);
+  renderer.render_png(log_picture(dump, selected, scene ? &*scene : nullptr, options.parameters,
+                                  renderer.fonts()),
+                      out);
+}
+
+void render_forest_png(const fs::path& search_dump, const fs::path& out, int search_index,
+                       const PlotOptions& options) {
+  const SearchDump dump = read_search_dump(search_dump);
+  Renderer renderer(options.parameters);
+  renderer.render_png(forest_picture(dump, search_index, options.parameters, renderer.fonts(),
+                                     search_dump.string()),
+                      out);
+}
+
+std::vector<fs::path> render_plan_animation(const Scene& scene, const Plan& plan,
+                                            const fs::path& out_dir, int frames,
+                                            const PlotOptions& options) {
+  if (frames < 2) throw InputError("--frames", "", "needs at least 2 frames");
+  create_folder(out_dir);
+  Renderer renderer(options.parameters);
+  std::vector<fs::path> written;
+  for (int k = 0; k < frames; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", k);
+    renderer.render_png(plan_frame_picture(scene, plan, static_cast<double>(k) / (frames - 1),
+                                           options.parameters, renderer.fonts()),
+                        out_dir / name);
+    written.push_back(out_dir / name);
+  }
+  return written;
+}
+
+}  // namespace segman::plot

@@ -1,0 +1,120 @@
+#include "plot/result_charts.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <functional>
+
+namespace segman::plot {
+
+namespace {
+
+bool same_name(const std::string& a, const std::string& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+const ResultRow* find_row(const std::vector<ResultRow>& rows, const std::string& task,
+                          const std::string& planner) {
+  for (const ResultRow& row : rows)
+    if (row.task == task && same_name(row.planner, planner)) return &row;
+  return nullptr;
+}
+
+/// How one chart reads a bar out of a table row, and the runs' samples of it.
+struct Measure {
+  std::function<std::optional<Bar>(const ResultRow&)> bar;
+  std::function<std::optional<double>(const RunRow&)> sample;  ///< of a solved run
+};
+
+/// The groups and series every chart shares (see result_charts.hpp), filled by `measure`.
+BarChart results_chart(const ResultData& data, const ChartStyle& style, const Measure& measure) {
+  BarChart chart;
+  std::vector<std::string> tasks, planners;
+  for (const ResultRow& row : data.ours) {
+    if (std::find(tasks.begin(), tasks.end(), row.task) == tasks.end()) {
+      tasks.push_back(row.task);
+      chart.groups.push_back(row.paper_name.empty() ? row.task : row.paper_name);
+      chart.categories.push_back(row.category);
+    }
+    if (std::none_of(planners.begin(), planners.end(),
+                     [&](const std::string& p) { return same_name(p, row.planner); }))
+      planners.push_back(row.planner);
+  }
+  for (std::size_t p = 0; p < planners.size(); ++p) {
+    const Rgba colour = style.palette[p % style.palette.size()];
+    // The paper's spelling of the planner when it has it.
+    std::string name = planners[p];
+    bool in_paper = false;
+    for (const ResultRow& row : data.paper)
+      if (same_name(row.planner, planners[p])) {
+        name = row.planner;
+        in_paper = true;
+        break;
+      }
+    BarSeries ours{name + " (this run)", colour, {}};
+    BarSeries paper{name + " (paper)", mix(colour, Rgba::hex(0xFFFFFF), style.paper_tint), {}};
+    for (const std::string& task : tasks) {
+      const ResultRow* row = find_row(data.ours, task, planners[p]);
+      std::optional<Bar> bar = row ? measure.bar(*row) : std::nullopt;
+      if (bar)
+        for (const RunRow& run : data.runs)
+          if (run.task == task && same_name(run.planner, planners[p]) && run.solved())
+            if (const auto sample = measure.sample(run)) bar->samples.push_back(*sample);
+      ours.bars.push_back(std::move(bar));
+      const ResultRow* paper_row = find_row(data.paper, task, planners[p]);
+      paper.bars.push_back(paper_row ? measure.bar(*paper_row) : std::nullopt);
+    }
+    chart.series.push_back(std::move(ours));
+    if (in_paper) chart.series.push_back(std::move(paper));
+  }
+  return chart;
+}
+
+}  // namespace
+
+BarChart time_chart(const ResultData& data, const ChartStyle& style) {
+  BarChart chart = results_chart(
+      data, style,
+      {[](const ResultRow& row) -> std::optional<Bar> {
+         if (!row.mean_s) return std::nullopt;
+         return Bar{*row.mean_s, row.std_s, {}};
+       },
+       [](const RunRow& run) { return run.time_s; }});
+  chart.title = "Planning time per task (mean \u00B1 std over solved runs, log scale)";
+  chart.y_label = "planning time (s)";
+  chart.scale = AxisScale::Logarithmic;
+  chart.missing_label = "not solved";
+  return chart;
+}
+
+BarChart solved_chart(const ResultData& data, const ChartStyle& style) {
+  BarChart chart = results_chart(
+      data, style,
+      {[](const ResultRow& row) -> std::optional<Bar> { return Bar{row.solved_pct, {}, {}}; },
+       [](const RunRow&) { return std::optional<double>(); }});
+  chart.title = "Solved runs per task";
+  chart.y_label = "solved (%)";
+  chart.value_label_decimals = 0;  // a 0 % bar has no height: its label shows it
+  chart.y_min = 0.0;
+  chart.y_max = 100.0;
+  return chart;
+}
+
+BarChart pnp_chart(const ResultData& data, const ChartStyle& style) {
+  BarChart chart = results_chart(
+      data, style,
+      {[](const ResultRow& row) -> std::optional<Bar> {
+         if (!row.pnp_count) return std::nullopt;
+         return Bar{*row.pnp_count, {}, {}};
+       },
+       [](const RunRow& run) { return run.pnp; }});
+  chart.title = "Pick-and-place count per task (mean over solved runs; fewer is better)";
+  chart.y_label = "PnP count";
+  chart.value_label_decimals = 1;
+  chart.missing_label = "not solved";
+  return chart;
+}
+
+}  // namespace segman::plot

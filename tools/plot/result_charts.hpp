@@ -1,0 +1,30 @@
+// The three charts of a run's results (paper Table I): planning time (mean +- standard deviation
+// over solved runs, log scale, the single runs as dots), solved percentage, and mean PnP count,
+// per task, per planner of the run, each beside the paper's figures of the same planner
+// (planner names compared case-insensitively: our "segman" is the paper's "SeGMan").
+#pragma once
+
+#include "plot/bar_chart.hpp"
+#include "plot/plot_parameters.hpp"
+#include "plot/result_files.hpp"
+
+#include <vector>
+
+namespace segman::plot {
+
+/// What the charts are made of: our table.csv, the paper's table1.csv (may be empty) and our
+/// runs.csv (may be empty: then no dots).
+struct ResultData {
+  std::vector<ResultRow> ours;
+  std::vector<ResultRow> paper;
+  std::vector<RunRow> runs;
+};
+
+/// Tasks in the order of `ours` (labelled with their paper names, grouped by category); series:
+/// for each of our planners (in order of appearance) ours in palette colour i, then the paper's
+/// of the same planner, if the paper has it, in that colour mixed with white by paper_tint.
+BarChart time_chart(const ResultData& data, const ChartStyle& style);
+BarChart solved_chart(const ResultData& data, const ChartStyle& style);
+BarChart pnp_chart(const ResultData& data, const ChartStyle& style);
+
+}  // namespace segman::plot

@@ -1,0 +1,178 @@
+#include "plot/result_files.hpp"
+
+#include "scene/input_error.hpp"
+#include "scene/input_file.hpp"
+
+#include <charconv>
+
+namespace segman::plot {
+
+std::size_t CsvTable::column(std::string_view name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  throw InputError(file, std::string(name), "missing column");
+}
+
+bool CsvTable::has_column(std::string_view name) const {
+  for (const auto& h : header)
+    if (h == name) return true;
+  return false;
+}
+
+CsvTable parse_csv(std::string_view text, const std::string& file) {
+  CsvTable table;
+  table.file = file;
+  std::vector<std::vector<std::string>> lines;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted = false, row_started = false;
+  const auto end_field = [&] {
+    row.push_back(std::move(field));
+    field.clear();
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        field.push_back('"');
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field.push_back(c);
+      }
+      continue;
+    }
+    if (c == '"') {
+      quoted = row_started = true;
+    } else if (c == ',') {
+      end_field();
+      row_started = true;
+    } else if (c == '\n' || c == '\r') {
+      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      if (row_started || !field.empty()) {
+        end_field();
+        lines.push_back(std::move(row));
+      }
+      row.clear();
+      row_started = false;
+    } else {
+      field.push_back(c);
+      row_started = true;
+    }
+  }
+  // A last line without its line break: kept when complete (a hand-written file), dropped when
+  // it has too few fields (a writer killed mid-row).
+  bool drop_last = false;
+  if (row_started || !field.empty()) {
+    end_field();
+    drop_last = !lines.empty() && row.size() != lines.front().size();
+    lines.push_back(std::move(row));
+  }
+  if (drop_last) lines.pop_back();
+  if (lines.empty()) throw InputError(file, "", "empty CSV file (no header)");
+  table.header = std::move(lines.front());
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    if (lines[i].size() != table.header.size())
+      throw InputError(file, "line " + std::to_string(i + 1),
+                       std::to_string(lines[i].size()) + " fields, the header has " +
+                           std::to_string(table.header.size()));
+    table.rows.push_back(std::move(lines[i]));
+  }
+  return table;
+}
+
+CsvTable read_csv(const std::filesystem::path& path) {
+  return parse_csv(read_text_file(path), path.string());
+}
+
+namespace {
+
+/// The cells of one row, by column name.
+class CellReader {
+ public:
+  CellReader(const CsvTable& table, std::size_t row) : table_(table), row_(row) {}
+
+  const std::string& text(std::string_view column) const {
+    return table_.rows[row_][table_.column(column)];
+  }
+  /// The cell as a number; empty or "-": nullopt.
+  template <typename Number = double>
+  std::optional<Number> number(std::string_view column) const {
+    const std::string& cell = text(column);
+    if (cell.empty() || cell == "-") return std::nullopt;
+    Number value{};
+    const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+    if (error != std::errc() || end != cell.data() + cell.size())
+      throw InputError(table_.file, "line " + std::to_string(row_ + 2) + ": " + std::string(column),
+                       "not a number: '" + cell + "'");
+    return value;
+  }
+
+ private:
+  const CsvTable& table_;
+  std::size_t row_;
+};
+
+/// Reads `path` and checks that every column of `required` is there (also for a file without
+/// rows, so a wrong file is noticed before a run has written its first row).
+CsvTable read_with_columns(const std::filesystem::path& path,
+                           std::initializer_list<std::string_view> required) {
+  CsvTable table = read_csv(path);
+  for (std::string_view column : required) table.column(column);
+  return table;
+}
+
+/// The four columns table.csv and runs.csv share.
+template <typename Row>
+void read_task_columns(const CellReader& cells, Row& row) {
+  row.task = cells.text("task");
+  row.paper_name = cells.text("paper_name");
+  row.category = cells.text("category");
+  row.planner = cells.text("planner");
+}
+
+}  // namespace
+
+std::vector<ResultRow> read_result_table(const std::filesystem::path& path) {
+  const CsvTable table =
+      read_with_columns(path, {"task", "paper_name", "category", "planner", "mean_s", "std_s",
+                               "solved_pct", "pnp_count"});
+  std::vector<ResultRow> rows;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const CellReader cells(table, r);
+    ResultRow row;
+    read_task_columns(cells, row);
+    row.mean_s = cells.number("mean_s");
+    row.std_s = cells.number("std_s");
+    row.solved_pct = cells.number("solved_pct").value_or(0.0);
+    row.pnp_count = cells.number("pnp_count");
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<RunRow> read_runs(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return {};
+  const CsvTable table =
+      read_with_columns(path, {"task", "paper_name", "category", "planner", "repeat", "seed",
+                               "status", "time_s", "pnp", "plan_file"});
+  const bool has_reason = table.has_column("reason");
+  std::vector<RunRow> rows;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const CellReader cells(table, r);
+    RunRow row;
+    read_task_columns(cells, row);
+    row.repeat = cells.number<int>("repeat").value_or(0);
+    row.seed = cells.number<std::uint64_t>("seed").value_or(0);
+    row.status = cells.text("status");
+    row.time_s = cells.number("time_s");
+    row.pnp = cells.number("pnp");
+    row.plan_file = cells.text("plan_file");
+    if (has_reason) row.reason = cells.text("reason");
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace segman::plot
