@@ -6,6 +6,7 @@
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/single_run.hpp"
 #include "commands.hpp"
+#include "plot/plot.hpp"
 #include "planner/planner.hpp"
 #include "scene/input_error.hpp"
 #include "world/scene_check.hpp"
@@ -37,6 +38,7 @@ struct ProtocolOptions {
   std::string tasks, filter, out, shard, resume;
   int repeats = benchmark::ProtocolParameters{}.repeats;
   int jobs = 0;  ///< 0: the number of cores
+  bool no_plots = false;
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -118,7 +120,23 @@ benchmark::SessionOptions session_options(const ProtocolOptions& o) {
   return session;
 }
 
-int report(const benchmark::ProtocolOutcome& outcome) {
+/// plots/ of a finished run folder: charts, montage, one plan picture per solved task. Drawing is
+/// a by-product: a failure is reported and never loses or changes a result.
+void write_plots(const fs::path& run_dir) {
+  try {
+    plot::PlotOptions options;
+    options.paths.scenes_dir = scenes_directory();
+    options.paths.paper_table = paper_table_path();
+    const plot::RunPlots plots = plot::render_run_plots(run_dir, run_dir / "plots", options);
+    for (const auto& note : plots.skipped) std::cerr << "segman_bench: plot skipped: " << note << "\n";
+    std::cerr << fmt::format("segman_bench: {} plots in {} ({:.2f} s)\n", plots.written.size(),
+                             (run_dir / "plots").string(), plots.seconds);
+  } catch (const std::exception& e) {
+    std::cerr << "segman_bench: plots not written: " << e.what() << "\n";
+  }
+}
+
+int report(const benchmark::ProtocolOutcome& outcome, bool plots) {
   const std::string dir = outcome.run_dir.string();
   if (outcome.session.interrupted) {
     std::cerr << fmt::format(
@@ -128,6 +146,7 @@ int report(const benchmark::ProtocolOutcome& outcome) {
         outcome.runs_recorded, outcome.runs_total, dir, dir);
     return kExitInterruptedBase + outcome.session.stop_signal;
   }
+  if (plots) write_plots(outcome.run_dir);
   std::cout << fmt::format("{} of {} runs recorded in {}; table: {}\n", outcome.runs_recorded,
                            outcome.runs_total, dir, (outcome.run_dir / "table.md").string());
   return kExitOk;
@@ -135,7 +154,7 @@ int report(const benchmark::ProtocolOutcome& outcome) {
 
 int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
   const benchmark::SessionOptions session = session_options(o);
-  if (!o.resume.empty()) return report(benchmark::resume_protocol(o.resume, session));
+  if (!o.resume.empty()) return report(benchmark::resume_protocol(o.resume, session), !o.no_plots);
 
   benchmark::ProtocolConfig config;
   config.shard = o.shard.empty() ? benchmark::Shard{} : benchmark::Shard::parse(o.shard);
@@ -154,7 +173,7 @@ int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
       config.shard.whole() ? "" : ", shard " + config.shard.to_string(), config.base_seed,
       benchmark::seed_for_repeat(config.base_seed, config.repeats - 1), config.timeout_s,
       session.jobs, dir.string());
-  return report(benchmark::start_protocol(config, dir, session));
+  return report(benchmark::start_protocol(config, dir, session), !o.no_plots);
 }
 
 }  // namespace
@@ -188,7 +207,9 @@ void add_protocol_options(CLI::App& app, Action& action,
       "--out", o->out, "the new run folder (default: results/runs/<YYYYmmdd-HHMMSS>); must not exist");
   CLI::Option* shard = app.add_option(
       "--shard", o->shard, "K/N: run only the K-th of N disjoint slices of the run list");
-  for (CLI::Option* opt : {all, tasks, filter, resume, repeats, jobs, out, shard}) {
+  CLI::Option* no_plots =
+      app.add_flag("--no-plots", o->no_plots, "do not draw plots/ (charts, montage, plans)");
+  for (CLI::Option* opt : {all, tasks, filter, resume, repeats, jobs, out, shard, no_plots}) {
     opt->group(group);
     opt->excludes("--scene");
   }

@@ -4,6 +4,7 @@
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/single_run.hpp"
 #include "commands.hpp"
+#include "plot/plot.hpp"
 #include "plan/plan_json.hpp"
 #include "scene/input_error.hpp"
 #include "world/scene_check.hpp"
@@ -38,7 +39,7 @@ std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app) {
 namespace {
 
 struct RunOptions {
-  std::string scene, plan_out, result_json;
+  std::string scene, plan_out, result_json, plot;
 };
 
 int run_once(const RunOptions& opts, const PlanningOptions& planning) {
@@ -53,6 +54,16 @@ int run_once(const RunOptions& opts, const PlanningOptions& planning) {
       save_plan(*result.plan, opts.plan_out);
     } catch (const std::invalid_argument& e) {  // NaN in an (invalid) plan: JSON cannot hold it
       std::cerr << "segman_bench: plan not written: " << e.what() << "\n";
+    }
+  }
+  if (!opts.plot.empty()) {
+    // A picture is a by-product: failing to draw it never changes the run's verdict.
+    try {
+      plot::PlotOptions options;
+      options.paths.scenes_dir = scenes_directory();
+      plot::render_scene_png(scene, result.plan, opts.plot, options);
+    } catch (const std::exception& e) {
+      std::cerr << "segman_bench: plot not written: " << e.what() << "\n";
     }
   }
   if (!opts.result_json.empty()) benchmark::save_run_report(result, opts.result_json);
@@ -74,6 +85,9 @@ void add_run_option(CLI::App& app, Action& action, std::shared_ptr<const Plannin
       "plan once on this task (name or scene file): exit 0 solved and valid, 1 not solved, 2 bad "
       "input");
   app.add_option("--plan-out", opts->plan_out, "write the plan of --scene to this JSON file")
+      ->needs(scene);
+  app.add_option("--plot", opts->plot,
+                 "draw the scene and the plan of --scene (paper Fig. 6 style) into this PNG")
       ->needs(scene);
   // The protocol runner's channel from a child run back to it (benchmark/single_run.hpp).
   app.add_option("--result-json", opts->result_json, "write the run report to this file")
