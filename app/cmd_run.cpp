@@ -5,6 +5,7 @@
 #include "benchmark/single_run.hpp"
 #include "commands.hpp"
 #include "plot/plot.hpp"
+#include "planner/segman_planner.hpp"
 #include "plan/plan_json.hpp"
 #include "scene/input_error.hpp"
 #include "world/scene_check.hpp"
@@ -39,13 +40,18 @@ std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app) {
 namespace {
 
 struct RunOptions {
-  std::string scene, plan_out, result_json, plot;
+  std::string scene, plan_out, result_json, plot, dump_search;
 };
 
 int run_once(const RunOptions& opts, const PlanningOptions& planning) {
   if (planning.planner == "all" || planning.planner.find(',') != std::string::npos)
     throw InputError("--planner", "", "a single run (--scene) takes one planner name");
   auto planner = benchmark::make_planner(planning.planner);
+  if (!opts.dump_search.empty()) {
+    auto* segman = dynamic_cast<SegmanPlanner*>(planner.get());
+    if (!segman) throw InputError("--dump-search", "", "only the segman planner has a search to dump");
+    segman->set_search_dump(opts.dump_search);
+  }
   const Scene scene = load_task_scene(resolve_scene(opts.scene));
   const benchmark::SingleRunResult result =
       benchmark::plan_once(scene, *planner, planning.planner, planning.seed, planning.timeout_s);
@@ -88,6 +94,9 @@ void add_run_option(CLI::App& app, Action& action, std::shared_ptr<const Plannin
       ->needs(scene);
   app.add_option("--plot", opts->plot,
                  "draw the scene and the plan of --scene (paper Fig. 6 style) into this PNG")
+      ->needs(scene);
+  app.add_option("--dump-search", opts->dump_search,
+                 "write SeGMan's Phase II forest (nodes, scores, LOG areas and polygons) as JSON")
       ->needs(scene);
   // The protocol runner's channel from a child run back to it (benchmark/single_run.hpp).
   app.add_option("--result-json", opts->result_json, "write the run report to this file")

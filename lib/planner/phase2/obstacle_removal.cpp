@@ -141,6 +141,13 @@ class ForwardSearch {
   /// Relocations of the k-th object of the node's subset (paper IV-B.5); returns the kept
   /// children's count.
   int relocate(SearchNode& node, int k, RelocationRecord& record);
+  /// One pick-and-place of `body` from `base` towards `subgoal`, soft positionDiff, committed
+  /// through the validator on a copy of `base`; the attempt is recorded in `record`.
+  std::optional<ManipulationState> try_relocation(const ManipulationState& base, int body,
+                                                  const Vec2& subgoal, RelocationRecord& record);
+  /// The child of `parent` in `state` (made by relocating `moved_object`), scored: S_x and the
+  /// reachability of the subset's objects (S_r, the reference multiplier).
+  SearchNode make_child(const SearchNode& parent, int moved_object, ManipulationState state);
   /// The subgoals tried for `body` (Phase2Parameters::candidate_oversampling); the World must be
   /// in the configuration the relocation starts from.
   std::vector<Vec2> subgoal_candidates(const LocalOccupancyGrid& log, int body);
@@ -266,7 +273,9 @@ NodeRecord ForwardSearch::to_record(const SearchNode& node) const {
   for (int body : tree.subset) r.positions.push_back(node.state.configuration.bodies[body]);
   const NodeStats s = stats(node);
   r.configuration_score = node.configuration_score;
-  r.reachable_objects = s.reachable_objects;
+  const bool any_known = std::any_of(node.reach.begin(), node.reach.end(),
+                                     [](const std::optional<Reach>& r) { return r.has_value(); });
+  r.reachable_objects = any_known ? s.reachable_objects : -1;
   r.reachable_other_objects = s.reachable_other_objects;
   r.subset_weight = node.subset_weight;
   r.score = node.score;
@@ -519,53 +528,10 @@ int ForwardSearch::relocate(SearchNode& node, int k, RelocationRecord& record) {
   std::vector<int> child_candidate;  // candidate index of each child
   for (const Vec2& subgoal : candidates) {
     if (deadline_.expired()) break;
-    CandidateRecord tried;
-    tried.subgoal = subgoal;
-    world_.set_configuration(base.configuration);
-    PickAndPlaceProblem problem;
-    problem.agent_start = base.configuration.agent;
-    problem.body = body;
-    problem.subgoal = subgoal;
-    problem.slices = p2_.relocation_slices;
-    problem.placement = Placement::Soft;  // IV-B.5: near an infeasible subgoal is good enough
-    problem.placement_weight = p2_.relocation_position_weight;
-    PickAndPlaceResult result;
-    {
-      ScopedTimer timer(record_.effort.relocation_s);
-      ++record_.effort.relocations;
-      result = solve_pick_and_place(world_, problem, rng_, relocation_komo_);
-    }
-    ManipulationState child_state = base;
-    if (!result.feasible) {
-      tried.reason = result.reason;
-    } else if ((result.object_final - base.configuration.bodies[body]).norm() <
-               p2_.min_relocation) {
-      tried.reason = "the object stayed where it was";
-    } else if (std::string rejected = commit_pick_and_place(child_state, world_, scene_, result);
-               !rejected.empty()) {
-      tried.reason = "validator: " + rejected;
-    } else {
-      tried.feasible = true;
-      tried.placed = result.object_final;
-    }
-    record.candidates.push_back(tried);
-    if (!tried.feasible) continue;
-
-    // The child: scored in its configuration (S_x, and S_r from the other objects' reach).
-    SearchNode child;
-    child.id = -1;  // until kept
-    child.parent = node.id;
-    child.tree = node.tree;
-    child.depth = node.depth + 1;
-    child.state = std::move(child_state);
-    child.moved_object = body;
-    child.reach.resize(tree.subset.size());
-    world_.set_configuration(child.state.configuration);
-    score_configuration(child);
-    for (std::size_t j = 0; j < tree.subset.size(); ++j) reach(child, static_cast<int>(j));
-    child.score = node_score(stats(child), p2_);
-    record.candidates.back().score = child.score;
-    children.push_back(std::move(child));
+    std::optional<ManipulationState> moved = try_relocation(base, body, subgoal, record);
+    if (!moved) continue;
+    children.push_back(make_child(node, body, std::move(*moved)));
+    record.candidates.back().score = children.back().score;
     child_candidate.push_back(static_cast<int>(record.candidates.size()) - 1);
   }
 
@@ -585,6 +551,62 @@ int ForwardSearch::relocate(SearchNode& node, int k, RelocationRecord& record) {
   spdlog::debug("phase II: node {} relocating '{}': {} candidates tried, {} feasible, {} kept",
                 node.id, record.object, record.candidates.size(), children.size(), kept);
   return kept;
+}
+
+std::optional<ManipulationState> ForwardSearch::try_relocation(const ManipulationState& base,
+                                                              int body, const Vec2& subgoal,
+                                                              RelocationRecord& record) {
+  CandidateRecord& tried = record.candidates.emplace_back();
+  tried.subgoal = subgoal;
+  world_.set_configuration(base.configuration);
+  PickAndPlaceProblem problem;
+  problem.agent_start = base.configuration.agent;
+  problem.body = body;
+  problem.subgoal = subgoal;
+  problem.slices = p2_.relocation_slices;
+  problem.placement = Placement::Soft;  // IV-B.5: near an infeasible subgoal is good enough
+  problem.placement_weight = p2_.relocation_position_weight;
+  PickAndPlaceResult result;
+  {
+    ScopedTimer timer(record_.effort.relocation_s);
+    ++record_.effort.relocations;
+    result = solve_pick_and_place(world_, problem, rng_, relocation_komo_);
+  }
+  if (!result.feasible) {
+    tried.reason = result.reason;
+    return std::nullopt;
+  }
+  if ((result.object_final - base.configuration.bodies[body]).norm() < p2_.min_relocation) {
+    tried.reason = "the object stayed where it was";
+    return std::nullopt;
+  }
+  ManipulationState moved = base;
+  if (std::string rejected = commit_pick_and_place(moved, world_, scene_, result);
+      !rejected.empty()) {
+    tried.reason = "validator: " + rejected;
+    return std::nullopt;
+  }
+  tried.feasible = true;
+  tried.placed = result.object_final;
+  return moved;
+}
+
+SearchNode ForwardSearch::make_child(const SearchNode& parent, int moved_object,
+                                     ManipulationState state) {
+  const SearchTree& tree = trees_[parent.tree];
+  SearchNode child;
+  child.id = -1;  // until kept
+  child.parent = parent.id;
+  child.tree = parent.tree;
+  child.depth = parent.depth + 1;
+  child.state = std::move(state);
+  child.moved_object = moved_object;
+  child.reach.resize(tree.subset.size());
+  world_.set_configuration(child.state.configuration);
+  score_configuration(child);
+  for (std::size_t j = 0; j < tree.subset.size(); ++j) reach(child, static_cast<int>(j));
+  child.score = node_score(stats(child), p2_);
+  return child;
 }
 
 std::vector<Vec2> ForwardSearch::subgoal_candidates(const LocalOccupancyGrid& log, int body) {

@@ -90,7 +90,7 @@ struct NodeRecord {
   Vec2 agent = Vec2::Zero();
   std::vector<Vec2> positions;  ///< of the subset's objects, in subset order
   double configuration_score = 0.0;  ///< S_x
-  int reachable_objects = -1;        ///< r of S_r = r + 1 (-1: not computed)
+  int reachable_objects = -1;        ///< r of S_r = r + 1 (-1: no reachability computed yet)
   int reachable_other_objects = 0;   ///< *ref* multiplier - 1
   double subset_weight = 0.0;        ///< S_o (discounted) at the last scoring
   double score = 0.0;                ///< node score at the last selection round
