@@ -78,7 +78,7 @@ std::vector<benchmark::ProtocolConfig::Task> select_tasks(const ProtocolOptions&
   }
   std::vector<benchmark::ProtocolConfig::Task> tasks;
   for (const auto& name : names) {
-    const fs::path file = fs::absolute(resolve_scene(name));
+    const fs::path file = fs::absolute(resolve_scene(name, "--tasks"));
     tasks.push_back({load_task_scene(file).task, file});
   }
   return tasks;

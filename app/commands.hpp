@@ -22,7 +22,8 @@ enum ExitCode : int { kExitOk = 0, kExitNegative = 1, kExitBadInput = 2 };
 std::filesystem::path scenes_directory();
 /// A scene argument is a file path (it exists, or it names a .json) or a task name in
 /// scenes_directory(). Throws InputError for an unknown task, listing the known ones.
-std::filesystem::path resolve_scene(const std::string& name_or_file);
+std::filesystem::path resolve_scene(const std::string& name_or_file,
+                                    const std::string& option = "--scene");
 /// The task files in Table I order (scenes/index.json).
 std::vector<std::string> task_names();
 

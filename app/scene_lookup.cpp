@@ -44,7 +44,7 @@ std::vector<std::string> task_names() {
   return names;
 }
 
-fs::path resolve_scene(const std::string& name_or_file) {
+fs::path resolve_scene(const std::string& name_or_file, const std::string& option) {
   const fs::path as_path(name_or_file);
   if (fs::is_regular_file(as_path)) return as_path;
   if (as_path.extension() == ".json" || name_or_file.find('/') != std::string::npos)
@@ -53,7 +53,7 @@ fs::path resolve_scene(const std::string& name_or_file) {
   if (fs::is_regular_file(in_catalogue)) return in_catalogue;
   std::string known;
   for (const auto& t : task_names()) known += (known.empty() ? "" : ", ") + t;
-  throw InputError("--scene", "", "unknown task '" + name_or_file + "' (known: " + known + ")");
+  throw InputError(option, "", "unknown task '" + name_or_file + "' (known: " + known + ")");
 }
 
 }  // namespace segman::app

@@ -23,7 +23,9 @@ void check_rejected(const std::vector<std::string>& args, const std::string& mes
 TEST_CASE("protocol CLI: bad input is exit 2 with one line", "[benchmark]") {
   check_rejected({"--all", "--planner", "no-such-planner", "--out", "/nonexistent/x"},
                  "unknown planner 'no-such-planner'");
-  check_rejected({"--tasks", "corner,nowhere", "--planner", "diag-fail"}, "unknown task 'nowhere'");
+  check_rejected({"--tasks", "corner,nowhere", "--planner", "diag-fail"},
+                 "--tasks: unknown task 'nowhere'");
+  check_rejected({"--scene", "corner", "--seed", "-3"}, "--seed");
   check_rejected({"--filter", "^zzz", "--planner", "diag-fail"}, "matches no task");
   check_rejected({"--filter", "(", "--planner", "diag-fail"}, "not a valid regular expression");
   check_rejected({"--all", "--planner", "diag-fail", "--shard", "4/3"}, "--shard");
@@ -33,13 +35,12 @@ TEST_CASE("protocol CLI: bad input is exit 2 with one line", "[benchmark]") {
   check_rejected({"--scene", "corner", "--planner", "diag-fail,diag-hang"}, "one planner");
 }
 
-TEST_CASE("protocol CLI: the default planner is SeGMan, an error until it is registered",
-          "[benchmark]") {
-  // Until issue 4's planner registers as "segman", the default must fail clearly, not pretend.
+TEST_CASE("protocol CLI: the default planner is SeGMan", "[benchmark]") {
   TempDir tmp;
   const BenchResult result = run_bench({"--scene", "corner"}, tmp.path());
-  if (result.exit_code == 2) CHECK_THAT(result.err, Catch::Contains("unknown planner 'segman'"));
-  else CHECK(result.out.rfind("corner seed=1 planner=segman ", 0) == 0);
+  INFO(result.err);
+  CHECK(result.exit_code == 0);
+  CHECK(result.out.rfind("corner seed=1 planner=segman solved ", 0) == 0);
 }
 
 TEST_CASE("protocol CLI: an existing --out folder is never overwritten", "[benchmark]") {
