@@ -25,7 +25,13 @@ std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app) {
       app.add_option("--seed", opts->seed,
                      "seed of a single run; for the protocol the base seed (run seed = seed + "
                      "repeat, repeat = 0..repeats-1)")
-          ->check(CLI::NonNegativeNumber)  // an unsigned seed: "-3" must not wrap to 2^64-3
+          // An unsigned seed: "-3" must not wrap silently to 2^64-3.
+          ->check(CLI::Validator(
+              [](std::string& value) {
+                return value.find('-') == std::string::npos ? std::string()
+                                                            : "must be a non-negative integer";
+              },
+              "UINT"))
           ->capture_default_str();
   opts->timeout_option = app.add_option("--timeout", opts->timeout_s,
                                         "seconds after which a run stops and counts as a timeout")
