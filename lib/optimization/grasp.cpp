@@ -45,13 +45,22 @@ std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, 
   const Body& b = world.scene().bodies[body];
   const Vec2 origin = world.body_position(body);
   std::vector<Vec2> raw;
-  for (const NamedBox& part : b.parts) {
-    const RoundedBox box = part_at(part, origin);
-    const Vec2 reach = box.size / 2.0 + Vec2::Constant(radius);
-    raw.push_back(box.center + Vec2(-reach.x(), 0.0));
-    raw.push_back(box.center + Vec2(reach.x(), 0.0));
-    raw.push_back(box.center + Vec2(0.0, -reach.y()));
-    raw.push_back(box.center + Vec2(0.0, reach.y()));
+  // Middles of the sides first, then their ends (offset along the side to where the flat face
+  // ends, so the contact stays flat): in a corridor only an off-centre grasp may fit beside a wall.
+  for (const bool ends : {false, true}) {
+    for (const NamedBox& part : b.parts) {
+      const RoundedBox box = part_at(part, origin);
+      const Vec2 reach = box.size / 2.0 + Vec2::Constant(radius);
+      const Vec2 flat = (box.size / 2.0 - Vec2::Constant(box.corner_radius)).cwiseMax(0.0);
+      const std::vector<double> alongs = ends ? std::vector<double>{-1.0, 1.0}
+                                              : std::vector<double>{0.0};
+      for (const double along : alongs) {
+        raw.push_back(box.center + Vec2(-reach.x(), along * flat.y()));
+        raw.push_back(box.center + Vec2(reach.x(), along * flat.y()));
+        raw.push_back(box.center + Vec2(along * flat.x(), -reach.y()));
+        raw.push_back(box.center + Vec2(along * flat.x(), reach.y()));
+      }
+    }
   }
   raw.push_back(project_to_touch(world, body, radius, agent));
 

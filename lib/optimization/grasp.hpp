@@ -15,8 +15,9 @@ namespace segman {
 Vec2 project_to_touch(const World& world, int body, double radius, Vec2 point);
 
 /// Candidate grasps of `body` at its current position: the middle of every side of every part
-/// pushed out by the agent radius (a flat contact, the most stable for a rigid carry), followed by
-/// the touch point nearest `agent` (where an agent that already holds the body stays). Candidates
+/// pushed out by the agent radius (a flat contact, the most stable for a rigid carry), then both
+/// ends of the flat part of every side (where a corridor leaves room only beside a wall), followed
+/// by the touch point nearest `agent` (where an agent that already holds the body stays). Candidates
 /// where the agent penetrates anything by more than `tolerance` are dropped; duplicates merged.
 std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, const Vec2& agent,
                                    double tolerance);

@@ -86,6 +86,9 @@ struct KomoParameters {
   /// An agent within this distance of the object already holds it (metres; the validator's
   /// touch tolerance): pick-and-place tries its current grasp first.
   double holding_distance = 1e-3;
+  /// A grasp is a pull when the direction from the object to it is within this cosine of the
+  /// carry's direction (0.5: within 60 degrees ahead); pulls are ranked after pushes.
+  double pull_cosine = 0.5;
   /// Clearance of the initial reach guess from the object when it has to go around it (metres).
   double reach_detour_clearance = 0.02;
   /// Standard deviation of the noise added to the interior of a random initialisation, metres.

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 namespace segman {
 
@@ -55,11 +56,12 @@ class PickAndPlaceSolver {
     if (problem.placement == Placement::Soft) stop_object_path_before_collision();
   }
 
-  /// Grasps to start the attempts from, best first: the caller's guess; the agent's current
-  /// grasp when it already holds the object (following a path, Algorithm 1, keeping the grasp
-  /// needs no regrasp motion, and a carry that only looks blocked in the straight initial guess
-  /// is usually bent free by the solver); then the candidate sides ranked by how many of their
-  /// initial reach and carry positions collide, then by the length of the reach.
+  /// Grasps to start the attempts from, best first: the caller's guess; then the candidate sides
+  /// ranked by how many of their initial reach and carry positions collide, pushes before pulls
+  /// (see is_pull), then the length of the reach. An agent that already holds the object with a
+  /// push grasp keeps it, first of all (following a path, Algorithm 1, keeping the grasp needs no
+  /// regrasp motion, and a carry that only looks blocked in the straight initial guess is usually
+  /// bent free by the solver).
   std::vector<Vec2> ranked_grasps() const {
     std::vector<Vec2> candidates = grasp_candidates(world_, problem_.body, radius_,
                                                     problem_.agent_start,
@@ -67,11 +69,12 @@ class PickAndPlaceSolver {
     const double start_distance =
         world_.disc_body_distance(problem_.agent_start, radius_, problem_.body).distance;
     const bool holding = std::abs(start_distance) <= params_.holding_distance;
-    std::vector<std::pair<int, double>> score;
+    std::vector<std::tuple<int, int, double>> score;
     for (const Vec2& g : candidates) {
       const double reach = (g - problem_.agent_start).norm();
-      const bool current = holding && reach <= params_.holding_distance;
-      score.emplace_back(current ? -1 : initial_collisions(g), reach);
+      const bool pull = is_pull(g);
+      const bool current = holding && reach <= params_.holding_distance && !pull;
+      score.emplace_back(current ? -1 : initial_collisions(g), pull ? 1 : 0, reach);
     }
     std::vector<std::size_t> order(candidates.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -164,6 +167,19 @@ class PickAndPlaceSolver {
     }
   }
 
+  /// A pull leads with the agent: its grasp is ahead of the object in the direction of the carry
+  /// (the first stretch of the object path). Pulled into a corridor, the object closes the way
+  /// back behind the agent, which is then shut in on the far side; a push keeps the agent on the
+  /// side it came from, connected to the rest of the world.
+  bool is_pull(const Vec2& grasp) const {
+    const Vec2 ahead = object_path_[std::min<std::size_t>(object_path_.size() - 1,
+                                                          static_cast<std::size_t>(slices_ / 2))] -
+                       body_start_;
+    const Vec2 toward = grasp - body_start_;
+    if (ahead.norm() < 1e-9 || toward.norm() < 1e-9) return false;
+    return ahead.normalized().dot(toward.normalized()) > params_.pull_cosine;
+  }
+
   /// Number of initial reach and carry positions of `grasp` where the agent collides.
   int initial_collisions(const Vec2& grasp) const {
     const std::vector<Vec2> trajectory = initial_trajectory(grasp);
@@ -235,6 +251,12 @@ PickAndPlaceResult solve(const World& world, const PickAndPlaceProblem& problem,
 }
 
 }  // namespace
+
+std::vector<Vec2> ranked_grasps(const World& world, const PickAndPlaceProblem& problem,
+                                const KomoParameters& params) {
+  check_problem(world, problem);
+  return PickAndPlaceSolver(world, problem, params).ranked_grasps();
+}
 
 PickAndPlaceResult solve_pick_and_place(const World& world, const PickAndPlaceProblem& problem,
                                         const KomoParameters& params) {

@@ -56,6 +56,12 @@ struct PickAndPlaceResult {
   int evaluations = 0;             ///< NLopt evaluations over all attempts
 };
 
+/// The grasps the attempts of solve_pick_and_place start from, best first (problem.grasp_guess,
+/// then the free candidate grasps: least colliding initial guess, pushes before pulls, shortest
+/// reach). A planner that moves the agent to a grasp by other means tries them in this order.
+std::vector<Vec2> ranked_grasps(const World& world, const PickAndPlaceProblem& problem,
+                                const KomoParameters& params);
+
 /// Solves the problem: the first attempt from problem.grasp_guess (or the best grasp side), then
 /// up to params.pick_and_place_retries more from the next best grasp sides. Deterministic.
 PickAndPlaceResult solve_pick_and_place(const World& world, const PickAndPlaceProblem& problem,

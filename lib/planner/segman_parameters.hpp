@@ -23,7 +23,7 @@ struct SegmanParameters {
   /// resamples the raw RRT path; these spacings are this implementation's choice: at level 0 a
   /// subgoal every 0.5 m (several agent diameters, so open stretches take few PnPs; Algorithm 1
   /// tries the goal first anyway), halved at each finer level.
-  std::array<double, kGranularityLevels> subgoal_spacing = {0.5, 0.25, 0.125};
+  std::array<double, kGranularityLevels> subgoal_spacing = {0.25, 0.1, 0.04};
   /// Steps per phase of the pick-and-place problem on each level (*ref* 20, 30, 50).
   std::array<int, kGranularityLevels> slices = {20, 30, 50};
   /// Outer iterations of Phase I: a new pick plan and object path each (*ref* 20).
@@ -37,6 +37,17 @@ struct SegmanParameters {
   /// A failed pick-and-place is retried from every free grasp side of the goal object reached by
   /// a Bi-RRT transit; grasps closer than this to the agent are the one just tried, metres.
   double regrasp_min_distance = 0.05;
+  /// How far along the object path past a subgoal the direction of the next carry is taken, for
+  /// the check that a pick-and-place does not shut the agent in (HybridManipulation::
+  /// can_carry_on), metres: about one object length.
+  double trap_lookahead = 0.3;
+  /// Clearance the agent's way back must keep in that check, metres (the Bi-RRT's interior
+  /// states grown by it, see RrtParameters::motion_resolution).
+  double trap_clearance = 0.01;
+  /// A step-1 subgoal that cannot be reached directly is tried around a corner (two axis-aligned
+  /// carries, HybridManipulation::place_around_corner) when it is off the object's position by at
+  /// least this much along both axes, metres.
+  double corner_min_offset = 0.01;
 
   // ---- The primitives. ----
   RrtParameters pick_path = RrtParameters::pick_path();

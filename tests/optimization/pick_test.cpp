@@ -72,19 +72,26 @@ TEST_CASE("pick with restarts is deterministic for a seed", "[optimization][pick
   CHECK(first.tries == second.tries);
 }
 
-TEST_CASE("grasp candidates of the Corner object are its two free faces", "[optimization][pick]") {
+TEST_CASE("grasp candidates of the Corner object are on its two free faces", "[optimization][pick]") {
   const Scene scene = test::corner();
   const World world(scene);
   const std::vector<Vec2> candidates =
       grasp_candidates(world, scene.goal_object_index(), 0.2, Vec2(0.0, 0.0), 5e-4);
-  // Left (1.25, -1.6) and top (1.6, -1.25) face midpoints; the right and bottom ones are in the
-  // walls; the point nearest the agent at the origin is the top-left corner's touch point.
-  REQUIRE(candidates.size() == 3u);
+  // The 0.3 m object at (1.6, -1.6), corner radius 0.02: left (1.25, -1.6) and top (1.6, -1.25)
+  // face midpoints (the right and bottom ones are in the walls), then the ends of the flat part
+  // of those faces, 0.15 - 0.02 = 0.13 m along them; last the point nearest the agent at the
+  // origin, the top-left corner's touch point.
+  REQUIRE(candidates.size() == 7u);
   CHECK((candidates[0] - Vec2(1.25, -1.6)).norm() < 1e-9);
   CHECK((candidates[1] - Vec2(1.6, -1.25)).norm() < 1e-9);
+  CHECK((candidates[2] - Vec2(1.25, -1.73)).norm() < 1e-9);
+  CHECK((candidates[3] - Vec2(1.47, -1.25)).norm() < 1e-9);
+  CHECK((candidates[4] - Vec2(1.25, -1.47)).norm() < 1e-9);
+  CHECK((candidates[5] - Vec2(1.73, -1.25)).norm() < 1e-9);
   const Vec2 corner_centre(1.6 - 0.13, -1.6 + 0.13);  // centre of the rounded corner's arc
-  CHECK((candidates[2] - corner_centre).norm() == Approx(0.22).margin(1e-6));
-  CHECK(std::abs(world.disc_body_distance(candidates[2], 0.2, 0).distance) < 1e-6);
+  CHECK((candidates[6] - corner_centre).norm() == Approx(0.22).margin(1e-6));
+  for (const Vec2& grasp : candidates)
+    CHECK(std::abs(world.disc_body_distance(grasp, 0.2, 0).distance) < 1e-6);
 }
 
 TEST_CASE("pick rejects an unknown body", "[optimization][pick]") {

@@ -1,6 +1,7 @@
 #include "planner/phase1/hybrid_manipulation.hpp"
 
 #include "motion/bi_rrt.hpp"
+#include "optimization/clearance.hpp"
 #include "optimization/grasp.hpp"
 #include "optimization/pick_and_place.hpp"
 #include "planner/phase1/adaptive_subgoal_selection.hpp"
@@ -21,10 +22,14 @@ HybridManipulation::HybridManipulation(const Scene& scene, World& world,
       params_(params),
       rng_(rng),
       deadline_(deadline),
-      goal_object_(scene.goal_object_index()) {}
+      goal_object_(scene.goal_object_index()),
+      single_attempt_(params.komo) {
+  single_attempt_.pick_and_place_retries = 0;
+}
 
 PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
   using Kind = PhaseOneOutcome::Kind;
+  home_ = state.configuration.agent;
   for (int iteration = 0; iteration < params_.max_outer_iterations; ++iteration) {
     if (deadline_.expired()) return {Kind::Timeout, "deadline expired in Phase I"};
     // 1. Pick plan (IV-A.1).
@@ -89,10 +94,19 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
                 path.waypoints().size(), path.length(), subgoals.size() - 1, level);
 
   const auto try_subgoal = [&](int from, int to) {
-    const bool feasible = place_goal_object(state, path.at(subgoals[to]),
-                                            path.between(subgoals[from], subgoals[to]), level);
-    spdlog::debug("phase I: subgoal {} of {} (step {}) {}", to, subgoals.size() - 1, to - from,
-                  feasible ? "feasible" : "infeasible");
+    // Where the path goes on from this subgoal: the carry must leave the agent a way to it.
+    const double ahead = std::min(path.length(), subgoals[to] + params_.trap_lookahead);
+    const Vec2 onward = path.at(ahead) - path.at(subgoals[to]);
+    const Vec2 subgoal = path.at(subgoals[to]);
+    bool feasible =
+        place_goal_object(state, subgoal, path.between(subgoals[from], subgoals[to]), level, onward);
+    if (!feasible && to - from == 1) feasible = place_around_corner(state, subgoal, level, onward);
+    const Vec2 object = world_.body_position(goal_object_);
+    spdlog::debug("phase I: subgoal {} of {} (step {}) {}; object at ({:.3f}, {:.3f}), agent at "
+                  "({:.3f}, {:.3f})",
+                  to, subgoals.size() - 1, to - from, feasible ? "feasible" : "infeasible",
+                  object.x(), object.y(), state.configuration.agent.x(),
+                  state.configuration.agent.y());
     return feasible;
   };
   const SubgoalSelection selection = select_subgoals_adaptively(
@@ -119,7 +133,8 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
 }
 
 bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2& subgoal,
-                                           const std::vector<Vec2>& carry_guess, int level) {
+                                           const std::vector<Vec2>& carry_guess, int level,
+                                           const Vec2& onward) {
   if (deadline_.expired()) return false;
   PickAndPlaceProblem problem;
   problem.agent_start = state.configuration.agent;
@@ -128,25 +143,33 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
   problem.slices = params_.slices[level];
   problem.placement = Placement::Hard;
   problem.object_path_guess = carry_guess;
-  if (solve_and_commit(state, problem)) return true;
+  if (solve_and_commit(state, problem, onward, params_.komo)) return true;
 
   // The reach phase of one pick-and-place only bends the agent's motion locally. Where the carry
   // needs a grasp on another side of the object (a turn in a corridor), reach that side through
   // the free space first: a Bi-RRT transit to each free grasp, then the pick-and-place from it.
   const Vec2 agent = state.configuration.agent;
-  for (const Vec2& grasp : grasp_candidates(world_, goal_object_, scene_.agent.radius, agent,
-                                            params_.komo.penetration_tolerance)) {
+  for (const Vec2& grasp : ranked_grasps(world_, problem, params_.komo)) {
     if (deadline_.expired()) return false;
     if ((grasp - agent).norm() < params_.regrasp_min_distance) continue;  // the grasp just tried
     RrtParameters rrt = params_.pick_path;
     rrt.seed = rng_();
     const PathResult path = plan_agent_path(world_, agent, grasp, 0, rrt);
-    if (!path.found) continue;
+    if (!path.found) {
+      spdlog::debug("phase I: regrasp at ({:.3f}, {:.3f}): no transit from ({:.3f}, {:.3f}) ({})",
+                    grasp.x(), grasp.y(), agent.x(), agent.y(), path.failure);
+      continue;
+    }
     ManipulationState trial = state;
-    if (!commit_transit(trial, scene_, path.waypoints).empty()) continue;
+    if (const std::string rejected = commit_transit(trial, scene_, path.waypoints);
+        !rejected.empty()) {
+      spdlog::debug("phase I: regrasp transit rejected by the validator: {}", rejected);
+      continue;
+    }
     problem.agent_start = grasp;
     problem.grasp_guess = grasp;
-    if (solve_and_commit(trial, problem)) {
+    // One attempt: the grasp is given, retries from other sides are what the transits are for.
+    if (solve_and_commit(trial, problem, onward, single_attempt_)) {
       spdlog::debug("phase I: regrasped at ({:.3f}, {:.3f}) through the free space", grasp.x(),
                     grasp.y());
       state = std::move(trial);
@@ -156,20 +179,71 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
   return false;
 }
 
+bool HybridManipulation::place_around_corner(ManipulationState& state, const Vec2& subgoal,
+                                             int level, const Vec2& onward) {
+  const Vec2 object = world_.body_position(goal_object_);
+  const Vec2 move = subgoal - object;
+  if (std::min(std::abs(move.x()), std::abs(move.y())) < params_.corner_min_offset) return false;
+  const MovingShape footprint = MovingShape::object(goal_object_);
+  for (const Vec2& corner : {Vec2(subgoal.x(), object.y()), Vec2(object.x(), subgoal.y())}) {
+    if (deadline_.expired()) return false;
+    if (!is_free(world_, footprint, corner, 0.0)) continue;
+    ManipulationState trial = state;
+    if (place_goal_object(trial, corner, {object, corner}, level, subgoal - corner) &&
+        place_goal_object(trial, subgoal, {corner, subgoal}, level, onward)) {
+      spdlog::debug("phase I: reached ({:.3f}, {:.3f}) around the corner ({:.3f}, {:.3f})",
+                    subgoal.x(), subgoal.y(), corner.x(), corner.y());
+      state = std::move(trial);
+      return true;
+    }
+    world_.set_configuration(state.configuration);
+  }
+  return false;
+}
+
 bool HybridManipulation::solve_and_commit(ManipulationState& state,
-                                          const PickAndPlaceProblem& problem) {
-  const PickAndPlaceResult result = solve_pick_and_place(world_, problem, rng_, params_.komo);
+                                          const PickAndPlaceProblem& problem, const Vec2& onward,
+                                          const KomoParameters& komo) {
+  const PickAndPlaceResult result = solve_pick_and_place(world_, problem, rng_, komo);
   if (!result.feasible) {
     spdlog::debug("phase I: pick-and-place to ({:.3f}, {:.3f}) infeasible: {}",
                   problem.subgoal.x(), problem.subgoal.y(), result.reason);
     return false;
   }
-  if (const std::string rejected = commit_pick_and_place(state, world_, scene_, result);
+  ManipulationState trial = state;
+  if (const std::string rejected = commit_pick_and_place(trial, world_, scene_, result);
       !rejected.empty()) {
     spdlog::warn("phase I: a feasible pick-and-place was rejected by the validator: {}", rejected);
     return false;
   }
+  if (!can_carry_on(trial, onward)) {
+    spdlog::debug("phase I: pick-and-place to ({:.3f}, {:.3f}) would shut the agent in: no "
+                  "way back to where it started",
+                  problem.subgoal.x(), problem.subgoal.y());
+    world_.set_configuration(state.configuration);
+    return false;
+  }
+  state = std::move(trial);
   return true;
+}
+
+bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2& onward) {
+  if (onward.norm() < 1e-9) return true;  // the goal: nothing left to carry
+  const Vec2 agent = state.configuration.agent;
+  const MovingShape disc = MovingShape::agent(scene_.agent.radius);
+  bool any_free = false;
+  for (const Vec2& home : {home_, scene_.agent.position}) {
+    if (!is_free(world_, disc, home, params_.komo.penetration_tolerance)) continue;
+    any_free = true;
+    if ((home - agent).norm() < 1e-9) return true;
+    RrtParameters rrt = params_.pick_path;
+    rrt.seed = rng_();
+    // The way back must keep the clearance: a gap the agent fits through only to a millimetre
+    // is no way for the Bi-RRT and the optimizer to come back through.
+    rrt.motion_resolution = 2.0 * params_.trap_clearance;
+    if (plan_agent_path(world_, agent, home, 0, rrt).found) return true;
+  }
+  return !any_free;  // both covered (by the object, say): no evidence of a trap
 }
 
 }  // namespace segman

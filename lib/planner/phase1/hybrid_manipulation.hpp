@@ -47,10 +47,25 @@ class HybridManipulation {
   Following follow_object_path(ManipulationState& state, int level,
                                std::vector<RoundedBox>& blockers);
   /// One pick-and-place of the goal object to `subgoal`, its carry seeded with `carry_guess`.
+  /// `onward`: where the object path goes on from the subgoal (zero at the goal).
   bool place_goal_object(ManipulationState& state, const Vec2& subgoal,
-                         const std::vector<Vec2>& carry_guess, int level);
-  /// solve_pick_and_place, then commit_pick_and_place (the validator) when feasible.
-  bool solve_and_commit(ManipulationState& state, const PickAndPlaceProblem& problem);
+                         const std::vector<Vec2>& carry_guess, int level, const Vec2& onward);
+  /// solve_pick_and_place, then commit_pick_and_place (the validator) when feasible, unless the
+  /// result fails can_carry_on (then the state and the World are left as they were).
+  bool solve_and_commit(ManipulationState& state, const PickAndPlaceProblem& problem,
+                        const Vec2& onward, const KomoParameters& komo);
+  /// A diagonal step the object cannot make in one carry (the path cuts the corner of a corridor
+  /// turn, where no grasp can push both ways at once) made as two axis-aligned carries through
+  /// the corner (subgoal.x, object.y) or (object.x, subgoal.y): two pick-and-places. Nothing
+  /// rotates and every wall is axis-aligned, so a turn of a corridor is such a corner.
+  bool place_around_corner(ManipulationState& state, const Vec2& subgoal, int level,
+                           const Vec2& onward);
+  /// Whether, in `state` (the World in its configuration), the agent can still get back to where
+  /// it stood when this Phase I run started, or to its initial position (a Bi-RRT query). A carry
+  /// that pulls the object into a corridor leaves the agent shut in beyond it (Maze Easy: in the
+  /// crossing, the object behind it in the only way back), and no later pick-and-place can undo
+  /// that. Always true when `onward` is zero (the goal is reached) or both points are covered.
+  bool can_carry_on(const ManipulationState& state, const Vec2& onward);
 
   const Scene& scene_;
   World& world_;
@@ -58,7 +73,9 @@ class HybridManipulation {
   std::mt19937_64& rng_;
   const Deadline& deadline_;
   int goal_object_;
-  Vec2 stuck_at_ = Vec2::Zero();  ///< the subgoal the last failed following could not reach
+  Vec2 stuck_at_ = Vec2::Zero();
+  Vec2 home_ = Vec2::Zero();      ///< the agent's position when run() started
+  KomoParameters single_attempt_;  ///< params.komo without retries (a given grasp)  ///< the subgoal the last failed following could not reach
 };
 
 }  // namespace segman
