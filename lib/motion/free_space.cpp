@@ -47,11 +47,22 @@ ObjectFreeSpace::ObjectFreeSpace(const World& world, int body, const Vec2& goal,
       inflated_(object_as_agent_footprint(world.scene(), body,
                                           parameters.object_min_side_in_agent_diameters)),
       ignore_(options.passable | body_bit(body)),
-      blockers_(options.blockers) {}
+      blockers_(options.blockers) {
+  // An end where the inflated footprint fits needs no zone: the path then keeps the room for the
+  // agent right from the start (a zone in a corridor lets the first subgoals stray to where the
+  // agent beside the object has none).
+  const auto inflated_fits = [&](const Vec2& q) {
+    RoundedBox box = inflated_;
+    box.center += q;
+    return !world_.box_collides(box, ignore_, parameters.endpoint_tolerance);
+  };
+  start_zone_ = !inflated_fits(start_);
+  goal_zone_ = !inflated_fits(goal_);
+}
 
 RoundedBox ObjectFreeSpace::footprint_at(const Vec2& q, double margin) const {
-  const bool in_own_zone =
-      (q - start_).norm() < own_zone_radius_ || (q - goal_).norm() < own_zone_radius_;
+  const bool in_own_zone = (start_zone_ && (q - start_).norm() < own_zone_radius_) ||
+                           (goal_zone_ && (q - goal_).norm() < own_zone_radius_);
   RoundedBox box = grown(in_own_zone ? own_ : inflated_, margin);
   box.center += q;
   return box;

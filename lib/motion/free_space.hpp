@@ -82,7 +82,9 @@ class ObjectFreeSpace final : public FreeSpace {
   const World& world_;
   int body_;
   Vec2 start_, goal_;
-  double own_zone_radius_;  ///< around start_ and goal_
+  double own_zone_radius_;  ///< around start_ and goal_ ...
+  bool start_zone_ = true;  ///< ... where the inflated footprint does not fit
+  bool goal_zone_ = true;
   RoundedBox own_;          ///< the body's own footprint, relative to its origin
   RoundedBox inflated_;     ///< the object-as-agent footprint, relative to its origin
   BodyMask ignore_;         ///< passable bodies and the moving body itself

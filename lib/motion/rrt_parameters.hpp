@@ -61,9 +61,9 @@ struct RrtParameters {
   /// only inflates objects whose largest side is below its agent size value (0.2 m).
   double object_min_side_in_agent_diameters = 1.0;
   /// ... except within this many agent diameters of the start and of the goal, where the object's
-  /// own footprint is used: the task puts the object there whatever room it leaves (PCG 1/2 put
-  /// the goal 0.15 m from a wall, less than an inflated half side), and the agent reaches it from
-  /// the open side. The inflation is a heuristic for the agent's room; collision-freedom of the
+  /// own footprint is used when the inflated one does not fit there: the task puts the object
+  /// there whatever room it leaves (PCG 1/2 put the goal 0.15 m from a wall, less than an inflated
+  /// half side), and the agent reaches it from the open side. The inflation is a heuristic for the agent's room; collision-freedom of the
   /// object itself holds everywhere, since its own footprint is inside the inflated one.
   double object_own_footprint_zone_in_agent_diameters = 1.0;
 

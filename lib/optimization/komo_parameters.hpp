@@ -86,6 +86,10 @@ struct KomoParameters {
   /// An agent within this distance of the object already holds it (metres; the validator's
   /// touch tolerance): pick-and-place tries its current grasp first.
   double holding_distance = 1e-3;
+  /// Directions around the object sampled for touch points when no side candidate fits both ends
+  /// of a hard carry (1 degree apart: ~7 mm along a side 0.38 m from the centre, finer than the
+  /// few centimetres of room a corridor may leave beside the object).
+  int touch_samples = 360;
   /// A grasp is a pull when the direction from the object to it is within this cosine of the
   /// carry's direction (0.5: within 60 degrees ahead); pulls are ranked after pushes.
   double pull_cosine = 0.5;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <sstream>
 #include <tuple>
@@ -58,7 +59,7 @@ class PickAndPlaceSolver {
 
   /// Grasps to start the attempts from, best first: the caller's guess; then the candidate sides
   /// ranked by how many of their initial reach and carry positions collide, pushes before pulls
-  /// (see is_pull), then the length of the reach. An agent that already holds the object with a
+  /// among equals (see is_pull), then by the length of the reach. An agent that already holds the object with a
   /// push grasp keeps it, first of all (following a path, Algorithm 1, keeping the grasp needs no
   /// regrasp motion, and a carry that only looks blocked in the straight initial guess is usually
   /// bent free by the solver).
@@ -66,6 +67,17 @@ class PickAndPlaceSolver {
     std::vector<Vec2> candidates = grasp_candidates(world_, problem_.body, radius_,
                                                     problem_.agent_start,
                                                     params_.penetration_tolerance);
+    if (problem_.placement == Placement::Hard &&
+        std::none_of(candidates.begin(), candidates.end(),
+                     [&](const Vec2& g) { return fits_both_ends(g); })) {
+      // No side candidate keeps the carried agent out of the walls at both ends. The solver may
+      // still slide the grasp along a side, so they stay, after the touch points that do fit;
+      // when none fits anywhere, no rigid carry can make the placement (solve() stops there).
+      std::vector<Vec2> fitting = end_fitting_touch_points();
+      if (fitting.empty()) return {};
+      fitting.insert(fitting.end(), candidates.begin(), candidates.end());
+      candidates = std::move(fitting);
+    }
     const double start_distance =
         world_.disc_body_distance(problem_.agent_start, radius_, problem_.body).distance;
     const bool holding = std::abs(start_distance) <= params_.holding_distance;
@@ -167,6 +179,35 @@ class PickAndPlaceSolver {
     }
   }
 
+  /// Whether the agent grasping at `grasp` and carrying the object rigidly is collision-free at
+  /// both ends of a hard placement: at the grasp, and with the object at the subgoal. The carry
+  /// between may bend, but a rigid carry cannot change its ends.
+  bool fits_both_ends(const Vec2& grasp) const {
+    const MovingShape compound = MovingShape::carrying(radius_, problem_.body, body_start_ - grasp);
+    return is_free(world_, compound, grasp, params_.penetration_tolerance) &&
+           is_free(world_, compound, grasp + (problem_.subgoal - body_start_),
+                   params_.penetration_tolerance);
+  }
+
+  /// Touch points all around the object (params.touch_samples directions from its centre,
+  /// projected onto the touch curve) that pass fits_both_ends, nearest the agent first. Empty:
+  /// no rigid carry can make the hard placement, whatever the grasp.
+  std::vector<Vec2> end_fitting_touch_points() const {
+    const BodyBounds bounds = body_bounds(world_, problem_.body);
+    const double distance = bounds.half_size.norm() + radius_;
+    std::vector<Vec2> fitting;
+    for (int k = 0; k < params_.touch_samples; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / params_.touch_samples;
+      const Vec2 g = project_to_touch(world_, problem_.body, radius_,
+                                      bounds.center + distance * Vec2(std::cos(a), std::sin(a)));
+      if (fits_both_ends(g)) fitting.push_back(g);
+    }
+    std::stable_sort(fitting.begin(), fitting.end(), [&](const Vec2& a, const Vec2& b) {
+      return (a - problem_.agent_start).norm() < (b - problem_.agent_start).norm();
+    });
+    return fitting;
+  }
+
   /// A pull leads with the agent: its grasp is ahead of the object in the direction of the carry
   /// (the first stretch of the object path). Pulled into a corridor, the object closes the way
   /// back behind the agent, which is then shut in on the far side; a push keeps the agent on the
@@ -230,6 +271,12 @@ PickAndPlaceResult solve(const World& world, const PickAndPlaceProblem& problem,
   check_problem(world, problem);
   const PickAndPlaceSolver solver(world, problem, params);
   const std::vector<Vec2> grasps = solver.ranked_grasps();
+  if (problem.placement == Placement::Hard && grasps.empty()) {
+    PickAndPlaceResult none;
+    none.body = problem.body;
+    none.reason = "no grasp leaves the agent free at both ends of the carry";
+    return none;
+  }
   const int attempts = 1 + std::max(0, params.pick_and_place_retries);
   PickAndPlaceResult result;
   result.reason = "no grasp of the object is free";

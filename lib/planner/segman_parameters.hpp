@@ -26,6 +26,11 @@ struct SegmanParameters {
   std::array<double, kGranularityLevels> subgoal_spacing = {0.25, 0.1, 0.04};
   /// Steps per phase of the pick-and-place problem on each level (*ref* 20, 30, 50).
   std::array<int, kGranularityLevels> slices = {20, 30, 50};
+  /// ... but a short pick-and-place gets fewer (HybridManipulation::slices_for): one step per
+  /// slice_step metres of the longer of its reach and carry, at least min_slices. This
+  /// implementation's choice: SLSQP's dense QP grows with the cube of the variables.
+  double slice_step = 0.01;
+  int min_slices = 10;
   /// Outer iterations of Phase I: a new pick plan and object path each (*ref* 20).
   int max_outer_iterations = 20;
   /// Grasps tried for the pick plan, each connected to the agent by Bi-RRT (paper IV-A.1 "trial
@@ -44,6 +49,9 @@ struct SegmanParameters {
   /// Clearance the agent's way back must keep in that check, metres (the Bi-RRT's interior
   /// states grown by it, see RrtParameters::motion_resolution).
   double trap_clearance = 0.01;
+  /// Cell side of the reachability grid that screens regrasp transits and the way back before a
+  /// Bi-RRT is paid for, metres (HybridManipulation::reachability; ~40 000 disc checks, ~12 ms).
+  double reachability_cell = 0.02;
   /// A step-1 subgoal that cannot be reached directly is tried around a corner (two axis-aligned
   /// carries, HybridManipulation::place_around_corner) when it is off the object's position by at
   /// least this much along both axes, metres.

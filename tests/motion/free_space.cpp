@@ -115,9 +115,18 @@ TEST_CASE("object-as-agent space uses the own footprint near the start and the g
   CHECK(space.is_free(Vec2(0.65, 1.79)));
   CHECK_FALSE(space.is_free(Vec2(0.55, 1.79)));
   CHECK(space.footprint_at(Vec2(0.55, 1.79)).size.x() == Approx(0.4));
-  // The same zone around the start (the body's current position).
-  CHECK(space.footprint_at(Vec2(1.5, -1.2)).size.x() == Approx(0.3));
-  CHECK(space.footprint_at(Vec2(1.5, -1.0)).size.x() == Approx(0.4));
+  // The inflated footprint fits at the start (1.5, -1.5): no zone there.
+  CHECK(space.footprint_at(Vec2(1.5, -1.4)).size.x() == Approx(0.4));
+}
+
+TEST_CASE("the start zone applies only where the inflated footprint does not fit") {
+  Scene scene = test::empty_arena();
+  scene.bodies[0].position = Vec2(1.5, -1.79);  // 0.01 m above the bottom wall's face (-1.95)
+  const World world(scene);
+  const ObjectFreeSpace space(world, 0, Vec2(-1.0, 0.0), {}, RrtParameters{});
+  CHECK(space.is_free(Vec2(1.5, -1.79)));
+  CHECK(space.footprint_at(Vec2(1.5, -1.6)).size.x() == Approx(0.3));
+  CHECK(space.footprint_at(Vec2(1.5, -1.3)).size.x() == Approx(0.4));
 }
 
 TEST_CASE("densify bounds the spacing and keeps the original points") {

@@ -132,8 +132,10 @@ TEST_CASE("hard placement inside a wall is infeasible with a reason",
   std::mt19937_64 rng(7);
   const PickAndPlaceResult result = solve_pick_and_place(world, problem, rng, KomoParameters{});
   CHECK_FALSE(result.feasible);
-  CHECK_FALSE(result.reason.empty());
-  CHECK(result.attempts == 3);
+  // The object's centre at y = -2.0 is inside the bottom wall: no touch point keeps the carried
+  // compound free at the end, so no solver attempt is spent.
+  CHECK(result.reason == "no grasp leaves the agent free at both ends of the carry");
+  CHECK(result.attempts == 0);
   CHECK_THROWS_AS(to_plan_segments(result, scene), std::invalid_argument);
 }
 

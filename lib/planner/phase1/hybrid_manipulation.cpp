@@ -1,6 +1,8 @@
 #include "planner/phase1/hybrid_manipulation.hpp"
 
 #include "motion/bi_rrt.hpp"
+#include "motion/polyline.hpp"
+#include "motion/reachability_grid.hpp"
 #include "optimization/clearance.hpp"
 #include "optimization/grasp.hpp"
 #include "optimization/pick_and_place.hpp"
@@ -10,6 +12,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace segman {
@@ -34,7 +37,7 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
     if (deadline_.expired()) return {Kind::Timeout, "deadline expired in Phase I"};
     // 1. Pick plan (IV-A.1).
     const PickPlan pick = find_pick_plan(world_, state.configuration.agent, goal_object_, 0,
-                                         params_, rng_, deadline_);
+                                         params_, rng_, deadline_, &reachability());
     if (!pick.found) {
       if (deadline_.expired()) return {Kind::Timeout, "deadline expired in the pick plan"};
       return {Kind::AgentCannotReachGoalObject, "no pick plan for the goal object: " + pick.reason};
@@ -140,7 +143,7 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
   problem.agent_start = state.configuration.agent;
   problem.body = goal_object_;
   problem.subgoal = subgoal;
-  problem.slices = params_.slices[level];
+  problem.slices = slices_for(level, state.configuration.agent, path_length(carry_guess));
   problem.placement = Placement::Hard;
   problem.object_path_guess = carry_guess;
   if (solve_and_commit(state, problem, onward, params_.komo)) return true;
@@ -152,6 +155,11 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
   for (const Vec2& grasp : ranked_grasps(world_, problem, params_.komo)) {
     if (deadline_.expired()) return false;
     if ((grasp - agent).norm() < params_.regrasp_min_distance) continue;  // the grasp just tried
+    if (!reachability().may_connect(agent, grasp)) {
+      spdlog::debug("phase I: regrasp at ({:.3f}, {:.3f}): not in the agent's free component",
+                    grasp.x(), grasp.y());
+      continue;
+    }
     RrtParameters rrt = params_.pick_path;
     rrt.seed = rng_();
     const PathResult path = plan_agent_path(world_, agent, grasp, 0, rrt);
@@ -177,6 +185,26 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
     }
   }
   return false;
+}
+
+const ReachabilityGrid& HybridManipulation::reachability() {
+  // Phase I moves only the goal object: its position is the configuration's key.
+  const Vec2 object = world_.body_position(goal_object_);
+  if (!grid_ || grid_object_ != object) {
+    grid_.emplace(world_, 0, params_.reachability_cell);
+    grid_object_ = object;
+  }
+  return *grid_;
+}
+
+int HybridManipulation::slices_for(int level, const Vec2& agent, double carry_length) const {
+  // The reach is at least the gap between the agent and the object's bounding circle.
+  const BodyBounds bounds = body_bounds(world_, goal_object_);
+  const double reach = std::max(0.0, (agent - bounds.center).norm() - bounds.half_size.norm() -
+                                         scene_.agent.radius);
+  const int needed =
+      static_cast<int>(std::ceil(std::max(reach, carry_length) / params_.slice_step));
+  return std::clamp(needed, params_.min_slices, params_.slices[level]);
 }
 
 bool HybridManipulation::place_around_corner(ManipulationState& state, const Vec2& subgoal,
@@ -236,6 +264,7 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
     if (!is_free(world_, disc, home, params_.komo.penetration_tolerance)) continue;
     any_free = true;
     if ((home - agent).norm() < 1e-9) return true;
+    if (!reachability().may_connect(agent, home)) continue;
     RrtParameters rrt = params_.pick_path;
     rrt.seed = rng_();
     // The way back must keep the clearance: a gap the agent fits through only to a millimetre

@@ -10,11 +10,14 @@
 // has no path to the goal.
 #pragma once
 
+#include "motion/reachability_grid.hpp"
+
 #include "planner/manipulation_state.hpp"
 #include "planner/planner.hpp"
 #include "planner/segman_parameters.hpp"
 #include "world/world.hpp"
 
+#include <optional>
 #include <random>
 #include <string>
 
@@ -54,6 +57,14 @@ class HybridManipulation {
   /// result fails can_carry_on (then the state and the World are left as they were).
   bool solve_and_commit(ManipulationState& state, const PickAndPlaceProblem& problem,
                         const Vec2& onward, const KomoParameters& komo);
+  /// The agent's free-space components in the World's current configuration (cached while the
+  /// goal object stays put): regrasp transits and the way back are not searched for across them.
+  const ReachabilityGrid& reachability();
+  /// Steps per phase of a pick-and-place: SegmanParameters::slices[level] at most, but no more
+  /// than the longer of the reach and the carry needs at slice_step per step (min_slices at
+  /// least). A few-centimetre step at the finest level then costs a small program, not a
+  /// 200-variable one whose dense SQP dominates the run time.
+  int slices_for(int level, const Vec2& agent, double carry_length) const;
   /// A diagonal step the object cannot make in one carry (the path cuts the corner of a corridor
   /// turn, where no grasp can push both ways at once) made as two axis-aligned carries through
   /// the corner (subgoal.x, object.y) or (object.x, subgoal.y): two pick-and-places. Nothing
@@ -75,7 +86,9 @@ class HybridManipulation {
   int goal_object_;
   Vec2 stuck_at_ = Vec2::Zero();
   Vec2 home_ = Vec2::Zero();      ///< the agent's position when run() started
-  KomoParameters single_attempt_;  ///< params.komo without retries (a given grasp)  ///< the subgoal the last failed following could not reach
+  KomoParameters single_attempt_;
+  std::optional<ReachabilityGrid> grid_;
+  Vec2 grid_object_ = Vec2::Zero();  ///< the goal object's position grid_ was built for  ///< params.komo without retries (a given grasp)  ///< the subgoal the last failed following could not reach
 };
 
 }  // namespace segman

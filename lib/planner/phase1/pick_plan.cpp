@@ -1,9 +1,12 @@
 #include "planner/phase1/pick_plan.hpp"
 
 #include "motion/bi_rrt.hpp"
+#include "optimization/grasp.hpp"
 #include "optimization/pick.hpp"
 
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
 
 namespace segman {
 
@@ -22,9 +25,19 @@ Vec2 grasp_guess_facing(const World& world, const Vec2& agent, int body) {
 
 PickPlan find_pick_plan(const World& world, const Vec2& agent, int body, BodyMask passable,
                         const SegmanParameters& params, std::mt19937_64& rng,
-                        const Deadline& deadline) {
+                        const Deadline& deadline, const ReachabilityGrid* grid) {
   PickPlan out;
   const std::string& name = world.scene().bodies[body].name;
+  std::vector<Vec2> reachable_sides;
+  if (grid != nullptr) {
+    for (const Vec2& side : grasp_candidates(world, body, world.scene().agent.radius, agent,
+                                             params.komo.penetration_tolerance))
+      if (grid->may_connect(agent, side)) reachable_sides.push_back(side);
+    std::stable_sort(reachable_sides.begin(), reachable_sides.end(),
+                     [&](const Vec2& a, const Vec2& b) {
+                       return (a - agent).norm() < (b - agent).norm();
+                     });
+  }
   for (int trial = 0; trial < params.pick_plan_trials && !deadline.expired(); ++trial) {
     ++out.trials;
     PickProblem problem;
@@ -32,7 +45,9 @@ PickPlan find_pick_plan(const World& world, const Vec2& agent, int body, BodyMas
     // Trial 0 starts from the facing side; later trials let solve_pick restart from random
     // touch points (its tries after the first are random), seeded from the run's generator.
     problem.initial_guess = grasp_guess_facing(world, agent, body);
-    if (trial > 0) {
+    if (trial < static_cast<int>(reachable_sides.size())) {
+      problem.initial_guess = reachable_sides[trial];
+    } else if (trial > 0) {
       std::uniform_real_distribution<double> angle(0.0, 6.283185307179586);
       const double a = angle(rng);
       problem.initial_guess = world.body_position(body) + Vec2(std::cos(a), std::sin(a));
@@ -41,6 +56,12 @@ PickPlan find_pick_plan(const World& world, const Vec2& agent, int body, BodyMas
     if (!grasp.feasible) {
       spdlog::debug("pick plan '{}': grasp trial {} infeasible ({})", name, trial, grasp.reason);
       out.reason = "no feasible grasp: " + grasp.reason;
+      continue;
+    }
+    if (grid != nullptr && !grid->may_connect(agent, grasp.grasp)) {
+      spdlog::debug("pick plan '{}': grasp trial {} at ({:.3f}, {:.3f}) is not in the agent's free "
+                    "component", name, trial, grasp.grasp.x(), grasp.grasp.y());
+      out.reason = "no agent path to the grasp: not in the agent's free component";
       continue;
     }
     RrtParameters rrt = params.pick_path;
