@@ -55,11 +55,13 @@ struct RrtParameters {
   double endpoint_tolerance = 1e-3;
 
   /// Object-as-agent footprint (*ref* make_agent): each side of the goal object's footprint is
-  /// raised to at least this many agent diameters. One diameter is the narrowest cross-section of
-  /// agent + carried object (agent in line behind the object), so a passage that the inflated
-  /// footprint cannot cross cannot be crossed while carrying the object either. The reference
-  /// only inflates objects whose largest side is below its agent size value (0.2 m).
-  double object_min_side_in_agent_diameters = 1.0;
+  /// raised to at least this many agent diameters, so that the path keeps room for the agent
+  /// that carries the object (in line behind it, the narrowest cross-section of the two). The
+  /// reference only inflates objects whose largest side is below its agent size value (0.2 m),
+  /// i.e. none of the 15 tasks' goal objects. 0.9, not 1: a passage exactly one agent diameter
+  /// wide (Wall's left end, 0.4 m for a 0.4 m agent) is one the object passes through, pushed in
+  /// and pulled out; with a full diameter the path takes a 9 m detour to a dead end instead.
+  double object_min_side_in_agent_diameters = 0.9;
   /// ... except within this many agent diameters of the start and of the goal, where the object's
   /// own footprint is used when the inflated one does not fit there: the task puts the object
   /// there whatever room it leaves (PCG 1/2 put the goal 0.15 m from a wall, less than an inflated

@@ -33,7 +33,8 @@ bool agent_path_collision_free(const World& world, const std::vector<Vec2>& path
 /// farther than one agent diameter from both ends (the own-footprint zones, RrtParameters).
 bool object_path_collision_free(const World& world, int body, const std::vector<Vec2>& path,
                                 BodyMask ignore = 0) {
-  const RoundedBox inflated = object_as_agent_footprint(world.scene(), body, 1.0);
+  const RoundedBox inflated = object_as_agent_footprint(
+      world.scene(), body, RrtParameters{}.object_min_side_in_agent_diameters);
   const double zone = 2.0 * world.scene().agent.radius;
   for (const Vec2& p : points_along(path, 0.001)) {
     if (world.body_collides(body, p, ignore)) return false;

@@ -8,6 +8,15 @@
 
 using namespace segman;
 
+namespace {
+/// The hand-worked numbers below inflate to a full agent diameter (0.4 m for r = 0.2).
+RrtParameters full_inflation() {
+  RrtParameters p;
+  p.object_min_side_in_agent_diameters = 1.0;
+  return p;
+}
+}  // namespace
+
 TEST_CASE("object-as-agent footprint raises each side to the agent diameter") {
   Scene scene = test::empty_arena();  // obj 0.3 x 0.3, agent r = 0.2
   const RoundedBox square = object_as_agent_footprint(scene, 0, 1.0);
@@ -77,7 +86,7 @@ TEST_CASE("object-as-agent space: inflated footprint, passable bodies and blocke
   const Scene scene = test::blocked_corridor();
   const World world(scene);
   const int obj = 0, obj1 = 1;
-  const RrtParameters parameters;
+  const RrtParameters parameters = full_inflation();
   // The object's own World shape never blocks it, and the agent is not in this space.
   const Vec2 goal = scene.goal.center;
   CHECK(ObjectFreeSpace(world, obj, goal, {}, parameters).is_free(scene.bodies[obj].position));
@@ -107,7 +116,7 @@ TEST_CASE("object-as-agent space uses the own footprint near the start and the g
   // A goal 0.16 m below the top wall's inner face (y = 1.95): the object itself fits there
   // (0.01 m gap), its inflated 0.4 x 0.4 footprint would penetrate the wall by 0.04 m.
   const Vec2 goal(1.0, 1.79);
-  const ObjectFreeSpace space(world, 0, goal, {}, RrtParameters{});
+  const ObjectFreeSpace space(world, 0, goal, {}, full_inflation());
   CHECK(space.is_free(goal));
   CHECK(space.footprint_at(goal).size.x() == Approx(0.3));
   // Within one agent diameter (0.4 m) of the goal the own footprint applies, beyond it the
@@ -123,7 +132,7 @@ TEST_CASE("the start zone applies only where the inflated footprint does not fit
   Scene scene = test::empty_arena();
   scene.bodies[0].position = Vec2(1.5, -1.79);  // 0.01 m above the bottom wall's face (-1.95)
   const World world(scene);
-  const ObjectFreeSpace space(world, 0, Vec2(-1.0, 0.0), {}, RrtParameters{});
+  const ObjectFreeSpace space(world, 0, Vec2(-1.0, 0.0), {}, full_inflation());
   CHECK(space.is_free(Vec2(1.5, -1.79)));
   CHECK(space.footprint_at(Vec2(1.5, -1.6)).size.x() == Approx(0.3));
   CHECK(space.footprint_at(Vec2(1.5, -1.3)).size.x() == Approx(0.4));
