@@ -1,0 +1,79 @@
+// SeGMan end to end (issue 4): Phase I on no-obstacle tasks, every plan replayed by the
+// independent validator; the same seed gives the same plan; a task that cannot be solved fails
+// cleanly before its deadline.
+#include "plan/plan_json.hpp"
+#include "plan/validator.hpp"
+#include "planner/segman_planner.hpp"
+#include "scene/scene_json.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <string>
+
+using namespace segman;
+
+namespace {
+
+Scene task(const std::string& name) {
+  return load_scene(std::string(SEGMAN_SCENES_DIR) + "/" + name + ".json");
+}
+
+/// Solves `scene` with `seed`, requires a Solved outcome the validator accepts, returns the plan.
+Plan solved_plan(const Scene& scene, std::uint64_t seed) {
+  SegmanPlanner planner;
+  const PlanningOutcome outcome = planner.solve(scene, seed, Deadline(120.0));
+  INFO(scene.task << " seed " << seed << ": " << outcome.reason);
+  REQUIRE(outcome.status == PlanningOutcome::Status::Solved);
+  const ValidationResult validation = validate_plan(scene, outcome.plan);
+  INFO(validation.summary);
+  REQUIRE(validation.valid);
+  return outcome.plan;
+}
+
+}  // namespace
+
+TEST_CASE("Corner is solved with a validated plan, the same one for the same seed",
+          "[planner][segman]") {
+  const Scene scene = task("corner");
+  const Plan first = solved_plan(scene, 3);
+  CHECK(first.pnp_count() >= 1);
+  const Plan second = solved_plan(scene, 3);
+  CHECK(plan_to_json(first) == plan_to_json(second));
+}
+
+TEST_CASE("Maze Easy: the goal object goes round the corridor turn", "[planner][segman]") {
+  // The turn at the crossing needs a regrasp from below through the vertical corridor; a pull
+  // into the corridor would shut the agent in (HybridManipulation::can_carry_on).
+  const Plan plan = solved_plan(task("maze-easy"), 3);
+  CHECK(plan.pnp_count() >= 2);
+}
+
+TEST_CASE("Maze Hard: the goal object creeps up through the crossing", "[planner][segman]") {
+  // The agent does not fit into the vertical corridor: the object is lifted a few centimetres
+  // per pick-and-place from its side until the agent can get under it.
+  const Plan plan = solved_plan(task("maze"), 3);
+  CHECK(plan.pnp_count() >= 10);
+}
+
+TEST_CASE("a goal walled off fails cleanly before the deadline", "[planner][segman]") {
+  Scene scene = task("corner");
+  // A closed box of walls round the goal: no object path exists, and no movable obstacle could
+  // open one.
+  const Vec2 g = scene.goal.center;
+  const auto wall = [](const std::string& name, Vec2 centre, Vec2 size) {
+    return NamedBox{name, RoundedBox{centre, size, 0.02}};
+  };
+  scene.walls.push_back(wall("cage_n", g + Vec2(0.0, 0.3), Vec2(0.7, 0.1)));
+  scene.walls.push_back(wall("cage_s", g + Vec2(0.0, -0.3), Vec2(0.7, 0.1)));
+  scene.walls.push_back(wall("cage_e", g + Vec2(0.3, 0.0), Vec2(0.1, 0.7)));
+  scene.walls.push_back(wall("cage_w", g + Vec2(-0.3, 0.0), Vec2(0.1, 0.7)));
+  SegmanPlanner planner;
+  const auto begin = std::chrono::steady_clock::now();
+  const PlanningOutcome outcome = planner.solve(scene, 1, Deadline(30.0));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  CHECK(outcome.status != PlanningOutcome::Status::Solved);
+  CHECK_FALSE(outcome.reason.empty());
+  CHECK(seconds < 35.0);  // a bound on the deadline logic, not a speed target
+}
