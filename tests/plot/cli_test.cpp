@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <sstream>
 
 extern char** environ;
@@ -81,6 +82,65 @@ TEST_CASE("segman_plot: --help documents the subcommands") {
   CHECK(r.exit_code == 0);
   for (const char* sub : {"scene", "montage", "charts", "run", "log", "forest", "animate"})
     CHECK_THAT(r.out, Catch::Contains(sub));
+  // The search pictures name the trace they read and its rounds.
+  for (const char* sub : {"log", "forest"}) {
+    INFO("segman_plot " << sub << " --help");
+    const Result help = run_plot({sub, "--help"}, dir.path);
+    CHECK(help.exit_code == 0);
+    CHECK_THAT(help.out, Catch::Contains("--dump-search"));
+    CHECK_THAT(help.out, Catch::Contains("Phase II round"));
+  }
+}
+
+TEST_CASE("segman_plot log and forest: pictures of the trace segman_bench wrote") {
+  segman::plot_test::ScratchDir dir("cli_search");
+  const std::string trace =
+      (segman::plot_test::plot_data_dir() / "two-blocks-seed1.search.json").string();
+  const std::vector<std::vector<std::string>> cases = {
+      {"log", "--search", trace, "--out", (dir.path / "log.png").string()},
+      {"log", "--search", trace, "--search-index", "1", "--object", "obj2", "--out",
+       (dir.path / "log1.png").string()},
+      {"forest", "--search", trace, "--out", (dir.path / "forest.png").string()},
+      {"forest", "--search", trace, "--search-index", "1", "--out",
+       (dir.path / "forest1.png").string()},
+  };
+  for (const auto& args : cases) {
+    INFO("segman_plot " << args[0] << " ... " << args.back());
+    const Result r = run_plot(args, dir.path);
+    CHECK(r.exit_code == 0);
+    CHECK(r.err.empty());
+    REQUIRE(fs::exists(args.back()));
+    CHECK(segman::plot::read_png(args.back()).width() > 400);
+  }
+  // A node without a LOG with polygons (node 3 was never expanded).
+  const Result r = run_plot(
+      {"log", "--search", trace, "--node", "3", "--out", (dir.path / "x.png").string()}, dir.path);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--node: node 3 has no LOG with polygons"));
+}
+
+TEST_CASE("segman_plot log and forest read a trace segman_bench writes now") {
+  // The writer is the source of truth: a fresh trace (two-blocks solves in well under a second)
+  // must read and render, not only the checked-in one.
+  const fs::path bench = SEGMAN_BENCH_EXE;
+  if (!fs::is_regular_file(bench)) {
+    WARN("segman_bench is not built: skipped (build the segman_bench target)");
+    return;
+  }
+  segman::plot_test::ScratchDir dir("cli_fresh_trace");
+  const fs::path trace = dir.path / "trace.json";
+  const std::string command = bench.string() + " --scene two-blocks --seed 1 --timeout 30 " +
+                              "--dump-search " + trace.string() + " > " +
+                              (dir.path / "bench.txt").string() + " 2>&1";
+  REQUIRE(std::system(command.c_str()) == 0);
+  for (const char* sub : {"log", "forest"}) {
+    INFO("segman_plot " << sub);
+    const fs::path png = dir.path / (std::string(sub) + ".png");
+    const Result r = run_plot({sub, "--search", trace.string(), "--out", png.string()}, dir.path);
+    CHECK(r.err.empty());
+    CHECK(r.exit_code == 0);
+    CHECK(fs::exists(png));
+  }
 }
 
 TEST_CASE("segman_plot: bad input is one line on stderr and exit code 2") {

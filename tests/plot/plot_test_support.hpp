@@ -30,6 +30,11 @@ inline Renderer& shared_renderer() {
   return *renderer;
 }
 
+/// tests/plot/data/: fixtures of the plot tests (SEGMAN_TEST_DATA_DIR is tests/data/).
+inline std::filesystem::path plot_data_dir() {
+  return std::filesystem::path(SEGMAN_TEST_DATA_DIR).parent_path() / "plot" / "data";
+}
+
 /// A fresh scratch folder under the system temp directory, removed at scope exit.
 struct ScratchDir {
   explicit ScratchDir(const std::string& name)

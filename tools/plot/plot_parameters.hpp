@@ -151,7 +151,8 @@ struct LogStyle {
   Rgba red = Rgba::hex(0xE53935);
   Rgba green = Rgba::hex(0x43A047);
   Rgba blue = Rgba::hex(0x1E63E5);
-  Rgba candidate = Rgba::hex(0xFFFFFF);
+  Rgba candidate = Rgba::hex(0xFFFFFF);  ///< a feasible subgoal candidate
+  Rgba infeasible_candidate = Rgba::hex(0x9E9E9E);  ///< one whose pick-and-place failed
   Rgba candidate_outline = Rgba::hex(0x111111);
   double candidate_radius_px = 3.5;
   Rgba window_outline = Rgba::hex(0x111111);

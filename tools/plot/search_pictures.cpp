@@ -12,33 +12,47 @@ namespace segman::plot {
 
 // ---- LOG picture ----
 
+namespace {
+
+std::string round_count(std::size_t rounds) {
+  return "the dump holds " + std::to_string(rounds) + (rounds == 1 ? " round" : " rounds");
+}
+
+}  // namespace
+
 SelectedLog select_log(const SearchDump& dump, const LogSelection& selection,
                        const std::string& file) {
   if (selection.search < 0 || selection.search >= static_cast<int>(dump.searches.size()))
-    throw InputError(file, "--search-index",
-                     "the dump holds " + std::to_string(dump.searches.size()) + " searches");
+    throw InputError(file, "--search-index", round_count(dump.searches.size()));
   SelectedLog selected;
   selected.search = &dump.searches[selection.search];
+  // Only LOGs whose regions were recorded can be drawn.
+  const auto wanted = [&](const DumpLog& log) {
+    return log.has_regions && (selection.object.empty() || log.object == selection.object);
+  };
   const auto has_log = [&](const DumpNode& node) {
-    return std::any_of(node.logs.begin(), node.logs.end(), [&](const DumpLog& log) {
-      return selection.object.empty() || log.object == selection.object;
-    });
+    return std::any_of(node.logs.begin(), node.logs.end(), wanted);
   };
   for (const DumpNode& node : selected.search->nodes)
     if (selection.node_id ? node.id == *selection.node_id : has_log(node)) selected.node = &node;
+  const std::string round = "rounds[" + std::to_string(selection.search) + "]";
   if (!selected.node) {
     if (selection.node_id)
-      throw InputError(file, "--node", "no node has id " + std::to_string(*selection.node_id));
-    throw InputError(file, selection.object.empty() ? "nodes" : "--object",
-                     selection.object.empty() ? "no node has a LOG"
-                                              : "no node has a LOG of " + selection.object);
+      throw InputError(file, "--node",
+                       round + " has no node with id " + std::to_string(*selection.node_id));
+    if (!selection.object.empty())
+      throw InputError(file, "--object",
+                       "no node of " + round + " has a LOG of " + selection.object +
+                           " with polygons");
+    throw InputError(file, round + ".nodes",
+                     "no node has a LOG with polygons (recorded for the relocations of "
+                     "expanded nodes)");
   }
   for (const DumpLog& log : selected.node->logs)
-    if (!selected.log && (selection.object.empty() || log.object == selection.object))
-      selected.log = &log;
+    if (!selected.log && wanted(log)) selected.log = &log;
   if (!selected.log)
     throw InputError(file, selection.object.empty() ? "--node" : "--object",
-                     "node " + std::to_string(selected.node->id) + " has no LOG" +
+                     "node " + std::to_string(selected.node->id) + " has no LOG with polygons" +
                          (selection.object.empty() ? "" : " of " + selection.object));
   return selected;
 }
@@ -62,24 +76,36 @@ void fill_regions(Drawing& d, const std::vector<DumpRegion>& regions, Rgba colou
   }
 }
 
-/// The scene's configuration at a node: the initial one with the dump's positions put in.
-Configuration node_configuration(const Scene& scene, const DumpNode& node) {
+/// The scene's configuration at a node: the initial one with the bodies the round knows of
+/// where it found them, then the node's agent and subset. (The dump does not record bodies no
+/// tree of the run holds, such as the goal object: those are drawn where the task puts them.)
+Configuration node_configuration(const Scene& scene, const DumpSearch& search,
+                                 const DumpNode& node) {
   Configuration x = scene.initial_configuration();
-  if (!node.configuration) return x;
-  if (node.configuration->agent) x.agent = *node.configuration->agent;
-  for (const auto& [name, position] : node.configuration->bodies) {
-    const int index = scene.body_index(name);
-    if (index < 0)
-      throw InputError("--scene", "",
-                       "task '" + scene.task + "' has no body '" + name +
-                           "' (named by the search dump)");
-    x.bodies[index] = position;
-  }
+  x.agent = node.configuration.agent;
+  const auto put = [&](const std::map<std::string, Vec2>& bodies) {
+    for (const auto& [name, position] : bodies) {
+      const int index = scene.body_index(name);
+      if (index < 0)
+        throw InputError("--scene", "",
+                         "task '" + scene.task + "' has no body '" + name +
+                             "' (named by the search dump)");
+      x.bodies[index] = position;
+    }
+  };
+  put(search.start_bodies);
+  put(node.configuration.bodies);
   return x;
 }
 
-std::string area_text(const char* name, const std::optional<double>& area) {
-  return area ? std::string(name) + " " + format_number(*area, 2) + " m\u00B2" : "";
+void candidate_dot(Drawing& d, const Vec2& centre, bool feasible, const LogStyle& style) {
+  d.fill_convex(disc(centre, style.candidate_radius_px + 1.0, 16), style.candidate_outline);
+  d.fill_convex(disc(centre, style.candidate_radius_px, 16),
+                feasible ? style.candidate : style.infeasible_candidate);
+}
+
+std::string area_text(const char* name, double area) {
+  return std::string(name) + " " + format_number(area, 2) + " m\u00B2";
 }
 
 }  // namespace
@@ -104,11 +130,6 @@ Drawing log_picture(const SearchDump& dump, const SelectedLog& selected, const S
   const int log_h = std::max(1, static_cast<int>(std::lround(window_size.y() * style.pixels_per_metre)));
   const int scene_w = scene_frame ? scene_frame->width() + style.gap_px : 0;
   const int panels_h = std::max(log_h, scene_frame ? scene_frame->height() : 0);
-  const int legend_h = static_cast<int>(2.0 * style.font_px);
-  const int width = std::max(2 * style.margin_px + scene_w + log_w, style.min_width_px);
-  const int height = style.margin_px + style.header_px + panels_h + legend_h + style.margin_px;
-  Drawing d(width, height, Rgba::hex(0xFFFFFF));
-  const double top = style.margin_px + style.header_px;
 
   // Header: what is drawn, then its figures.
   const DumpTree& tree = selected.search->trees[node.tree];
@@ -116,17 +137,50 @@ Drawing log_picture(const SearchDump& dump, const SelectedLog& selected, const S
                       " \u00B7 tree " + object_set_label(tree.object_set);
   if (!dump.task.empty()) title += " \u00B7 " + dump.task;
   if (dump.seed) title += ", seed " + std::to_string(*dump.seed);
+  if (dump.searches.size() > 1) {
+    const auto index = selected.search - dump.searches.data();
+    title += " \u00B7 round " + std::to_string(index + 1) + " of " +
+             std::to_string(dump.searches.size());
+  }
   std::vector<std::string> figures;
-  if (!log.purpose.empty()) figures.push_back("window for " + log.purpose);
+  if (log.purpose == "subgoals")
+    figures.push_back("around its position (subgoals)");
+  else if (log.purpose == "score")
+    figures.push_back("around its initial position (S_x)");
   for (const std::string& a : {area_text("red", log.red_area), area_text("green", log.green_area),
                                area_text("blue", log.blue_area)})
-    if (!a.empty()) figures.push_back(a);
+    figures.push_back(a);
   if (node.configuration_score)
-    figures.push_back("S_x " + format_number(*node.configuration_score, 3));
+    figures.push_back("node S_x " + format_number(*node.configuration_score, 3));
   figures.push_back("S(n) " + format_number(node.score, 3));
-  figures.push_back(std::to_string(log.candidates.size()) + " candidate subgoals");
+  const auto feasible = std::count_if(log.candidates.begin(), log.candidates.end(),
+                                      [](const DumpCandidate& c) { return c.feasible; });
+  const auto kept = std::count_if(log.candidates.begin(), log.candidates.end(),
+                                  [](const DumpCandidate& c) { return c.child >= 0; });
+  figures.push_back(std::to_string(log.candidates.size()) + " candidates, " +
+                    std::to_string(feasible) + " feasible, " + std::to_string(kept) + " kept");
   std::string second;
   for (const std::string& f : figures) second += (second.empty() ? "" : " \u00B7 ") + f;
+  const double swatch = style.font_px;
+  const std::vector<std::pair<Rgba, std::string>> legend = {
+      {style.red, "objects"},
+      {style.green, "free space"},
+      {style.blue, "o_set path, initial positions of o_set and agent"},
+      {style.candidate, "subgoal candidates"},
+      {style.infeasible_candidate, "infeasible"}};
+  double legend_w = 0.0;
+  for (const auto& entry : legend)
+    legend_w += swatch + 5.0 + fonts.width(entry.second, style.font_px) + 18.0;
+
+  // Wide enough for the panels, the header and the legend.
+  const int legend_h = static_cast<int>(2.0 * style.font_px);
+  const double text_w = std::max({fonts.width(title, style.font_px + 2, true),
+                                  fonts.width(second, style.font_px), legend_w - 18.0});
+  const int width = std::max({2 * style.margin_px + scene_w + log_w, style.min_width_px,
+                              2 * style.margin_px + static_cast<int>(std::ceil(text_w))});
+  const int height = style.margin_px + style.header_px + panels_h + legend_h + style.margin_px;
+  Drawing d(width, height, Rgba::hex(0xFFFFFF));
+  const double top = style.margin_px + style.header_px;
   d.text(title, Vec2(style.margin_px, style.margin_px + 0.3 * style.header_px), style.font_px + 2,
          ink, HAlign::Left, VAlign::Middle, true);
   d.text(second, Vec2(style.margin_px, style.margin_px + 0.75 * style.header_px), style.font_px,
@@ -137,7 +191,7 @@ Drawing log_picture(const SearchDump& dump, const SelectedLog& selected, const S
     SceneFrame frame(*scene, style.scene_pixels_per_metre, 0);
     Drawing panel(frame.width(), frame.height(), parameters.scene.floor);
     const SceneDrawer draw(*scene, frame, scene_parameters.scene);
-    draw.configuration(panel, node_configuration(*scene, node));
+    draw.configuration(panel, node_configuration(*scene, *selected.search, node));
     if (node.relocation) {
       const int body = scene->body_index(node.relocation->object);
       draw.move_arrow(panel, BodyMove{body, body == scene->goal_object_index(),
@@ -148,7 +202,8 @@ Drawing log_picture(const SearchDump& dump, const SelectedLog& selected, const S
     d.append(panel, Vec2(style.margin_px, top));
   }
 
-  // LOG panel: green window, blue and red regions, candidates, outline.
+  // LOG panel: the window green (green is the window minus red and blue), the recorded green,
+  // blue and red regions, candidates, outline.
   const Vec2 origin(style.margin_px + scene_w, top);
   const auto to_pixel = [&](const Vec2& p) -> Vec2 {
     return origin + Vec2((p.x() - log.window_min.x()) * style.pixels_per_metre,
@@ -157,27 +212,20 @@ Drawing log_picture(const SearchDump& dump, const SelectedLog& selected, const S
   d.fill_convex(rectangle(origin, origin + Vec2(log_w, log_h)), style.green);
   // Clipped to the window: a dump's regions should lie inside it, but need not.
   const ClipRect window{origin, origin + Vec2(log_w, log_h)};
+  fill_regions(d, log.green, style.green, to_pixel, window);
   fill_regions(d, log.blue, style.blue, to_pixel, window);
   fill_regions(d, log.red, style.red, to_pixel, window);
-  for (const Vec2& c : log.candidates) {
-    d.fill_convex(disc(to_pixel(c), style.candidate_radius_px + 1.0, 16), style.candidate_outline);
-    d.fill_convex(disc(to_pixel(c), style.candidate_radius_px, 16), style.candidate);
-  }
+  for (const DumpCandidate& c : log.candidates)
+    candidate_dot(d, to_pixel(c.subgoal), c.feasible, style);
   d.stroke(rectangle(origin, origin + Vec2(log_w, log_h)), 1.0, style.window_outline, true);
 
   // Legend under the panels.
   const double legend_y = top + panels_h + 0.5 * legend_h;
   double x = style.margin_px;
-  const double swatch = style.font_px;
-  for (const auto& [colour, label] :
-       {std::pair<Rgba, const char*>{style.red, "objects"},
-        std::pair<Rgba, const char*>{style.green, "free space"},
-        std::pair<Rgba, const char*>{style.blue, "o_set path, initial positions of o_set and agent"},
-        std::pair<Rgba, const char*>{style.candidate, "candidate subgoals"}}) {
+  for (const auto& [colour, label] : legend) {
     const Vec2 c(x + 0.5 * swatch, legend_y);
-    if (colour == style.candidate) {
-      d.fill_convex(disc(c, style.candidate_radius_px + 1.0, 16), style.candidate_outline);
-      d.fill_convex(disc(c, style.candidate_radius_px, 16), style.candidate);
+    if (colour == style.candidate || colour == style.infeasible_candidate) {
+      candidate_dot(d, c, colour == style.candidate, style);
     } else {
       d.fill_convex(rectangle(c - Vec2::Constant(0.5 * swatch), c + Vec2::Constant(0.5 * swatch)),
                     colour);
@@ -195,10 +243,10 @@ namespace {
 
 std::string tree_detail(const DumpTree& tree) {
   std::string detail;
-  if (tree.cluster) detail = "cluster " + std::to_string(*tree.cluster);
-  if (tree.subset_score)
-    detail += (detail.empty() ? "" : " \u00B7 ") + std::string("S_o ") +
-              format_number(*tree.subset_score, 3);
+  if (tree.batch) detail = "batch " + std::to_string(*tree.batch);
+  if (tree.cluster)
+    detail += (detail.empty() ? "" : " \u00B7 ") + std::string("cluster ") +
+              std::to_string(*tree.cluster);
   return detail;
 }
 
@@ -264,15 +312,14 @@ ForestLayout forest_layout(const DumpSearch& search, const ForestStyle& style, c
                           style.min_width_px);
   layout.height = static_cast<int>(std::ceil(first_row + max_depth * style.level_spacing_px +
                                              style.node_radius_px + style.margin_px +
-                                             style.score_font_px));
+                                             2.5 * style.score_font_px));  // labels under it
   return layout;
 }
 
 Drawing forest_picture(const SearchDump& dump, int search_index, const PlotParameters& parameters,
                        const Fonts& fonts, const std::string& file) {
   if (search_index < 0 || search_index >= static_cast<int>(dump.searches.size()))
-    throw InputError(file, "--search-index",
-                     "the dump holds " + std::to_string(dump.searches.size()) + " searches");
+    throw InputError(file, "--search-index", round_count(dump.searches.size()));
   const DumpSearch& search = dump.searches[search_index];
   const ForestStyle& style = parameters.forest;
   const ForestLayout layout = forest_layout(search, style, fonts);
@@ -298,14 +345,16 @@ Drawing forest_picture(const SearchDump& dump, int search_index, const PlotParam
   if (!dump.task.empty()) title += " \u00B7 " + dump.task;
   if (dump.seed) title += ", seed " + std::to_string(*dump.seed);
   if (dump.searches.size() > 1)
-    title += " \u00B7 search " + std::to_string(search_index + 1) + " of " +
+    title += " \u00B7 round " + std::to_string(search_index + 1) + " of " +
              std::to_string(dump.searches.size());
   title += " \u00B7 " + std::to_string(search.nodes.size()) + " nodes, " +
            std::to_string(expanded) + " expanded";
+  if (!search.outcome.empty()) title += " \u00B7 " + search.outcome;
   if (!search.blocked.empty()) title += " \u00B7 blocked: " + search.blocked;
   const std::string scale_label = "node score S(n) (eq. 2): " + format_number(low, 3);
   const std::string high_label = format_number(high, 3) +
-                                 "   heavy rim: expanded   red: solution and its branch";
+                                 "   heavy rim: expanded   red: solution and its branch"
+                                 "   under a node: the object it moved, visits V";
   const int steps = style.score_scale_steps;
   const double scale_w = style.score_scale_width_px;
   // Wide enough for the header as well as for the trees.
@@ -369,13 +418,18 @@ Drawing forest_picture(const SearchDump& dump, int search_index, const PlotParam
     const double luma = 0.299 * fill.r + 0.587 * fill.g + 0.114 * fill.b;
     d.text(format_number(node.score, 2), c, style.score_font_px,
            luma < 128.0 ? Rgba::hex(0xFFFFFF) : ink, HAlign::Centre, VAlign::Middle);
-    // Under the node the object whose relocation made it, beside it the visit count V_n.
-    if (node.relocation)
-      d.text(node.relocation->object, c + Vec2(0.0, style.node_radius_px + rim + 2.0),
-             style.score_font_px, style.edge, HAlign::Centre, VAlign::Top);
-    if (node.visits)
-      d.text("V=" + std::to_string(*node.visits), c + Vec2(style.node_radius_px + rim + 3.0, 0.0),
-             style.score_font_px, ink, HAlign::Left, VAlign::Middle);
+    // Under the node the object whose relocation made it, then the visit count V_n, each on
+    // white so that the edges to its children do not run through the text.
+    double below = style.node_radius_px + rim + 2.0;
+    const auto label = [&](const std::string& text, Rgba colour) {
+      const double half = 0.5 * fonts.width(text, style.score_font_px) + 2.0;
+      d.fill_convex(rectangle(c + Vec2(-half, below), c + Vec2(half, below + 1.2 * style.score_font_px)),
+                    Rgba::hex(0xFFFFFF));
+      d.text(text, c + Vec2(0.0, below), style.score_font_px, colour, HAlign::Centre, VAlign::Top);
+      below += 1.25 * style.score_font_px;
+    };
+    if (node.relocation) label(node.relocation->object, style.edge);
+    if (node.visits) label("V=" + std::to_string(*node.visits), ink);
   }
   return d;
 }

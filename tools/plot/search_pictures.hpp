@@ -1,11 +1,13 @@
-// Pictures of a Phase II search dump (search_dump.hpp):
+// Pictures of a Phase II search trace (search_dump.hpp):
 //  - the LOG picture (paper Fig. 5): beside the scene in the node's configuration with the LOG
 //    window outlined and the node's relocation as a turquoise arrow, the window itself at a
 //    larger scale: red = objects, green = free space, blue = the o_set path, the initial
-//    positions of o_set and the agent's initial position; white dots = candidate subgoals;
+//    positions of o_set and the agent's initial position; dots = the subgoal candidates the
+//    LOG proposed (white: feasible, grey: the pick-and-place failed). Drawn from an expanded
+//    node's "relocations" entry, the only LOGs whose polygons the trace records;
 //  - the forest picture (paper Fig. 2): one tree per object subset, nodes coloured and labelled
 //    by their score S(n), expanded nodes with a heavy rim, the solution node and its branch red,
-//    edges labelled with the object the node relocated.
+//    each node labelled with the object whose relocation made it.
 #pragma once
 
 #include "plot/drawing.hpp"
@@ -20,10 +22,10 @@
 
 namespace segman::plot {
 
-/// Which LOG to draw. Defaults: the last node of the search (in file order) that has a LOG,
-/// and that node's first LOG (or its first LOG of `object`).
+/// Which LOG to draw. Defaults: the last node of the round (in file order) that has a LOG with
+/// polygons, and that node's first such LOG (or its first one of `object`).
 struct LogSelection {
-  int search = 0;
+  int search = 0;  ///< index into SearchDump::searches (the file's "rounds")
   std::optional<int> node_id;
   std::string object;
 };
@@ -34,8 +36,9 @@ struct SelectedLog {
   const DumpLog* log = nullptr;
 };
 
-/// The selection resolved in `dump`; an impossible one (no such search, node, object, or no LOG
-/// at all) is an InputError(`file`, "--search-index" / "--node" / "--object" / "nodes", ...).
+/// The selection resolved in `dump`; an impossible one (no such round, node, object, or no LOG
+/// with polygons at all) is an InputError(`file`, "--search-index" / "--node" / "--object" /
+/// "rounds[i].nodes", ...).
 SelectedLog select_log(const SearchDump& dump, const LogSelection& selection,
                        const std::string& file);
 
@@ -54,7 +57,7 @@ struct ForestLayout {
 };
 ForestLayout forest_layout(const DumpSearch& search, const ForestStyle& style, const Fonts& fonts);
 
-/// The forest of search `search_index` (InputError(`file`, "--search-index", ...) if absent).
+/// The forest of round `search_index` (InputError(`file`, "--search-index", ...) if absent).
 Drawing forest_picture(const SearchDump& dump, int search_index, const PlotParameters& parameters,
                        const Fonts& fonts, const std::string& file);
 

@@ -69,35 +69,58 @@ Plan corner_plan() {
   return plan;
 }
 
-/// A dump with one LOG of 60 path discs and 40 candidates, and a forest of 3 trees x 40 nodes.
+/// A trace in segman_bench's layout (search_dump.hpp) with one LOG of 60 path discs and 40
+/// candidates, and a forest of 3 trees x 40 nodes.
 fs::path write_dump(const fs::path& dir) {
-  nlohmann::json blue = nlohmann::json::array();
+  using nlohmann::json;
+  json blue = json::array();
   for (int k = 0; k < 60; ++k) {
-    nlohmann::json ring = nlohmann::json::array();
+    json ring = json::array();
     for (int i = 0; i < 24; ++i) {
       const double a = 2.0 * std::numbers::pi * i / 24;
       ring.push_back({-1.3 + 0.2 * std::cos(a), -1.3 + 0.04 * k + 0.2 * std::sin(a)});
     }
-    blue.push_back(ring);
+    blue.push_back({{"outer", ring}, {"holes", json::array()}});
   }
-  nlohmann::json candidates = nlohmann::json::array();
-  for (int k = 0; k < 40; ++k) candidates.push_back({-1.9 + 0.05 * k, 0.5});
-  nlohmann::json log = {{"object", "obj4"},
-                        {"window", {{"min", {-2.05, -2.05}}, {"max", {0.15, 0.8}}}},
-                        {"red", {{{-2.05, -2.05}, {0.15, -2.05}, {0.15, -1.95}, {-2.05, -1.95}}}},
-                        {"blue", blue},
-                        {"candidates", candidates}};
-  nlohmann::json nodes = nlohmann::json::array();
-  for (int t = 0; t < 3; ++t)
+  json candidates = json::array();
+  for (int k = 0; k < 40; ++k)
+    candidates.push_back({{"subgoal", {-1.9 + 0.05 * k, 0.5}}, {"feasible", k % 3 != 0},
+                          {"child", -1}});
+  const json window = {{"min", {-2.05, -2.05}}, {"max", {0.15, 0.8}}};
+  const json red = json::array(
+      {{{"outer", {{-2.05, -2.05}, {0.15, -2.05}, {0.15, -1.95}, {-2.05, -1.95}}},
+        {"holes", json::array()}}});
+  const json relocation = {{"expansion", 0}, {"object", "obj4"}, {"reachable", true},
+                           {"window", window}, {"red", 0.22}, {"green", 4.0}, {"blue", 2.0},
+                           {"score", 1.0},
+                           {"polygons", {{"red", red}, {"green", json::array()}, {"blue", blue}}},
+                           {"candidates", candidates}};
+  json trees = json::array(), nodes = json::array();
+  for (int t = 0; t < 3; ++t) {
+    trees.push_back({{"id", t}, {"subset", {"obj4"}}, {"initial_positions", {{-1.3, -1.3}}}});
     for (int k = 0; k < 40; ++k) {
       const int id = t * 40 + k;
-      nlohmann::json node = {{"id", id}, {"tree", t}, {"score", 0.01 * (id % 97)}};
-      node["parent"] = k == 0 ? nlohmann::json(nullptr) : nlohmann::json(t * 40 + (k - 1) / 3);
-      if (id == 5) node["logs"] = {log};
+      json node = {{"id", id},
+                   {"tree", t},
+                   {"parent", k == 0 ? -1 : t * 40 + (k - 1) / 3},
+                   {"score", 0.01 * (id % 97)},
+                   {"status", "open"},
+                   {"agent", {0.0, 0.0}},
+                   {"positions", {{-1.3 + 0.01 * k, -1.3}}},
+                   {"moved_object", k == 0 ? "" : "obj4"},
+                   {"logs", json::array()},
+                   {"relocations", json::array()}};
+      if (id == 5) node["relocations"] = {relocation};
       nodes.push_back(node);
     }
+  }
+  const json round = {{"round", 0}, {"solution_node", -1}, {"trees", trees}, {"nodes", nodes}};
   const fs::path file = dir / "dump.json";
-  std::ofstream(file) << nlohmann::json{{"task", "four-blocks"}, {"nodes", nodes}}.dump();
+  std::ofstream(file) << json{{"format", "segman-search-trace"},
+                              {"format_version", 1},
+                              {"task", "four-blocks"},
+                              {"rounds", {round}}}
+                             .dump();
   return file;
 }
 

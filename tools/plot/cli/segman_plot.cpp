@@ -127,15 +127,19 @@ int main(int argc, char** argv) {
     };
   });
 
-  auto* log = app.add_subcommand("log", "a local occupancy grid from a search dump (paper "
-                                        "Fig. 5: red objects, green free space, blue o_set path "
-                                        "and initial positions, dots candidate subgoals)");
+  auto* log = app.add_subcommand("log", "a local occupancy grid of an expanded node from a "
+                                        "search dump (paper Fig. 5: red objects, green free "
+                                        "space, blue o_set path and initial positions, dots "
+                                        "subgoal candidates, grey if infeasible)");
   log->add_option("--search", a.search, "search dump (segman_bench --dump-search FILE)")
       ->required();
   log->add_option("--out", a.out, "PNG file to write")->required();
-  log->add_option("--node", a.node, "node id (default: the last node with a LOG)");
-  log->add_option("--object", a.object, "the LOG of this object (default: the node's first)");
-  log->add_option("--search-index", a.search_index, "which search of the dump (default 0)");
+  log->add_option("--node", a.node,
+                  "node id in the round (default: the last node with a LOG with polygons)");
+  log->add_option("--object", a.object,
+                  "the LOG around this object (default: the node's first)");
+  log->add_option("--search-index", a.search_index,
+                  "which Phase II round of the dump (its \"rounds\" index, default 0)");
   log->add_option("--scene", a.scene,
                   "task name or scene file for the scene panel (default: the dump's task)");
   log->callback([&] {
@@ -155,11 +159,13 @@ int main(int argc, char** argv) {
     };
   });
 
-  auto* forest = app.add_subcommand("forest", "the forest of o_set trees of a search dump with "
-                                              "node scores (paper Fig. 2)");
-  forest->add_option("--search", a.search, "search dump")->required();
+  auto* forest = app.add_subcommand("forest", "the forest of o_set trees of one Phase II round "
+                                              "of a search dump, with node scores (paper Fig. 2)");
+  forest->add_option("--search", a.search, "search dump (segman_bench --dump-search FILE)")
+      ->required();
   forest->add_option("--out", a.out, "PNG file to write")->required();
-  forest->add_option("--search-index", a.search_index, "which search of the dump (default 0)");
+  forest->add_option("--search-index", a.search_index,
+                     "which Phase II round of the dump (its \"rounds\" index, default 0)");
   forest->callback([&] {
     action = [&] { render_forest_png(a.search, a.out, a.search_index, options); };
   });
