@@ -1,6 +1,6 @@
 #include "motion/bi_rrt.hpp"
 
-#include "motion/polyline.hpp"
+#include "plan/polyline.hpp"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>

@@ -2,7 +2,7 @@
 
 #include "optimization/dense_refinement.hpp"
 #include "optimization/k_order_program.hpp"
-#include "optimization/polyline_resampling.hpp"
+#include "plan/polyline.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include "optimization/dense_refinement.hpp"
 #include "optimization/grasp.hpp"
 #include "optimization/k_order_program.hpp"
-#include "optimization/polyline_resampling.hpp"
+#include "plan/polyline.hpp"
 #include "optimization/reach_guess.hpp"
 #include "scene/input_error.hpp"
 

@@ -57,6 +57,7 @@ bool plausible(const Vec2& p) {
   return p.allFinite() && p.cwiseAbs().maxCoeff() <= Plan::kMaxCoordinate;
 }
 
+/// Its own, not plan/polyline.hpp's: the validator shares no code with the planner it checks.
 double polyline_length(const std::vector<Vec2>& path) {
   double length = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();

@@ -12,7 +12,7 @@
 // Each query runs in a forked child so that its peak RSS (getrusage ru_maxrss) is its own.
 // Targets (issue 3): median <= 10 ms for agent-across-maze and object-to-goal.
 #include "motion/bi_rrt.hpp"
-#include "motion/polyline.hpp"
+#include "plan/polyline.hpp"
 #include "scene/scene_json.hpp"
 #include "world/world.hpp"
 

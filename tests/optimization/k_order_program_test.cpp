@@ -2,7 +2,7 @@
 // analytic gradient against the geometry and finite differences.
 #include "optimization/clearance.hpp"
 #include "optimization/k_order_program.hpp"
-#include "optimization/polyline_resampling.hpp"
+#include "plan/polyline.hpp"
 #include "optimization_scenes.hpp"
 #include "world/world.hpp"
 
@@ -135,7 +135,7 @@ TEST_CASE("polyline resampling is even by arc length", "[optimization][komo]") {
   CHECK((points[1] - Vec2(0.5, 0.0)).norm() < 1e-12);
   CHECK((points[2] - Vec2(1.0, 0.0)).norm() < 1e-12);
   CHECK(points[3] == Vec2(1.0, 0.5));
-  CHECK(polyline_length(l) == Approx(1.5));
+  CHECK(path_length(l) == Approx(1.5));
   const std::vector<Vec2> still = resample_polyline({Vec2(2, 3)}, 2);
   CHECK(still == std::vector<Vec2>(3, Vec2(2, 3)));
 }

@@ -1,6 +1,6 @@
 // Smoothing of RRT-like paths: shorter and collision-free with fixed endpoints, or the input back.
 #include "optimization/path_smoothing.hpp"
-#include "optimization/polyline_resampling.hpp"
+#include "plan/polyline.hpp"
 #include "optimization_scenes.hpp"
 #include "world/world.hpp"
 
@@ -10,7 +10,7 @@ using namespace segman;
 
 namespace {
 
-double length(const std::vector<Vec2>& path) { return polyline_length(path); }
+double length(const std::vector<Vec2>& path) { return path_length(path); }
 
 }  // namespace
 

@@ -1,12 +1,14 @@
-#include "optimization/polyline_resampling.hpp"
+#include "plan/polyline.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
 namespace segman {
 
-double polyline_length(const std::vector<Vec2>& polyline) {
+
+double path_length(const std::vector<Vec2>& polyline) {
   double length = 0.0;
   for (std::size_t i = 1; i < polyline.size(); ++i) {
     length += (polyline[i] - polyline[i - 1]).norm();
@@ -50,6 +52,19 @@ std::vector<Vec2> resample_polyline(const std::vector<Vec2>& polyline, int segme
   for (int k = 0; k <= segments; ++k) points.push_back(path.at(path.length() * k / segments));
   points.back() = polyline.back();  // exactly, whatever the rounding of length * k / segments
   return points;
+}
+
+std::vector<Vec2> densify(const std::vector<Vec2>& path, double max_step) {
+  if (max_step <= 0 || path.size() < 2) return path;
+  std::vector<Vec2> dense{path.front()};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec2 delta = path[i] - path[i - 1];
+    const int pieces = std::max(1, static_cast<int>(std::ceil(delta.norm() / max_step)));
+    for (int k = 1; k < pieces; ++k)
+      dense.push_back(path[i - 1] + delta * (static_cast<double>(k) / pieces));
+    dense.push_back(path[i]);
+  }
+  return dense;
 }
 
 }  // namespace segman

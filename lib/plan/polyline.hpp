@@ -1,6 +1,9 @@
-// Polylines parameterised by arc length: the evenly spaced initial trajectories of the k-order
-// problems (the velocity cost makes evenly spaced steps optimal on a straight path) and the
-// windows of path smoothing.
+// Waypoint paths (polylines of positions) and their arc length: lengths, densification of
+// Bi-RRT paths, evenly spaced resampling for the initial trajectories of the k-order problems
+// (the velocity cost makes evenly spaced steps optimal on a straight path), and points and
+// pieces by arc length (subgoals along an object path, windows of path smoothing). Shared by
+// motion, optimization and the planner; the validator keeps its own arithmetic on purpose, so
+// that it shares no code with what it checks.
 #pragma once
 
 #include "scene/scene.hpp"
@@ -9,8 +12,14 @@
 
 namespace segman {
 
+
 /// Total Euclidean length of the polyline.
-double polyline_length(const std::vector<Vec2>& polyline);
+double path_length(const std::vector<Vec2>& path);
+
+/// The same polyline with points inserted evenly on every segment longer than `max_step`, so that
+/// no two consecutive points are farther apart than max_step. The original points are kept.
+/// max_step <= 0 returns the path unchanged.
+std::vector<Vec2> densify(const std::vector<Vec2>& path, double max_step);
 
 /// A polyline (at least one point) and the arc length at each of its vertices.
 class ArcLengthPolyline {
