@@ -1,6 +1,7 @@
 #include "benchmark/table.hpp"
 
 #include "benchmark/csv.hpp"
+#include "plan/plan.hpp"
 #include "scene/input_error.hpp"
 
 #include <fmt/format.h>
@@ -85,11 +86,6 @@ std::optional<double> read_optional(const std::string& text, const std::string& 
   return v;
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 std::string time_cell(const TableRow& r, const char* format) {
   if (!r.mean_s) return "—";
   return fmt::format(fmt::runtime(format), *r.mean_s, r.std_s.value_or(0.0));
@@ -142,8 +138,8 @@ std::string table_markdown(const std::vector<TableRow>& ours, const std::vector<
     const TableRow* segman = nullptr;
     for (const auto& p : paper) {
       if (p.task != r.task) continue;
-      if (lower(p.planner) == lower(r.planner)) return &p;
-      if (lower(p.planner) == "segman") segman = &p;
+      if (same_planner(p.planner, r.planner)) return &p;
+      if (same_planner(p.planner, "segman")) segman = &p;
     }
     return segman;
   };

@@ -1,6 +1,7 @@
 #include "plan/plan.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <iterator>
 #include <utility>
 
@@ -26,6 +27,16 @@ void Plan::append(Segment segment) {
   if (!path.empty() && first != segment.agent_path.end() && *first == path.back()) ++first;
   path.insert(path.end(), std::make_move_iterator(first),
               std::make_move_iterator(segment.agent_path.end()));
+}
+
+bool same_planner(const std::string& a, const std::string& b) {
+  const auto key = [](const std::string& name) {
+    std::string k;
+    for (const char c : name)
+      if (c != '-') k += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return k;
+  };
+  return key(a) == key(b);
 }
 
 }  // namespace segman

@@ -40,4 +40,9 @@ struct Plan {
   void append(Segment segment);
 };
 
+/// Whether two planner names denote the same planner: compared case-insensitively and ignoring
+/// '-', so that the paper's "SeGMan", "H-MaP" and "Levit-Random" (table1.csv) are this
+/// project's "segman", "hmap" and "levit-random".
+bool same_planner(const std::string& a, const std::string& b);
+
 }  // namespace segman

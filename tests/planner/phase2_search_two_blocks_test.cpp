@@ -6,6 +6,7 @@
 #include "planner/phase1/pick_plan.hpp"
 #include "planner/phase2/obstacle_removal.hpp"
 #include "planner/segman_planner.hpp"
+#include "planner_test_support.hpp"
 #include "scene/scene_json.hpp"
 
 #include <catch2/catch.hpp>
@@ -15,23 +16,13 @@
 #include <string>
 
 using namespace segman;
+using segman::test::obstacle_transfers;
+using segman::test::task;
 
 namespace {
 
-Scene task(const std::string& name) {
-  return load_scene(std::string(SEGMAN_SCENES_DIR) + "/" + name + ".json");
-}
-
 constexpr std::uint64_t kSeed = 7;
 constexpr double kGenerousTimeout = 120.0;  // a safety net only: the runs take about a second
-
-/// Transfers of anything but the goal object: the relocations of obstacles.
-int obstacle_transfers(const Plan& plan, const Scene& scene) {
-  int count = 0;
-  for (const Segment& s : plan.segments)
-    if (s.kind == Segment::Kind::Transfer && s.object != scene.goal_object) ++count;
-  return count;
-}
 
 /// The structural invariants of a round's forest.
 void check_forest(const SearchRoundRecord& round, const Phase2Parameters& params) {

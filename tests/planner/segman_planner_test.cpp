@@ -4,6 +4,7 @@
 #include "plan/plan_json.hpp"
 #include "plan/validator.hpp"
 #include "planner/segman_planner.hpp"
+#include "planner_test_support.hpp"
 #include "scene/scene_json.hpp"
 
 #include <catch2/catch.hpp>
@@ -12,23 +13,14 @@
 #include <string>
 
 using namespace segman;
+using segman::test::task;
 
 namespace {
 
-Scene task(const std::string& name) {
-  return load_scene(std::string(SEGMAN_SCENES_DIR) + "/" + name + ".json");
-}
-
-/// Solves `scene` with `seed`, requires a Solved outcome the validator accepts, returns the plan.
+/// SeGMan's solve of `scene` with `seed`, validated (test::solved_plan).
 Plan solved_plan(const Scene& scene, std::uint64_t seed) {
   SegmanPlanner planner;
-  const PlanningOutcome outcome = planner.solve(scene, seed, Deadline(120.0));
-  INFO(scene.task << " seed " << seed << ": " << outcome.reason);
-  REQUIRE(outcome.status == PlanningOutcome::Status::Solved);
-  const ValidationResult validation = validate_plan(scene, outcome.plan);
-  INFO(validation.summary);
-  REQUIRE(validation.valid);
-  return outcome.plan;
+  return test::solved_plan(planner, scene, seed);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "plot/result_charts.hpp"
 
+#include "plan/plan.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <functional>
@@ -8,17 +10,10 @@ namespace segman::plot {
 
 namespace {
 
-bool same_name(const std::string& a, const std::string& b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
-         });
-}
-
 const ResultRow* find_row(const std::vector<ResultRow>& rows, const std::string& task,
                           const std::string& planner) {
   for (const ResultRow& row : rows)
-    if (row.task == task && same_name(row.planner, planner)) return &row;
+    if (row.task == task && same_planner(row.planner, planner)) return &row;
   return nullptr;
 }
 
@@ -39,7 +34,7 @@ BarChart results_chart(const ResultData& data, const ChartStyle& style, const Me
       chart.categories.push_back(row.category);
     }
     if (std::none_of(planners.begin(), planners.end(),
-                     [&](const std::string& p) { return same_name(p, row.planner); }))
+                     [&](const std::string& p) { return same_planner(p, row.planner); }))
       planners.push_back(row.planner);
   }
   for (std::size_t p = 0; p < planners.size(); ++p) {
@@ -48,7 +43,7 @@ BarChart results_chart(const ResultData& data, const ChartStyle& style, const Me
     std::string name = planners[p];
     bool in_paper = false;
     for (const ResultRow& row : data.paper)
-      if (same_name(row.planner, planners[p])) {
+      if (same_planner(row.planner, planners[p])) {
         name = row.planner;
         in_paper = true;
         break;
@@ -60,7 +55,7 @@ BarChart results_chart(const ResultData& data, const ChartStyle& style, const Me
       std::optional<Bar> bar = row ? measure.bar(*row) : std::nullopt;
       if (bar)
         for (const RunRow& run : data.runs)
-          if (run.task == task && same_name(run.planner, planners[p]) && run.solved())
+          if (run.task == task && same_planner(run.planner, planners[p]) && run.solved())
             if (const auto sample = measure.sample(run)) bar->samples.push_back(*sample);
       ours.bars.push_back(std::move(bar));
       const ResultRow* paper_row = find_row(data.paper, task, planners[p]);

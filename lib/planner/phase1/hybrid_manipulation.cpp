@@ -9,6 +9,7 @@
 #include "planner/phase1/adaptive_subgoal_selection.hpp"
 #include "planner/phase1/object_path.hpp"
 #include "planner/phase1/pick_plan.hpp"
+#include "planner/regrasp_placement.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -19,16 +20,14 @@ namespace segman {
 
 HybridManipulation::HybridManipulation(const Scene& scene, World& world,
                                        const SegmanParameters& params, std::mt19937_64& rng,
-                                       const Deadline& deadline)
+                                       const Deadline& deadline, SubgoalPolicy policy)
     : scene_(scene),
       world_(world),
       params_(params),
       rng_(rng),
       deadline_(deadline),
-      goal_object_(scene.goal_object_index()),
-      single_attempt_(params.komo) {
-  single_attempt_.pick_and_place_retries = 0;
-}
+      policy_(policy),
+      goal_object_(scene.goal_object_index()) {}
 
 PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
   using Kind = PhaseOneOutcome::Kind;
@@ -103,7 +102,11 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
     const Vec2 subgoal = path.at(subgoals[to]);
     bool feasible =
         place_goal_object(state, subgoal, path.between(subgoals[from], subgoals[to]), level, onward);
-    if (!feasible && to - from == 1) feasible = place_around_corner(state, subgoal, level, onward);
+    if (!feasible && to - from == 1 && place_around_corner(state, subgoal, level, onward)) {
+      feasible = true;
+      ++counts_.tried;  // the corner, an inserted subgoal
+      ++counts_.reached;
+    }
     const Vec2 object = world_.body_position(goal_object_);
     spdlog::debug("phase I: subgoal {} of {} (step {}) {}; object at ({:.3f}, {:.3f}), agent at "
                   "({:.3f}, {:.3f})",
@@ -112,9 +115,15 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
                   state.configuration.agent.y());
     return feasible;
   };
-  const SubgoalSelection selection = select_subgoals_adaptively(
-      static_cast<int>(subgoals.size()), params_.step_increment_threshold, try_subgoal,
-      [this] { return deadline_.expired(); });
+  const auto should_stop = [this] { return deadline_.expired(); };
+  const int size = static_cast<int>(subgoals.size());
+  const SubgoalSelection selection =
+      policy_ == SubgoalPolicy::Adaptive
+          ? select_subgoals_adaptively(size, params_.step_increment_threshold, try_subgoal,
+                                       should_stop)
+          : select_every_subgoal(size, try_subgoal, should_stop);
+  counts_.tried += static_cast<int>(selection.tried.size());
+  counts_.reached += static_cast<int>(selection.reached.size());
   if (selection.reached_goal) return Following::Reached;
   if (selection.stopped) return Following::Timeout;
   // The object stopped at the last reached subgoal. A blocker belongs just ahead of it on the
@@ -146,45 +155,18 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
   problem.slices = slices_for(level, state.configuration.agent, path_length(carry_guess));
   problem.placement = Placement::Hard;
   problem.object_path_guess = carry_guess;
-  if (solve_and_commit(state, problem, onward, params_.komo)) return true;
-
-  // The reach phase of one pick-and-place only bends the agent's motion locally. Where the carry
-  // needs a grasp on another side of the object (a turn in a corridor), reach that side through
-  // the free space first: a Bi-RRT transit to each free grasp, then the pick-and-place from it.
-  const Vec2 agent = state.configuration.agent;
-  for (const Vec2& grasp : ranked_grasps(world_, problem, params_.komo)) {
-    if (deadline_.expired()) return false;
-    if ((grasp - agent).norm() < params_.regrasp_min_distance) continue;  // the grasp just tried
-    if (!reachability().may_connect(agent, grasp)) {
-      spdlog::debug("phase I: regrasp at ({:.3f}, {:.3f}): not in the agent's free component",
-                    grasp.x(), grasp.y());
-      continue;
-    }
-    RrtParameters rrt = params_.pick_path;
-    rrt.seed = rng_();
-    const PathResult path = plan_agent_path(world_, agent, grasp, 0, rrt);
-    if (!path.found) {
-      spdlog::debug("phase I: regrasp at ({:.3f}, {:.3f}): no transit from ({:.3f}, {:.3f}) ({})",
-                    grasp.x(), grasp.y(), agent.x(), agent.y(), path.failure);
-      continue;
-    }
-    ManipulationState trial = state;
-    if (const std::string rejected = commit_transit(trial, scene_, path.waypoints);
-        !rejected.empty()) {
-      spdlog::debug("phase I: regrasp transit rejected by the validator: {}", rejected);
-      continue;
-    }
-    problem.agent_start = grasp;
-    problem.grasp_guess = grasp;
-    // One attempt: the grasp is given, retries from other sides are what the transits are for.
-    if (solve_and_commit(trial, problem, onward, single_attempt_)) {
-      spdlog::debug("phase I: regrasped at ({:.3f}, {:.3f}) through the free space", grasp.x(),
-                    grasp.y());
-      state = std::move(trial);
-      return true;
-    }
-  }
-  return false;
+  // The grid is asked afresh each time: can_carry_on rebuilds it for the configurations it tries.
+  const TransitScreen screen = [this](const Vec2& a, const Vec2& b) {
+    return reachability().may_connect(a, b);
+  };
+  return place_with_regrasps(world_, scene_, state, problem, params_, rng_, deadline_, screen,
+                             [&](const ManipulationState& placed) {
+                               if (can_carry_on(placed, onward)) return true;
+                               spdlog::debug("phase I: pick-and-place to ({:.3f}, {:.3f}) would "
+                                             "shut the agent in: no way back to where it started",
+                                             subgoal.x(), subgoal.y());
+                               return false;
+                             });
 }
 
 const ReachabilityGrid& HybridManipulation::reachability() {
@@ -227,32 +209,6 @@ bool HybridManipulation::place_around_corner(ManipulationState& state, const Vec
     world_.set_configuration(state.configuration);
   }
   return false;
-}
-
-bool HybridManipulation::solve_and_commit(ManipulationState& state,
-                                          const PickAndPlaceProblem& problem, const Vec2& onward,
-                                          const KomoParameters& komo) {
-  const PickAndPlaceResult result = solve_pick_and_place(world_, problem, rng_, komo);
-  if (!result.feasible) {
-    spdlog::debug("phase I: pick-and-place to ({:.3f}, {:.3f}) infeasible: {}",
-                  problem.subgoal.x(), problem.subgoal.y(), result.reason);
-    return false;
-  }
-  ManipulationState trial = state;
-  if (const std::string rejected = commit_pick_and_place(trial, world_, scene_, result);
-      !rejected.empty()) {
-    spdlog::warn("phase I: a feasible pick-and-place was rejected by the validator: {}", rejected);
-    return false;
-  }
-  if (!can_carry_on(trial, onward)) {
-    spdlog::debug("phase I: pick-and-place to ({:.3f}, {:.3f}) would shut the agent in: no "
-                  "way back to where it started",
-                  problem.subgoal.x(), problem.subgoal.y());
-    world_.set_configuration(state.configuration);
-    return false;
-  }
-  state = std::move(trial);
-  return true;
 }
 
 bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2& onward) {

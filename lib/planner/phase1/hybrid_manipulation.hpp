@@ -13,6 +13,7 @@
 #include "motion/reachability_grid.hpp"
 
 #include "planner/manipulation_state.hpp"
+#include "planner/phase1/adaptive_subgoal_selection.hpp"
 #include "planner/planner.hpp"
 #include "planner/segman_parameters.hpp"
 #include "world/world.hpp"
@@ -35,14 +36,28 @@ struct PhaseOneOutcome {
   std::string reason;
 };
 
+/// Subgoals of the goal object over the runs of one HybridManipulation. A corner carry
+/// (place_around_corner) inserts its corner as one more subgoal, tried and reached, so that
+/// `reached` is exactly the number of the goal object's pick-and-places in the plan.
+struct SubgoalCounts {
+  int tried = 0;    ///< waypoints asked for (Algorithm 1 line 3), plus inserted corners
+  int reached = 0;  ///< of them feasible and committed (line 8)
+};
+
 class HybridManipulation {
  public:
-  /// `world` must stay in the configuration of the state passed to run().
+  /// `world` must stay in the configuration of the state passed to run(). `policy` chooses the
+  /// subgoals along each object path: SeGMan's Algorithm 1, or every waypoint in order (the
+  /// H-MaP baseline).
   HybridManipulation(const Scene& scene, World& world, const SegmanParameters& params,
-                     std::mt19937_64& rng, const Deadline& deadline);
+                     std::mt19937_64& rng, const Deadline& deadline,
+                     SubgoalPolicy policy = SubgoalPolicy::Adaptive);
 
   /// Extends `state` until the goal object is at the goal, or says why it cannot.
   PhaseOneOutcome run(ManipulationState& state);
+
+  /// Subgoals tried and reached so far, over every run().
+  const SubgoalCounts& subgoal_counts() const { return counts_; }
 
  private:
   enum class Following { Reached, Stuck, NoPath, Timeout };
@@ -50,13 +65,10 @@ class HybridManipulation {
   Following follow_object_path(ManipulationState& state, int level,
                                std::vector<RoundedBox>& blockers);
   /// One pick-and-place of the goal object to `subgoal`, its carry seeded with `carry_guess`.
-  /// `onward`: where the object path goes on from the subgoal (zero at the goal).
+  /// `onward`: where the object path goes on from the subgoal (zero at the goal). Regrasps
+  /// through the free space (place_with_regrasps); a placement that fails can_carry_on is undone.
   bool place_goal_object(ManipulationState& state, const Vec2& subgoal,
                          const std::vector<Vec2>& carry_guess, int level, const Vec2& onward);
-  /// solve_pick_and_place, then commit_pick_and_place (the validator) when feasible, unless the
-  /// result fails can_carry_on (then the state and the World are left as they were).
-  bool solve_and_commit(ManipulationState& state, const PickAndPlaceProblem& problem,
-                        const Vec2& onward, const KomoParameters& komo);
   /// The agent's free-space components in the World's current configuration (cached while the
   /// goal object stays put): regrasp transits and the way back are not searched for across them.
   const ReachabilityGrid& reachability();
@@ -83,12 +95,13 @@ class HybridManipulation {
   const SegmanParameters& params_;
   std::mt19937_64& rng_;
   const Deadline& deadline_;
+  SubgoalPolicy policy_;
+  SubgoalCounts counts_;
   int goal_object_;
-  Vec2 stuck_at_ = Vec2::Zero();
-  Vec2 home_ = Vec2::Zero();      ///< the agent's position when run() started
-  KomoParameters single_attempt_;
+  Vec2 stuck_at_ = Vec2::Zero();     ///< the subgoal the last failed following could not reach
+  Vec2 home_ = Vec2::Zero();         ///< the agent's position when run() started
   std::optional<ReachabilityGrid> grid_;
-  Vec2 grid_object_ = Vec2::Zero();  ///< the goal object's position grid_ was built for  ///< params.komo without retries (a given grasp)  ///< the subgoal the last failed following could not reach
+  Vec2 grid_object_ = Vec2::Zero();  ///< the goal object's position grid_ was built for
 };
 
 }  // namespace segman

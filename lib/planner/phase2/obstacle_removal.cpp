@@ -6,6 +6,7 @@
 #include "planner/phase2/local_occupancy_grid.hpp"
 #include "planner/phase2/node_score.hpp"
 #include "planner/phase2/object_set_selection.hpp"
+#include "planner/relocation.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -558,37 +559,20 @@ std::optional<ManipulationState> ForwardSearch::try_relocation(const Manipulatio
                                                               RelocationRecord& record) {
   CandidateRecord& tried = record.candidates.emplace_back();
   tried.subgoal = subgoal;
-  world_.set_configuration(base.configuration);
-  PickAndPlaceProblem problem;
-  problem.agent_start = base.configuration.agent;
-  problem.body = body;
-  problem.subgoal = subgoal;
-  problem.slices = p2_.relocation_slices;
-  problem.placement = Placement::Soft;  // IV-B.5: near an infeasible subgoal is good enough
-  problem.placement_weight = p2_.relocation_position_weight;
-  PickAndPlaceResult result;
+  Relocation relocation;
   {
     ScopedTimer timer(record_.effort.relocation_s);
     ++record_.effort.relocations;
-    result = solve_pick_and_place(world_, problem, rng_, relocation_komo_);
+    relocation = relocate_by_pick_and_place(world_, scene_, base, body, subgoal, p2_,
+                                            relocation_komo_, rng_);
   }
-  if (!result.feasible) {
-    tried.reason = result.reason;
-    return std::nullopt;
-  }
-  if ((result.object_final - base.configuration.bodies[body]).norm() < p2_.min_relocation) {
-    tried.reason = "the object stayed where it was";
-    return std::nullopt;
-  }
-  ManipulationState moved = base;
-  if (std::string rejected = commit_pick_and_place(moved, world_, scene_, result);
-      !rejected.empty()) {
-    tried.reason = "validator: " + rejected;
+  if (!relocation.moved) {
+    tried.reason = relocation.reason;
     return std::nullopt;
   }
   tried.feasible = true;
-  tried.placed = result.object_final;
-  return moved;
+  tried.placed = relocation.placed;
+  return std::move(relocation.moved);
 }
 
 SearchNode ForwardSearch::make_child(const SearchNode& parent, int moved_object,

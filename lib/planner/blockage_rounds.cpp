@@ -1,0 +1,52 @@
+#include "planner/blockage_rounds.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace segman {
+
+PlanningOutcome not_solved(PlanningOutcome::Status status, std::string reason) {
+  PlanningOutcome outcome;
+  outcome.status = status;
+  outcome.reason = std::move(reason);
+  return outcome;
+}
+
+PlanningOutcome solve_in_blockage_rounds(const Scene& scene, HybridManipulation& phase_one,
+                                         ManipulationState state, int max_rounds,
+                                         const ClearBlockage& clear, const std::string& planner,
+                                         std::uint64_t seed) {
+  using Kind = PhaseOneOutcome::Kind;
+  using Status = PlanningOutcome::Status;
+  for (int round = 0;; ++round) {
+    const PhaseOneOutcome result = phase_one.run(state);
+    switch (result.kind) {
+      case Kind::Reached: {
+        PlanningOutcome outcome;
+        outcome.status = Status::Solved;
+        outcome.plan = std::move(state.plan);
+        outcome.plan.planner = planner;
+        outcome.plan.seed = seed;
+        return outcome;
+      }
+      case Kind::Timeout: return not_solved(Status::Timeout, result.reason);
+      case Kind::Failed: return not_solved(Status::Failed, result.reason);
+      case Kind::AgentCannotReachGoalObject:
+      case Kind::NoObjectPath: break;
+    }
+    if (scene.movable_obstacles.empty())
+      return not_solved(Status::Failed, result.reason + " (no movable obstacles)");
+    if (round >= max_rounds)
+      return not_solved(Status::Failed, result.reason + " (obstacle removal round limit " +
+                                            std::to_string(max_rounds) + " reached)");
+    const BlockedPath blocked = result.kind == Kind::AgentCannotReachGoalObject
+                                    ? BlockedPath::AgentToGoalObject
+                                    : BlockedPath::GoalObjectToGoal;
+    spdlog::debug("{}: {}; obstacle removal round {}", planner, result.reason, round);
+    if (const std::optional<ClearingFailure> failure = clear(state, blocked, round)) {
+      if (failure->status == Status::Timeout) return not_solved(Status::Timeout, failure->reason);
+      return not_solved(failure->status, result.reason + "; " + failure->reason);
+    }
+  }
+}
+
+}  // namespace segman

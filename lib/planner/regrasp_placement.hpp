@@ -1,0 +1,36 @@
+// One pick-and-place that may regrasp through the free space (paper IV-A, Algorithm 1 line 5, as
+// this implementation solves it): the reach phase of a pick-and-place only bends the agent's
+// motion locally, so where a carry needs the object grasped from another side (a turn in a
+// corridor, an object against a wall) the agent first goes to that side by a Bi-RRT transit.
+// SeGMan's Phase I places the goal object with it; the Levit baselines solve their
+// subproblems with it, so that all planners share one pick-and-place solver.
+#pragma once
+
+#include "optimization/pick_and_place.hpp"
+#include "planner/manipulation_state.hpp"
+#include "planner/planner.hpp"
+#include "planner/segman_parameters.hpp"
+
+#include <functional>
+#include <random>
+
+namespace segman {
+
+/// Vetoes a committed pick-and-place: the state it led to (the World is in its configuration).
+using PlacementCheck = std::function<bool(const ManipulationState& placed)>;
+/// A cheap necessary condition for an agent transit from a to b (false: no Bi-RRT is tried), e.g.
+/// ReachabilityGrid::may_connect in the World's current configuration.
+using TransitScreen = std::function<bool(const Vec2& a, const Vec2& b)>;
+
+/// Places problem.body towards problem.subgoal and commits the motion through the validator:
+/// first `problem` as given (params.komo's attempts), then from each other free grasp of
+/// ranked_grasps (farther than params.regrasp_min_distance from the agent) that a Bi-RRT transit
+/// (params.pick_path) reaches, one attempt each. `screen` (optional) drops hopeless transits
+/// without a Bi-RRT; a placement `accept` (optional) refuses is undone. Returns whether `state` was extended; the World is in
+/// the configuration of `state` on return.
+bool place_with_regrasps(World& world, const Scene& scene, ManipulationState& state,
+                         PickAndPlaceProblem problem, const SegmanParameters& params,
+                         std::mt19937_64& rng, const Deadline& deadline,
+                         const TransitScreen& screen, const PlacementCheck& accept);
+
+}  // namespace segman
