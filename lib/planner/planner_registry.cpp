@@ -1,4 +1,6 @@
 // The registry of planners and its built-in entries.
+#include "planner/baselines/hmap_planner.hpp"
+#include "planner/baselines/levit_planner.hpp"
 #include "planner/diagnostic_planners.hpp"
 #include "planner/planner.hpp"
 #include "planner/segman_planner.hpp"
@@ -15,7 +17,16 @@ void register_builtin_planners(PlannerRegistry& registry) {
   registry.add("segman",
                "SeGMan: adaptive subgoal selection (Phase I) + guided obstacle removal (Phase II)",
                [] { return std::make_unique<SegmanPlanner>(); });
-  // The baselines of Table I follow here.
+  registry.add("levit-random",
+               "Levit et al. [1], random subgoals: forward search over pick-and-place subproblems",
+               [] { return std::make_unique<LevitPlanner>(LevitPlanner::Subgoals::Random); });
+  registry.add("levit-bottleneck",
+               "Levit et al. [1], bottleneck subgoals: forward search over pick-and-place "
+               "subproblems",
+               [] { return std::make_unique<LevitPlanner>(LevitPlanner::Subgoals::Bottleneck); });
+  registry.add("hmap",
+               "H-MaP [2]: every object-path waypoint a subgoal, simple obstacle relocation",
+               [] { return std::make_unique<HmapPlanner>(); });
   const auto diagnostic = [&registry](const char* name, const char* what, auto make) {
     registry.add(name, what, make, /*hidden=*/true);
   };

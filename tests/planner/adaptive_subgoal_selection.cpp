@@ -63,3 +63,20 @@ TEST_CASE("Algorithm 1: a one-point path is already at the goal", "[alg1]") {
   CHECK(result.reached_goal);
   CHECK(result.tried.empty());
 }
+
+TEST_CASE("H-MaP's rule: every waypoint in order, stopping at the first infeasible one",
+          "[alg1][hmap]") {
+  std::vector<std::pair<int, int>> calls;
+  const auto all = segman::select_every_subgoal(
+      5, [&](int from, int to) { calls.emplace_back(from, to); return true; }, never_stop);
+  CHECK(all.reached_goal);
+  CHECK(all.tried == std::vector<int>{1, 2, 3, 4});
+  CHECK(all.reached == std::vector<int>{1, 2, 3, 4});
+  CHECK(calls == std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {2, 3}, {3, 4}});
+
+  const auto stuck =
+      segman::select_every_subgoal(6, [](int, int to) { return to != 3; }, never_stop);
+  CHECK_FALSE(stuck.reached_goal);
+  CHECK(stuck.tried == std::vector<int>{1, 2, 3});
+  CHECK(stuck.reached == std::vector<int>{1, 2});
+}

@@ -40,4 +40,21 @@ SubgoalSelection select_subgoals_adaptively(int path_size, int theta,
   return out;
 }
 
+SubgoalSelection select_every_subgoal(int path_size,
+                                      const std::function<bool(int, int)>& try_subgoal,
+                                      const std::function<bool()>& should_stop) {
+  SubgoalSelection out;
+  for (int p = 1; p < path_size; ++p) {
+    if (should_stop()) {
+      out.stopped = true;
+      return out;
+    }
+    out.tried.push_back(p);
+    if (!try_subgoal(p - 1, p)) return out;
+    out.reached.push_back(p);
+  }
+  out.reached_goal = true;
+  return out;
+}
+
 }  // namespace segman

@@ -32,3 +32,19 @@ SubgoalSelection select_subgoals_adaptively(int path_size, int theta,
                                             const std::function<bool()>& should_stop);
 
 }  // namespace segman
+
+namespace segman {
+
+/// How the subgoals along an object path are chosen.
+enum class SubgoalPolicy {
+  Adaptive,       ///< Algorithm 1 (SeGMan): start at the goal, double/halve the step
+  EveryWaypoint,  ///< H-MaP [2]: every waypoint in order, step 1 throughout
+};
+
+/// H-MaP's rule on the same interface: waypoints 1, 2, ..., path_size - 1 in order, each tried
+/// once from the previous one; the run fails at the first infeasible waypoint.
+SubgoalSelection select_every_subgoal(int path_size,
+                                      const std::function<bool(int from, int to)>& try_subgoal,
+                                      const std::function<bool()>& should_stop);
+
+}  // namespace segman
