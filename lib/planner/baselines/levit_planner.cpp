@@ -208,9 +208,9 @@ class LevitSearch {
   }
 
   /// The variant's subgoals for `body` in the World's current configuration: free positions of
-  /// its footprint, at least Phase2Parameters::min_relocation from where it is. Bottleneck: the
-  /// positions at and beside the passages, nearest to the object first, topped up with random
-  /// ones when there are fewer than subgoals_per_object (Corner has no passage at all).
+  /// its footprint, at least Phase2Parameters::min_relocation from where it is. Bottleneck: up to
+  /// bottleneck_share of them at and beside the passages, nearest to the object first, the rest
+  /// random (Corner has no passage at all; elsewhere the few passages alone starve the search).
   std::vector<Vec2> generate_subgoals(int body) {
     std::vector<Vec2> out;
     if (kind_ == LevitPlanner::Subgoals::Bottleneck) out = bottleneck_subgoals(body);
@@ -247,7 +247,7 @@ class LevitSearch {
   }
 
   /// Each passage's centre and a position on either side of it along its direction, nearest to
-  /// the object first, at most subgoals_per_object.
+  /// the object first, at most bottleneck_share x subgoals_per_object.
   std::vector<Vec2> bottleneck_subgoals(int body) const {
     const Vec2 here = world_.body_position(body);
     const Vec2 half = half_extent(body);
@@ -263,7 +263,8 @@ class LevitSearch {
     std::stable_sort(out.begin(), out.end(), [&](const Vec2& a, const Vec2& b) {
       return (a - here).squaredNorm() < (b - here).squaredNorm();
     });
-    const auto wanted = static_cast<std::size_t>(params_.subgoals_per_object);
+    const auto wanted = static_cast<std::size_t>(
+        std::lround(params_.bottleneck_share * params_.subgoals_per_object));
     if (out.size() > wanted) out.resize(wanted);
     return out;
   }

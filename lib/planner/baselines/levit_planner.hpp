@@ -13,8 +13,8 @@
 //             object, then LevitParameters::subgoals_per_object positions from the variant's
 //             generator: `random` (uniform free positions of the object within subgoal_radius) or
 //             `bottleneck` (positions at and on both sides of the narrow passages of the static
-//             free space, motion/bottlenecks.hpp, nearest first; topped up with random ones
-//             where there are too few, e.g. Corner has no passage);
+//             free space, motion/bottlenecks.hpp, nearest first, for bottleneck_share of them;
+//             the rest random, and all random where there is no passage, as in Corner);
 //   subproblem one pick-and-place of the object to the subgoal, its carry seeded with an
 //             object-as-agent Bi-RRT path (a subgoal without one is dropped): hard positionDiff
 //             for the goal object (it must get there), soft for an obstacle (as near as the world
@@ -71,6 +71,10 @@ struct LevitParameters {
   /// object's extent along the passage.
   BottleneckParameters bottlenecks;
   double bottleneck_side_offset = 1.0;
+  /// Share of the subgoals per object taken from the bottlenecks, the rest random. With only
+  /// bottleneck subgoals the search starves where the few passages give no feasible subproblem
+  /// (Wall: every node expanded after 31 s, seed 2); [1] does not say how the two mix.
+  double bottleneck_share = 0.5;
 };
 
 class LevitPlanner final : public Planner {
