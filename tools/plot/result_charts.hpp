@@ -1,7 +1,8 @@
 // The three charts of a run's results (paper Table I): planning time (mean +- standard deviation
 // over solved runs, log scale, the single runs as dots), solved percentage, and mean PnP count,
 // per task, per planner of the run, each beside the paper's figures of the same planner
-// (planner names compared case-insensitively: our "segman" is the paper's "SeGMan").
+// (planner names compared by same_planner: our "segman" and "hmap" are the paper's "SeGMan" and
+// "H-MaP").
 #pragma once
 
 #include "plot/bar_chart.hpp"
