@@ -39,7 +39,8 @@ bool solve_and_commit(World& world, const Scene& scene, ManipulationState& state
 bool place_with_regrasps(World& world, const Scene& scene, ManipulationState& state,
                          PickAndPlaceProblem problem, const SegmanParameters& params,
                          std::mt19937_64& rng, const Deadline& deadline,
-                         const TransitScreen& screen, const PlacementCheck& accept) {
+                         const TransitScreen& screen, const PlacementCheck& accept,
+                         int max_regrasps) {
   if (deadline.expired()) return false;
   if (solve_and_commit(world, scene, state, problem, params.komo, rng, accept)) return true;
 
@@ -48,8 +49,10 @@ bool place_with_regrasps(World& world, const Scene& scene, ManipulationState& st
   KomoParameters single_attempt = params.komo;
   single_attempt.pick_and_place_retries = 0;
   const Vec2 agent = state.configuration.agent;
+  int regrasps = 0;
   for (const Vec2& grasp : ranked_grasps(world, problem, params.komo)) {
     if (deadline.expired()) return false;
+    if (max_regrasps >= 0 && regrasps >= max_regrasps) return false;
     if ((grasp - agent).norm() < params.regrasp_min_distance) continue;  // the grasp just tried
     if (screen && !screen(agent, grasp)) {
       spdlog::debug("regrasp at ({:.3f}, {:.3f}): not in the agent's free component", grasp.x(),
@@ -72,6 +75,7 @@ bool place_with_regrasps(World& world, const Scene& scene, ManipulationState& st
     }
     problem.agent_start = grasp;
     problem.grasp_guess = grasp;
+    ++regrasps;
     if (solve_and_commit(world, scene, trial, problem, single_attempt, rng, accept)) {
       spdlog::debug("regrasped at ({:.3f}, {:.3f}) through the free space", grasp.x(), grasp.y());
       state = std::move(trial);

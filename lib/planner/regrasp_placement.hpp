@@ -26,11 +26,13 @@ using TransitScreen = std::function<bool(const Vec2& a, const Vec2& b)>;
 /// first `problem` as given (params.komo's attempts), then from each other free grasp of
 /// ranked_grasps (farther than params.regrasp_min_distance from the agent) that a Bi-RRT transit
 /// (params.pick_path) reaches, one attempt each. `screen` (optional) drops hopeless transits
-/// without a Bi-RRT; a placement `accept` (optional) refuses is undone. Returns whether `state` was extended; the World is in
+/// without a Bi-RRT; a placement `accept` (optional) refuses is undone. At most `max_regrasps`
+/// pick-and-places from regrasped grasps (negative: every grasp). Returns whether `state` was extended; the World is in
 /// the configuration of `state` on return.
 bool place_with_regrasps(World& world, const Scene& scene, ManipulationState& state,
                          PickAndPlaceProblem problem, const SegmanParameters& params,
                          std::mt19937_64& rng, const Deadline& deadline,
-                         const TransitScreen& screen, const PlacementCheck& accept);
+                         const TransitScreen& screen, const PlacementCheck& accept,
+                         int max_regrasps = -1);
 
 }  // namespace segman

@@ -42,6 +42,10 @@ struct SegmanParameters {
   /// A failed pick-and-place is retried from every free grasp side of the goal object reached by
   /// a Bi-RRT transit; grasps closer than this to the agent are the one just tried, metres.
   double regrasp_min_distance = 0.05;
+  /// ... but a subgoal more than one waypoint ahead gets at most this many regrasps: Algorithm 1
+  /// halves the step when it fails, and a long carry that no grasp can make costs a Bi-RRT and a
+  /// solver run per grasp side (negative: every grasp, as at step 1).
+  int long_step_regrasps = 1;
   /// How far along the object path past a subgoal the direction of the next carry is taken, for
   /// the check that a pick-and-place does not shut the agent in (HybridManipulation::
   /// can_carry_on), metres: about one object length.

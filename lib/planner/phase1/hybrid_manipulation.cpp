@@ -101,7 +101,8 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
     const Vec2 onward = path.at(ahead) - path.at(subgoals[to]);
     const Vec2 subgoal = path.at(subgoals[to]);
     bool feasible =
-        place_goal_object(state, subgoal, path.between(subgoals[from], subgoals[to]), level, onward);
+        place_goal_object(state, subgoal, path.between(subgoals[from], subgoals[to]), level, onward,
+                          to - from > 1 ? params_.long_step_regrasps : -1);
     if (!feasible && to - from == 1 && place_around_corner(state, subgoal, level, onward)) {
       feasible = true;
       ++counts_.tried;  // the corner, an inserted subgoal
@@ -146,7 +147,7 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
 
 bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2& subgoal,
                                            const std::vector<Vec2>& carry_guess, int level,
-                                           const Vec2& onward) {
+                                           const Vec2& onward, int max_regrasps) {
   if (deadline_.expired()) return false;
   PickAndPlaceProblem problem;
   problem.agent_start = state.configuration.agent;
@@ -166,7 +167,8 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
                                              "shut the agent in: no way back to where it started",
                                              subgoal.x(), subgoal.y());
                                return false;
-                             });
+                             },
+                             max_regrasps);
 }
 
 const ReachabilityGrid& HybridManipulation::reachability() {

@@ -68,7 +68,8 @@ class HybridManipulation {
   /// `onward`: where the object path goes on from the subgoal (zero at the goal). Regrasps
   /// through the free space (place_with_regrasps); a placement that fails can_carry_on is undone.
   bool place_goal_object(ManipulationState& state, const Vec2& subgoal,
-                         const std::vector<Vec2>& carry_guess, int level, const Vec2& onward);
+                         const std::vector<Vec2>& carry_guess, int level, const Vec2& onward,
+                         int max_regrasps = -1);
   /// The agent's free-space components in the World's current configuration (cached while the
   /// goal object stays put): regrasp transits and the way back are not searched for across them.
   const ReachabilityGrid& reachability();
