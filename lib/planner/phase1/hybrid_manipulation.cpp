@@ -32,6 +32,8 @@ HybridManipulation::HybridManipulation(const Scene& scene, World& world,
 PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
   using Kind = PhaseOneOutcome::Kind;
   home_ = state.configuration.agent;
+  const int levels = SegmanParameters::kGranularityLevels;
+  bool finest_level_reached = false;  // see SegmanParameters::resume_at_finest_level
   for (int iteration = 0; iteration < params_.max_outer_iterations; ++iteration) {
     if (deadline_.expired()) return {Kind::Timeout, "deadline expired in Phase I"};
     // 1. Pick plan (IV-A.1).
@@ -49,9 +51,11 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
     // 2-4. Object path and Algorithm 1, coarse to fine; at the finest level the place where the
     // object got stuck becomes a blocker, once, to force a different route.
     std::vector<RoundedBox> blockers;
-    const int levels = SegmanParameters::kGranularityLevels;
-    for (int attempt = 0; attempt <= levels; ++attempt) {
+    const int first_attempt =
+        finest_level_reached && params_.resume_at_finest_level ? levels - 1 : 0;
+    for (int attempt = first_attempt; attempt <= levels; ++attempt) {
       const int level = std::min(attempt, levels - 1);
+      if (level == levels - 1) finest_level_reached = true;
       if (attempt == levels) {
         blockers.push_back(
             RoundedBox{stuck_at_, Vec2::Constant(params_.stuck_blocker_side), 0.0});
@@ -65,7 +69,7 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
         case Following::Reached: return {Kind::Reached, ""};
         case Following::Timeout: return {Kind::Timeout, "deadline expired following the object path"};
         case Following::NoPath:
-          if (attempt == 0 && blockers.empty())
+          if (attempt == first_attempt && blockers.empty())
             return {Kind::NoObjectPath, "no object path from the goal object to the goal"};
           attempt = levels;  // the blocker closed every route: back to a new pick plan
           break;
@@ -85,6 +89,7 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
   space.blockers = blockers;
   RrtParameters rrt = RrtParameters::object_path(level);
   rrt.seed = rng_();
+  ++counts_.object_paths;
   const PathResult found = plan_object_path(world_, goal_object_, scene_.goal.center, space, rrt);
   if (!found.found) {
     spdlog::debug("phase I: no object path ({})", found.failure);

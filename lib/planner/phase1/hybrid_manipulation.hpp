@@ -4,7 +4,8 @@
 //   2. object path X_aux by Bi-RRT in the object-as-agent space;               [IV-A.2]
 //   3. follow it with Algorithm 1, one pick-and-place per selected subgoal;    [Alg. 1]
 //   4. if it cannot be followed: resample finer (granularity levels), then force another route
-//      (a blocker where the object got stuck), then go back to 1 (outer iteration limit).
+//      (a blocker where the object got stuck), then go back to 1 (outer iteration limit),
+//      resuming at the finest level (SegmanParameters::resume_at_finest_level).
 // The two ways it can be blocked are returned to the caller, which hands them to Phase II
 // (obstacle removal): type 0, the agent cannot reach the goal object; type 1, the goal object
 // has no path to the goal.
@@ -42,6 +43,7 @@ struct PhaseOneOutcome {
 struct SubgoalCounts {
   int tried = 0;    ///< waypoints asked for (Algorithm 1 line 3), plus inserted corners
   int reached = 0;  ///< of them feasible and committed (line 8)
+  int object_paths = 0;  ///< object paths planned: one per granularity level run (step 2)
 };
 
 class HybridManipulation {
