@@ -48,6 +48,8 @@ ObjectFreeSpace::ObjectFreeSpace(const World& world, int body, const Vec2& goal,
                                           parameters.object_min_side_in_agent_diameters)),
       ignore_(options.passable | body_bit(body)),
       blockers_(options.blockers) {
+  if (const auto& parts = world.scene().bodies[body].parts; parts.size() > 1)
+    for (const NamedBox& part : parts) parts_.push_back(part.box);
   // An end where the inflated footprint fits needs no zone: the path then keeps the room for the
   // agent right from the start (a zone in a corridor lets the first subgoals stray to where the
   // agent beside the object has none).
@@ -69,12 +71,19 @@ RoundedBox ObjectFreeSpace::footprint_at(const Vec2& q, double margin) const {
 }
 
 bool ObjectFreeSpace::is_free(const Vec2& q, double margin, double tolerance) const {
-  const RoundedBox box = footprint_at(q, margin);
-  // The blockers are few plain boxes outside the World: an exact analytic test is cheaper and
-  // simpler than a second Box2D world built from a modified Scene copy.
-  for (const RoundedBox& blocker : blockers_)
-    if (rounded_box_distance(box, blocker) < -tolerance) return false;
-  return !world_.box_collides(box, ignore_, tolerance);
+  const auto box_is_free = [&](const RoundedBox& box) {
+    // The blockers are few plain boxes outside the World: an exact analytic test is cheaper and
+    // simpler than a second Box2D world built from a modified Scene copy.
+    for (const RoundedBox& blocker : blockers_)
+      if (rounded_box_distance(box, blocker) < -tolerance) return false;
+    return !world_.box_collides(box, ignore_, tolerance);
+  };
+  if (parts_.empty()) return box_is_free(footprint_at(q, margin));
+  return std::all_of(parts_.begin(), parts_.end(), [&](const RoundedBox& part) {
+    RoundedBox box = grown(part, margin);
+    box.center += q;
+    return box_is_free(box);
+  });
 }
 
 double rounded_box_distance(const RoundedBox& a, const RoundedBox& b) {

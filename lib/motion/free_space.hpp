@@ -74,7 +74,8 @@ class ObjectFreeSpace final : public FreeSpace {
                   const ObjectSpaceOptions& options, const RrtParameters& parameters);
   bool is_free(const Vec2& q, double margin = 0.0, double tolerance = 0.0) const override;
 
-  /// The footprint used with the body origin at q, grown by `margin`, in world coordinates.
+  /// The footprint used with the body origin at q, grown by `margin`, in world coordinates. A
+  /// body of several parts is tested part by part instead (see parts_), not with this box.
   RoundedBox footprint_at(const Vec2& q, double margin = 0.0) const;
   int body() const { return body_; }
 
@@ -89,6 +90,12 @@ class ObjectFreeSpace final : public FreeSpace {
   RoundedBox inflated_;     ///< the object-as-agent footprint, relative to its origin
   BodyMask ignore_;         ///< passable bodies and the moving body itself
   std::vector<RoundedBox> blockers_;
+  /// The parts of a body of several, relative to its origin; empty for a one-part body. Such a
+  /// body is tested part by part, without the object-as-agent inflation: its bound would cover
+  /// what the body encloses (Lock's L-shaped lock holds two bodies in its hook, so its bound
+  /// collides wherever it goes). The inflation keeps room for the agent beside a goal object,
+  /// and every goal object has one part.
+  std::vector<RoundedBox> parts_;
 };
 
 /// Signed distance between two axis-aligned rounded boxes: positive = gap, negative = penetration

@@ -163,3 +163,28 @@ TEST_CASE("path_is_free checks between waypoints at the given step") {
   CHECK(path_is_free(space, {Vec2(-1.0, 1.0), Vec2(1.0, 1.0)}, 0.01));
   CHECK_THROWS_AS(path_is_free(space, crossing, 0.0), std::invalid_argument);
 }
+
+TEST_CASE("a body of several parts moves as its parts, not as their bound") {
+  // A hook like Lock's lock: a bar 0.1 x 0.8 (x -0.05..0.05) and an arm 0.6 x 0.1 on its top
+  // (x 0..0.6, y 0.35..0.45), origin at (0, 0); a 0.2 x 0.2 box `inside` sits under the arm at
+  // (0.35, 0.0). The bound (x -0.05..0.6, y -0.4..0.45) covers the box wherever the hook is near.
+  Scene scene = test::empty_arena();
+  scene.bodies.push_back(Body{"hook",
+                              Vec2::Zero(),
+                              {NamedBox{"bar", RoundedBox{Vec2(0.0, 0.0), Vec2(0.1, 0.8), 0.0}},
+                               NamedBox{"arm", RoundedBox{Vec2(0.3, 0.4), Vec2(0.6, 0.1), 0.0}}}});
+  scene.bodies.push_back(test::box_body("inside", 0.35, 0.0, 0.2, 0.2));
+  scene.agent.position = Vec2(-1.0, -1.0);
+  const World world(scene);
+  const ObjectFreeSpace space(world, 1, Vec2(-1.0, 1.0), {}, full_inflation());
+  // Where it stands: the bar's right face (x 0.05) is 0.2 m left of the box (x 0.25..0.45), the
+  // arm's lower face (y 0.35) 0.25 m above it.
+  CHECK(space.is_free(Vec2::Zero()));
+  CHECK(space.is_free(Vec2::Zero(), 0.19));
+  CHECK_FALSE(space.is_free(Vec2::Zero(), 0.21));
+  // 0.15 m to the right the bar is 0.05 m from the box; 0.25 m to the right it overlaps it.
+  CHECK(space.is_free(Vec2(0.15, 0.0)));
+  CHECK_FALSE(space.is_free(Vec2(0.25, 0.0)));
+  // Up by 0.2 m: the arm is 0.45 m above the box, the bar still 0.2 m left of it.
+  CHECK(space.is_free(Vec2(0.0, 0.2)));
+}
