@@ -227,20 +227,21 @@ class LevitSearch {
     return 0.5 * object_as_agent_footprint(scene_, body, 0.0).size;
   }
 
-  /// Uniform over the disc of subgoal_radius around the object (clipped to the arena) until `out`
-  /// holds subgoals_per_object.
+  /// Uniform over the disc of subgoal_radius (or the object's bounding diagonal, when larger)
+  /// around the object, clipped to the arena, until `out` holds subgoals_per_object.
   void add_random_subgoals(int body, std::vector<Vec2>& out) {
     const Vec2 here = world_.body_position(body);
     const Vec2 half = half_extent(body);
     const Vec2 lower = scene_.arena_min + half, upper = scene_.arena_max - half;
     const int wanted = params_.subgoals_per_object;
+    const double radius = std::max(params_.subgoal_radius, 2.0 * half.norm());
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     constexpr int kDrawsPerSubgoal = 200;  // most of a maze is wall: draw until enough fit
     for (int draw = 0; draw < kDrawsPerSubgoal * wanted && static_cast<int>(out.size()) < wanted;
          ++draw) {
       const Vec2 offset(unit(rng_), unit(rng_));
       if (offset.squaredNorm() > 1.0) continue;
-      const Vec2 p = here + params_.subgoal_radius * offset;
+      const Vec2 p = here + radius * offset;
       if ((p.array() < lower.array()).any() || (p.array() > upper.array()).any()) continue;
       if (usable_subgoal(body, p)) out.push_back(p);
     }

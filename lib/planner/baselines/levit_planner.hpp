@@ -11,7 +11,8 @@
 //   subgoals  for every object the agent can reach in the node (the goal object and each movable
 //             obstacle; a pick plan, whose transit is committed): the goal itself for the goal
 //             object, then LevitParameters::subgoals_per_object positions from the variant's
-//             generator: `random` (uniform free positions of the object within subgoal_radius) or
+//             generator: `random` (uniform free positions of the object within subgoal_radius,
+//             or its own bounding diagonal when larger) or
 //             `bottleneck` (positions at and on both sides of the narrow passages of the static
 //             free space, motion/bottlenecks.hpp, nearest first, for bottleneck_share of them;
 //             the rest random, and all random where there is no passage, as in Corner);
@@ -45,10 +46,15 @@ struct LevitParameters {
   /// (metres). Drawn over the whole arena, almost every subgoal asks for a carry round several
   /// corners, which one pick-and-place cannot make (our subproblem solver is one pick-and-place,
   /// where [1]'s TAMP solver plans whole mode sequences); a local disc keeps the subproblems
-  /// "easier", which is the point of [1].
+  /// "easier", which is the point of [1]. A body larger than that draws from the disc of its own
+  /// bounding diagonal: Lock's 1.4 x 1.5 m lock must move about its own width to let the agent
+  /// out, and a 1 m disc round it holds hardly a free position of a body that size.
   double subgoal_radius = 1.0;
-  /// Nodes expanded before the search gives up.
-  int max_expansions = 150;
+  /// Nodes expanded before the search gives up. Lock needs three obstacle moves before the goal
+  /// object can move at all, and the score cannot tell those configurations apart (a plateau
+  /// searched breadth-first): seeds 1-4 found the goal after 220, 124, 171 and 200 expansions
+  /// (73-119 s); with the 1 m disc alone, seeds 1 and 2 did not within 300.
+  int max_expansions = 300;
   /// Times a node may be expanded: each expansion draws new subgoals (random variant) and new
   /// solver seeds; each one adds reexpansion_weight (metres) to the node's f, so a node is
   /// expanded again only after the nodes as good as it was.
