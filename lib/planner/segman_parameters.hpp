@@ -26,7 +26,7 @@ struct SegmanParameters {
   std::array<double, kGranularityLevels> subgoal_spacing = {0.25, 0.1, 0.04};
   /// Steps per phase of the pick-and-place problem on each level (*ref* 20, 30, 50).
   std::array<int, kGranularityLevels> slices = {20, 30, 50};
-  /// ... but a short pick-and-place gets fewer (HybridManipulation::slices_for): one step per
+  /// ... but a short pick-and-place gets fewer (pick_and_place_slices): one step per
   /// slice_step metres of the longer of its reach and carry, at least min_slices. This
   /// implementation's choice: SLSQP's dense QP grows with the cube of the variables.
   double slice_step = 0.01;
@@ -67,6 +67,12 @@ struct SegmanParameters {
   /// carries, HybridManipulation::place_around_corner) when it is off the object's position by at
   /// least this much along both axes, metres.
   double corner_min_offset = 0.01;
+
+  // ---- After planning (planner/pick_and_place_merging.hpp). ----
+  /// Whether a solved plan's runs of pick-and-places of one body are merged where one carry along
+  /// the same path of the body does. This implementation's addition, not the paper's; false gives
+  /// the plan as Phase I and Phase II made it.
+  bool merge_pick_and_places = true;
 
   // ---- The primitives. ----
   RrtParameters pick_path = RrtParameters::pick_path();

@@ -2,6 +2,7 @@
 
 #include "planner/blockage_rounds.hpp"
 #include "planner/manipulation_state.hpp"
+#include "planner/pick_and_place_merging.hpp"
 #include "planner/phase1/hybrid_manipulation.hpp"
 #include "planner/phase2/obstacle_removal.hpp"
 #include "world/world.hpp"
@@ -48,9 +49,18 @@ PlanningOutcome SegmanPlanner::plan(const Scene& scene, std::uint64_t seed,
     state = removal.state;  // the World is already in its configuration
     return std::nullopt;
   };
-  return solve_in_blockage_rounds(scene, phase_one, ManipulationState::initial(scene),
-                                  params_.phase2.max_removal_rounds, obstacle_removal, name(),
-                                  seed);
+  PlanningOutcome outcome = solve_in_blockage_rounds(
+      scene, phase_one, ManipulationState::initial(scene), params_.phase2.max_removal_rounds,
+      obstacle_removal, name(), seed);
+  // Plan shortening (pick_and_place_merging.hpp): the same motion, fewer pick-and-places.
+  if (outcome.status == Status::Solved && params_.merge_pick_and_places) {
+    const int before = outcome.plan.pnp_count();
+    const MergeCounts merging =
+        merge_pick_and_places(scene, world, outcome.plan, params_, rng, deadline);
+    spdlog::debug("segman: {} merges in {} attempts took the plan from {} to {} pick-and-places",
+                  merging.merged, merging.attempts, before, outcome.plan.pnp_count());
+  }
+  return outcome;
 }
 
 }  // namespace segman

@@ -3,6 +3,8 @@
 //
 //   build/bench_segman_tasks [--tasks a,b,...] [--seeds FIRST-LAST] [--timeout S] [--debug]
 //                            [--dump-search FILE]   (FILE: with a single task and seed)
+//                            [--no-merge]   (the plans as Phase I/II made them, see
+//                                            SegmanParameters::merge_pick_and_places)
 //
 // Default: the 7 with-obstacle tasks (issue 6), seeds 1-10, 120 s per run. Wall time, one run
 // at a time; the shared 2-core machine makes the absolute figures noisy.
@@ -48,6 +50,7 @@ int main(int argc, char** argv) {
   int first_seed = 1, last_seed = 10;
   double timeout = 120.0;
   std::string dump;
+  SegmanParameters params;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto value = [&]() -> std::string {
@@ -68,6 +71,8 @@ int main(int argc, char** argv) {
       timeout = std::stod(value());
     } else if (arg == "--debug") {
       spdlog::set_level(spdlog::level::debug);
+    } else if (arg == "--no-merge") {
+      params.merge_pick_and_places = false;
     } else if (arg == "--dump-search") {
       dump = value();
     } else {
@@ -85,7 +90,7 @@ int main(int argc, char** argv) {
     double pnp_sum = 0.0, rounds_sum = 0.0;
     int solved = 0, runs = 0;
     for (int seed = first_seed; seed <= last_seed; ++seed) {
-      SegmanPlanner planner;
+      SegmanPlanner planner(params);
       if (!dump.empty()) planner.set_search_dump(dump);
       const Deadline deadline(timeout);
       const auto start = std::chrono::steady_clock::now();

@@ -1,0 +1,197 @@
+#include "planner/pick_and_place_merging.hpp"
+
+#include "motion/bi_rrt.hpp"
+#include "motion/reachability_grid.hpp"
+#include "plan/validator.hpp"
+#include "planner/manipulation_state.hpp"
+#include "planner/regrasp_placement.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <optional>
+
+namespace segman {
+
+namespace {
+
+using Kind = Segment::Kind;
+/// Offsets of two transfers closer than this are the same grasp, metres.
+constexpr double kSameGrasp = 1e-3;
+
+std::vector<int> transfer_indices(const Plan& plan) {
+  std::vector<int> transfers;
+  for (int k = 0; k < static_cast<int>(plan.segments.size()); ++k)
+    if (plan.segments[k].kind == Kind::Transfer) transfers.push_back(k);
+  return transfers;
+}
+
+/// The first segment of the reach of transfer `first`: the transit before it, if any.
+int reach_start(const Plan& plan, int first) {
+  return first > 0 && plan.segments[first - 1].kind == Kind::Transit ? first - 1 : first;
+}
+
+/// A run of transfers merged into one: `first`..`last` (segment indices; one body, nothing else
+/// carried in between), the reach of the first from segment `cut` on, and the body's path.
+struct MergeSite {
+  int cut = 0, first = 0, last = 0;
+  int body = -1;
+  std::vector<Vec2> object_path;  ///< the body's origin along the old transfers
+};
+
+MergeSite merge_site(const Scene& scene, const Plan& plan, int first, int last) {
+  MergeSite site;
+  site.cut = reach_start(plan, first);
+  site.first = first;
+  site.last = last;
+  site.body = scene.body_index(plan.segments[first].object);
+  for (int k = first; k <= last; ++k) {
+    const Segment& segment = plan.segments[k];
+    if (segment.kind != Kind::Transfer) continue;
+    for (const Vec2& agent : segment.agent_path) {
+      const Vec2 origin = agent + segment.offset;
+      if (site.object_path.empty() || (origin - site.object_path.back()).norm() > 1e-9)
+        site.object_path.push_back(origin);
+    }
+  }
+  return site;
+}
+
+/// The old plan up to the site's reach, then the merged carry: the body along its old path, held
+/// by the grasp of one of the old transfers (the first one's keeps the old reach; another one's
+/// needs a Bi-RRT transit, asked only where `screen` allows). Nothing when no grasp works.
+std::optional<ManipulationState> recarried(const Scene& scene, World& world, const Plan& plan,
+                                           const std::vector<Configuration>& configurations,
+                                           const MergeSite& site, const SegmanParameters& params,
+                                           std::mt19937_64& rng,
+                                           const TransitScreen& screen) {
+  const Configuration& at_pick = configurations[site.first];
+  std::vector<Vec2> tried;
+  for (int k = site.first; k <= site.last; ++k) {
+    const Segment& old = plan.segments[k];
+    if (old.kind != Kind::Transfer) continue;
+    if (std::any_of(tried.begin(), tried.end(),
+                    [&](const Vec2& o) { return (o - old.offset).norm() < kSameGrasp; }))
+      continue;
+    tried.push_back(old.offset);
+    Segment carry;
+    carry.kind = Kind::Transfer;
+    carry.object = old.object;
+    carry.offset = old.offset;
+    for (const Vec2& origin : site.object_path) carry.agent_path.push_back(origin - old.offset);
+    Configuration grasped = at_pick;
+    grasped.agent = carry.agent_path.front();
+    if (!validate_continuation(scene, grasped, {carry}).valid) continue;
+
+    ManipulationState state;
+    state.configuration = configurations[site.cut];
+    state.plan = plan;
+    state.plan.segments.resize(site.cut);
+    if ((grasped.agent - at_pick.agent).norm() < 1e-9) {
+      for (int r = site.cut; r < site.first; ++r) state.plan.append(plan.segments[r]);
+    } else {
+      if (!screen(state.configuration.agent, grasped.agent)) continue;
+      world.set_configuration(state.configuration);
+      RrtParameters rrt = params.pick_path;
+      rrt.seed = rng();
+      const PathResult reach =
+          plan_agent_path(world, state.configuration.agent, grasped.agent, 0, rrt);
+      if (!reach.found || !commit_transit(state, scene, reach.waypoints).empty()) continue;
+    }
+    state.plan.append(std::move(carry));
+    state.configuration = configurations[site.last + 1];  // the body where the old run left it
+    state.configuration.agent = site.object_path.back() - old.offset;
+    return state;
+  }
+  return std::nullopt;
+}
+
+/// `state` (the plan up to the merged carry), a transit to where the old plan went on after the
+/// site, and the rest of the old plan; nothing when there is no such transit or the result does
+/// not validate.
+std::optional<Plan> rejoined(const Scene& scene, World& world, const Plan& plan,
+                             const MergeSite& site, const SegmanParameters& params,
+                             std::mt19937_64& rng, ManipulationState state) {
+  // The old plan went on from the end of the transit after the site (the next grasp), or from
+  // the start of the next segment. A plan that ends in a transit needs nothing after the merge.
+  const int size = static_cast<int>(plan.segments.size());
+  int rest = site.last + 1;
+  std::optional<Vec2> rejoin;
+  if (rest < size && plan.segments[rest].kind == Kind::Transit) {
+    if (rest + 1 < size) rejoin = plan.segments[rest].agent_path.back();
+    ++rest;
+  } else if (rest < size) {
+    rejoin = plan.segments[rest].agent_path.front();
+  }
+  if (rejoin && (*rejoin - state.configuration.agent).norm() > 1e-9) {
+    world.set_configuration(state.configuration);
+    RrtParameters rrt = params.pick_path;
+    rrt.seed = rng();
+    const PathResult transit = plan_agent_path(world, state.configuration.agent, *rejoin, 0, rrt);
+    if (!transit.found || !commit_transit(state, scene, transit.waypoints).empty())
+      return std::nullopt;
+  }
+  for (int k = rest; k < size; ++k) state.plan.append(plan.segments[k]);
+  if (!validate_plan(scene, state.plan).valid) return std::nullopt;
+  return std::move(state.plan);
+}
+
+}  // namespace
+
+std::vector<Configuration> configurations_along(const Scene& scene, const Plan& plan) {
+  std::vector<Configuration> configurations{scene.initial_configuration()};
+  configurations.reserve(plan.segments.size() + 1);
+  for (const Segment& segment : plan.segments) {
+    Configuration next = configurations.back();
+    next.agent = segment.agent_path.back();
+    if (segment.kind == Kind::Transfer)
+      next.bodies[scene.body_index(segment.object)] = next.agent + segment.offset;
+    configurations.push_back(std::move(next));
+  }
+  return configurations;
+}
+
+MergeCounts merge_pick_and_places(const Scene& scene, World& world, Plan& plan,
+                                  const SegmanParameters& params, std::mt19937_64& rng,
+                                  const Deadline& deadline) {
+  MergeCounts counts;
+  for (int a = 0;; ++a) {
+    const std::vector<int> transfers = transfer_indices(plan);
+    const int size = static_cast<int>(transfers.size());
+    if (a + 1 >= size) break;
+    // The run of pick-and-places of the same body from `a` on.
+    const std::string& object = plan.segments[transfers[a]].object;
+    int run_end = a;
+    while (run_end + 1 < size && plan.segments[transfers[run_end + 1]].object == object)
+      ++run_end;
+    if (run_end == a) continue;
+    const std::vector<Configuration> configurations = configurations_along(scene, plan);
+    // Every site from `a` starts its reach in the same configuration: one grid screens the new
+    // reaches of all of them (built on first use, ~12 ms).
+    std::optional<ReachabilityGrid> grid;
+    const TransitScreen screen = [&](const Vec2& from, const Vec2& to) {
+      if (!grid) {
+        world.set_configuration(configurations[reach_start(plan, transfers[a])]);
+        grid.emplace(world, 0, params.reachability_cell);
+      }
+      return grid->may_connect(from, to);
+    };
+    for (int b = run_end; b > a; --b) {
+      if (deadline.expired()) return counts;
+      ++counts.attempts;
+      const MergeSite site = merge_site(scene, plan, transfers[a], transfers[b]);
+      std::optional<Plan> merged;
+      if (std::optional<ManipulationState> state =
+              recarried(scene, world, plan, configurations, site, params, rng, screen))
+        merged = rejoined(scene, world, plan, site, params, rng, std::move(*state));
+      if (!merged) continue;
+      spdlog::debug("merging: pick-and-places {}..{} of '{}' made one", a, b, object);
+      plan = std::move(*merged);
+      ++counts.merged;
+      break;
+    }
+  }
+  return counts;
+}
+
+}  // namespace segman
