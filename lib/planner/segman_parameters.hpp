@@ -64,6 +64,10 @@ struct SegmanParameters {
   /// Clearance the agent's way back must keep in that check, metres (the Bi-RRT's interior
   /// states grown by it, see RrtParameters::motion_resolution).
   double trap_clearance = 0.01;
+  /// Bi-RRT tries of that check (RrtParameters::tries). One: a way back that one try of the
+  /// sample cap does not find is rarely found by a restart (8 of 932 successful checks over the
+  /// 15 tasks x seeds 1-10 needed a second try), while each refused placement paid all three.
+  int trap_tries = 1;
   /// Cell side of the reachability grid that screens regrasp transits and the way back before a
   /// Bi-RRT is paid for, metres (HybridManipulation::reachability; ~40 000 disc checks, ~12 ms).
   double reachability_cell = 0.02;

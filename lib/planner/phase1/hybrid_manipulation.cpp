@@ -233,6 +233,7 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
     // The way back must keep the clearance: a gap the agent fits through only to a millimetre
     // is no way for the Bi-RRT and the optimizer to come back through.
     rrt.motion_resolution = 2.0 * params_.trap_clearance;
+    rrt.tries = params_.trap_tries;
     if (plan_agent_path(world_, agent, home, 0, rrt).found) return true;
   }
   return !any_free;  // both covered (by the object, say): no evidence of a trap
