@@ -2,7 +2,7 @@
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(segman_bench ${app_sources})
 set(app_links "")
-foreach(lib segman_plot_lib segman_benchmark segman_planner segman_optimization segman_motion segman_plan segman_world segman_scene)
+foreach(lib segman_plot_lib segman_benchmark segman_planner segman_optimization segman_motion segman_plan segman_world segman_generator segman_scene)
   if(TARGET ${lib})
     list(APPEND app_links ${lib})
   endif()

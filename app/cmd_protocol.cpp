@@ -1,6 +1,6 @@
-// The benchmark protocol (issue 5): `--all | --tasks a,b | --filter REGEX | --resume DIR` with
-// --repeats, --jobs, --out, --shard (and the shared --seed, --timeout, --planner), and the
-// `table DIR...` subcommand. Parsing and selection only; the protocol lives in lib/benchmark.
+// The benchmark protocol: `--all | --tasks a,b | --filter REGEX | --resume DIR`, over the 15
+// tasks or a generated suite (`--suite DIR`), with --repeats, --jobs, --out, --shard (and the
+// shared --seed, --timeout, --planner), and the `table DIR...` subcommand. Parsing and selection only; the protocol lives in lib/benchmark.
 #include "benchmark/child_process.hpp"
 #include "benchmark/protocol.hpp"
 #include "benchmark/protocol_parameters.hpp"
@@ -35,6 +35,7 @@ constexpr int kExitInterruptedBase = 128;
 
 struct ProtocolOptions {
   bool all = false;
+  std::string suite;  ///< a generated suite's folder; empty: the 15 tasks
   std::string tasks, filter, out, shard, resume;
   int repeats = benchmark::ProtocolParameters{}.repeats;
   int jobs = 0;  ///< 0: the number of cores
@@ -56,29 +57,31 @@ void reject_duplicates(const std::vector<T>& items, const std::string& flag) {
       if (items[i] == items[j]) throw InputError(flag, "", fmt::format("'{}' is listed twice", items[i]));
 }
 
-/// The tasks of --all, --tasks or --filter, with their scene files.
+/// The tasks of --all, --tasks or --filter (or a whole --suite), with their scene files.
 std::vector<benchmark::ProtocolConfig::Task> select_tasks(const ProtocolOptions& o) {
+  const Catalogue catalogue = load_catalogue(o.suite);
   std::vector<std::string> names;
-  if (o.all) {
-    names = task_names();
-  } else if (!o.tasks.empty()) {
+  if (!o.tasks.empty()) {
     names = split_list(o.tasks);
     if (names.empty()) throw InputError("--tasks", "", "no task given");
     reject_duplicates(names, "--tasks");
-  } else {
+  } else if (!o.filter.empty()) {
     std::regex pattern;
     try {
       pattern = std::regex(o.filter, std::regex::ECMAScript);
     } catch (const std::regex_error& e) {
       throw InputError("--filter", "", "'" + o.filter + "' is not a valid regular expression");
     }
-    for (const auto& task : task_names())
+    for (const auto& task : catalogue.tasks)
       if (std::regex_search(task, pattern)) names.push_back(task);
     if (names.empty()) throw InputError("--filter", "", "'" + o.filter + "' matches no task");
+  } else {
+    names = catalogue.tasks;  // --all, or a --suite alone
+    if (names.empty()) throw InputError(o.suite.empty() ? "--all" : o.suite, "", "the catalogue lists no task");
   }
   std::vector<benchmark::ProtocolConfig::Task> tasks;
   for (const auto& name : names) {
-    const fs::path file = fs::absolute(resolve_scene(name, "--tasks"));
+    const fs::path file = fs::absolute(resolve_scene(name, "--tasks", &catalogue));
     tasks.push_back({load_task_scene(file).task, file});
   }
   return tasks;
@@ -184,10 +187,14 @@ void add_protocol_options(CLI::App& app, Action& action,
   const auto select = [&action, o, planning] {
     action = [o, planning] { return run_protocol(*o, *planning); };
   };
-  const std::string group = "Protocol (issue 5)";
+  const std::string group = "Protocol";
   CLI::Option* all = app.add_flag_callback(
       "--all", [o, select] { o->all = true; select(); },
-      "run the protocol on every task (scenes/index.json)");
+      "run the protocol on every task (scenes/index.json, or the --suite)");
+  CLI::Option* suite = app.add_option_function<std::string>(
+      "--suite", [o, select](const std::string& v) { o->suite = v; select(); },
+      "take the tasks from this generated suite (its folder or index.json; segman_bench "
+      "generate): alone, every task of it; with --tasks or --filter, those");
   CLI::Option* tasks = app.add_option_function<std::string>(
       "--tasks", [o, select](const std::string& v) { o->tasks = v; select(); },
       "run the protocol on these tasks (comma-separated names or scene files)");
@@ -209,13 +216,14 @@ void add_protocol_options(CLI::App& app, Action& action,
       "--shard", o->shard, "K/N: run only the K-th of N disjoint slices of the run list");
   CLI::Option* no_plots =
       app.add_flag("--no-plots", o->no_plots, "do not draw plots/ (charts, montage, plans)");
-  for (CLI::Option* opt : {all, tasks, filter, resume, repeats, jobs, out, shard, no_plots}) {
+  for (CLI::Option* opt : {all, suite, tasks, filter, resume, repeats, jobs, out, shard, no_plots}) {
     opt->group(group);
     opt->excludes("--scene");
   }
   all->excludes(tasks, filter, resume);
   tasks->excludes(filter, resume);
   filter->excludes(resume);
+  suite->excludes(resume);
   // A resumed protocol is the one recorded in its manifest: nothing may redefine it.
   resume->excludes(repeats, out, shard);
   resume->excludes(planning->seed_option, planning->timeout_option, planning->planner_option);

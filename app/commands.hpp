@@ -20,10 +20,19 @@ enum ExitCode : int { kExitOk = 0, kExitNegative = 1, kExitBadInput = 2 };
 
 /// Where `--scene NAME` looks: $SEGMAN_SCENES_DIR, else <exe>/../scenes, else the source tree's.
 std::filesystem::path scenes_directory();
-/// A scene argument is a file path (it exists, or it names a .json) or a task name in
-/// scenes_directory(). Throws InputError for an unknown task, listing the known ones.
+/// A catalogue of tasks: the folder of their scene files and their names in order.
+struct Catalogue {
+  std::filesystem::path dir;
+  std::vector<std::string> tasks;
+};
+/// `suite` empty: the 15 tasks of Table I (scenes_directory()); otherwise a generated suite, its
+/// folder or its index.json. InputError when there is no index.
+Catalogue load_catalogue(const std::string& suite = "");
+/// A scene argument is a file path (it exists, or it names a .json) or a task name in the
+/// catalogue (default: the 15 tasks). Throws InputError for an unknown task, listing known ones.
 std::filesystem::path resolve_scene(const std::string& name_or_file,
-                                    const std::string& option = "--scene");
+                                    const std::string& option = "--scene",
+                                    const Catalogue* catalogue = nullptr);
 /// The task files in Table I order (scenes/index.json).
 std::vector<std::string> task_names();
 
@@ -31,6 +40,8 @@ void add_list_option(CLI::App& app, Action& action);
 void add_import_rai_command(CLI::App& app, Action& action);
 void add_inspect_command(CLI::App& app, Action& action);
 void add_validate_command(CLI::App& app, Action& action);
+/// `generate --family F --count N --seed S --out DIR ...`: a procedural suite (cmd_generate.cpp).
+void add_generate_command(CLI::App& app, Action& action);
 
 /// --seed, --timeout, --planner: shared by the single run (--scene) and the protocol (--all ...).
 /// Registered once on the top-level app by add_planning_options (cmd_run.cpp); the option
@@ -46,7 +57,7 @@ struct PlanningOptions {
 std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app);
 /// `--scene NAME_OR_FILE [--plan-out FILE]`: one planning run (cmd_run.cpp).
 void add_run_option(CLI::App& app, Action& action, std::shared_ptr<const PlanningOptions> planning);
-/// `--all | --tasks | --filter | --resume` with --repeats, --jobs, --out, --shard: the benchmark
+/// `--all | --suite | --tasks | --filter | --resume` with --repeats, --jobs, --out, --shard: the benchmark
 /// protocol (cmd_protocol.cpp). Register after add_run_option (it excludes --scene).
 void add_protocol_options(CLI::App& app, Action& action,
                           std::shared_ptr<const PlanningOptions> planning);

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   add_import_rai_command(app, action);
   add_inspect_command(app, action);
   add_validate_command(app, action);
+  add_generate_command(app, action);
   const auto planning = add_planning_options(app);
   add_run_option(app, action, planning);
   add_protocol_options(app, action, planning);

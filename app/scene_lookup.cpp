@@ -1,11 +1,11 @@
 // Resolving `--scene NAME_OR_FILE` and the task catalogue (scenes/index.json).
 #include "commands.hpp"
 #include "scene/input_error.hpp"
+#include "scene/task_index.hpp"
 
-#include <nlohmann/json.hpp>
+#include <fmt/format.h>
 
 #include <cstdlib>
-#include <fstream>
 #include <unistd.h>
 
 namespace segman::app {
@@ -24,35 +24,32 @@ fs::path scenes_directory() {
   return SEGMAN_SCENES_DIR;
 }
 
-std::vector<std::string> task_names() {
-  const fs::path index = scenes_directory() / "index.json";
-  std::ifstream in(index);
-  if (!in) throw InputError(index.string(), "", "cannot open the task index");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(index.string(), "", "not valid JSON");
-  }
-  if (!j.contains("tasks") || !j["tasks"].is_array())
-    throw InputError(index.string(), "tasks", "missing or not an array");
-  std::vector<std::string> names;
-  for (const auto& t : j["tasks"]) {
-    if (!t.is_string()) throw InputError(index.string(), "tasks", "entries must be strings");
-    names.push_back(t.get<std::string>());
-  }
-  return names;
+Catalogue load_catalogue(const std::string& suite) {
+  if (suite.empty()) return {scenes_directory(), task_names()};
+  const fs::path given(suite);
+  const fs::path index = fs::is_directory(given) ? given / "index.json" : given;
+  if (!fs::is_regular_file(index))
+    throw InputError(suite, "", "not a suite (no index.json; make one with segman_bench generate)");
+  return {index.parent_path(), load_task_index(index).tasks};
 }
 
-fs::path resolve_scene(const std::string& name_or_file, const std::string& option) {
+std::vector<std::string> task_names() {
+  return load_task_index(scenes_directory() / "index.json").tasks;
+}
+
+fs::path resolve_scene(const std::string& name_or_file, const std::string& option,
+                       const Catalogue* catalogue) {
   const fs::path as_path(name_or_file);
   if (fs::is_regular_file(as_path)) return as_path;
   if (as_path.extension() == ".json" || name_or_file.find('/') != std::string::npos)
     throw InputError(name_or_file, "", "no such scene file");
-  const fs::path in_catalogue = scenes_directory() / (name_or_file + ".json");
+  const fs::path dir = catalogue ? catalogue->dir : scenes_directory();
+  const fs::path in_catalogue = dir / (name_or_file + ".json");
   if (fs::is_regular_file(in_catalogue)) return in_catalogue;
+  const std::vector<std::string> names = catalogue ? catalogue->tasks : task_names();
   std::string known;
-  for (const auto& t : task_names()) known += (known.empty() ? "" : ", ") + t;
+  for (std::size_t i = 0; i < names.size() && i < 20; ++i) known += (i ? ", " : "") + names[i];
+  if (names.size() > 20) known += fmt::format(", ... ({} in all)", names.size());
   throw InputError(option, "", "unknown task '" + name_or_file + "' (known: " + known + ")");
 }
 

@@ -12,16 +12,20 @@ target_compile_definitions(segman_test_main PUBLIC
 # library of that concern (and, through it, everything below it).
 set(test_links_scene segman_scene)
 set(test_links_world segman_world)
+# The generator's tests also build each scene's collision world.
+set(test_links_generator segman_generator segman_world)
 set(test_links_plan segman_plan)
 set(test_links_motion segman_motion)
 set(test_links_optimization segman_optimization)
-set(test_links_planner segman_planner)
+# The planner's regression scenes are drawn on the generator's lattice.
+set(test_links_planner segman_planner segman_generator)
 set(test_links_benchmark segman_benchmark)
 set(test_links_app segman_scene)
 set(test_links_plot segman_plot_lib)
-foreach(concern scene world plan motion optimization planner benchmark app plot)
+foreach(concern scene generator world plan motion optimization planner benchmark app plot)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/*.cpp)
-  if(sources AND TARGET ${test_links_${concern}})
+  list(GET test_links_${concern} 0 concern_library)
+  if(sources AND TARGET ${concern_library})
     add_executable(test_${concern} ${sources})
     target_link_libraries(test_${concern} PRIVATE segman_test_main ${test_links_${concern}})
     catch_discover_tests(test_${concern} TEST_PREFIX "${concern}: " WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,9 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,12 +60,26 @@ struct Configuration {
   std::vector<Vec2> bodies;
 };
 
+/// Where a procedurally generated scene came from (`segman_bench generate`, lib/generator/):
+/// enough to make it again and to group results by family and knob.
+struct GeneratorRecord {
+  std::string program;      ///< the generator, e.g. "segman_bench generate"
+  int version = 0;          ///< of its algorithm: a change in the scenes it makes bumps it
+  std::string family;       ///< e.g. "grid", "rooms", "large"
+  std::uint64_t seed = 0;   ///< the suite's seed (--seed)
+  int index = 0;            ///< the scene's index in its suite
+  std::map<std::string, double> parameters;   ///< the family's knobs as drawn for this scene
+  std::map<std::string, double> certificate;  ///< figures of the discrete checks it passed
+  bool operator==(const GeneratorRecord&) const = default;
+};
+
 /// A whole task. `bodies` holds every movable body (goal object included); only those named in
 /// `movable_obstacles` (and the goal object) may be moved by a planner, the others are obstacles
 /// that happen to be movable in the reference scene.
 struct Scene {
-  /// Version of the JSON scene format written/accepted by scene_json.hpp.
-  static constexpr int kFormatVersion = 1;
+  /// Newest version of the JSON scene format (scene_json.hpp). Version 2 adds the optional
+  /// `generator` record; a scene without one is still written as version 1.
+  static constexpr int kFormatVersion = 2;
 
   // Task metadata.
   std::string task;        ///< file name, e.g. "maze-easy"
@@ -79,6 +96,9 @@ struct Scene {
   std::string goal_object = "obj";
   Goal goal;
   std::vector<std::string> movable_obstacles;
+
+  /// Set for generated scenes only.
+  std::optional<GeneratorRecord> generator;
 
   /// Index of the body called `name` in `bodies`, or -1.
   int body_index(std::string_view name) const;

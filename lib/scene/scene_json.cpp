@@ -116,16 +116,54 @@ std::vector<std::string> read_names(const json& array, const std::string& path,
   return names;
 }
 
-void check_format_version(ObjectReader& root, const std::string& file) {
+/// The file's format version: 1 .. Scene::kFormatVersion.
+int check_format_version(ObjectReader& root, const std::string& file) {
   const json& v = root.get("format_version");
   if (!v.is_number_integer())
     throw InputError(file, "format_version",
                      std::string("expected an integer, got ") + v.type_name());
   const auto version = v.get<long long>();
-  if (version != Scene::kFormatVersion)
+  if (version < 1 || version > Scene::kFormatVersion)
     throw InputError(file, "format_version",
-                     "unsupported version " + std::to_string(version) + " (this build reads " +
+                     "unsupported version " + std::to_string(version) + " (this build reads 1 to " +
                          std::to_string(Scene::kFormatVersion) + ")");
+  return static_cast<int>(version);
+}
+
+/// An object of numbers, e.g. {"wall_density": 0.25, "movables": 3}.
+std::map<std::string, double> read_number_map(const json& j, const std::string& path,
+                                              const std::string& file, const ObjectReader& reader) {
+  if (!j.is_object())
+    throw InputError(file, path, std::string("expected an object, got ") + j.type_name());
+  std::map<std::string, double> numbers;
+  for (const auto& item : j.items()) {
+    const std::string where = join(path, item.key());
+    if (item.key().empty()) throw InputError(file, where, "empty name");
+    numbers[item.key()] = reader.as_number(item.value(), where);
+  }
+  return numbers;
+}
+
+GeneratorRecord read_generator(const json& j, const std::string& file) {
+  ObjectReader r(j, "generator", file);
+  GeneratorRecord g;
+  g.program = r.string("program");
+  const auto integer = [&](const char* key, long long max) {
+    const json& v = r.get(key);
+    if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > max)
+      throw InputError(file, r.field(key), "expected an integer from 0 to " + std::to_string(max));
+    return v.get<long long>();
+  };
+  g.version = static_cast<int>(integer("version", 1'000'000));
+  g.family = r.string("family");
+  g.seed = static_cast<std::uint64_t>(integer("seed", (1LL << 53)));
+  g.index = static_cast<int>(integer("index", 1'000'000));
+  g.parameters = read_number_map(r.get("parameters"), r.field("parameters"), file, r);
+  g.certificate = read_number_map(r.get("certificate"), r.field("certificate"), file, r);
+  r.finish();
+  if (g.program.empty()) throw InputError(file, "generator.program", "empty");
+  if (g.family.empty()) throw InputError(file, "generator.family", "empty");
+  return g;
 }
 
 ordered_json vec2_json(const Vec2& v) { return ordered_json::array({v.x(), v.y()}); }
@@ -141,7 +179,9 @@ ordered_json box_json(const NamedBox& b, const char* center_key) {
 
 ordered_json to_ordered_json(const Scene& scene) {
   ordered_json j;
-  j["format_version"] = Scene::kFormatVersion;
+  // The lowest version that holds the scene, so that readers of version 1 keep reading every
+  // scene without a generator record.
+  j["format_version"] = scene.generator ? 2 : 1;
   j["units"] = kUnits;
   j["task"] = scene.task;
   j["paper_name"] = scene.paper_name;
@@ -167,6 +207,19 @@ ordered_json to_ordered_json(const Scene& scene) {
   j["goal"] = {{"name", scene.goal.name},
                {"center", vec2_json(scene.goal.center)},
                {"size", vec2_json(scene.goal.size)}};
+  if (const auto& g = scene.generator) {
+    ordered_json record;
+    record["program"] = g->program;
+    record["version"] = g->version;
+    record["family"] = g->family;
+    record["seed"] = g->seed;
+    record["index"] = g->index;
+    record["parameters"] = ordered_json::object();
+    for (const auto& [name, value] : g->parameters) record["parameters"][name] = value;
+    record["certificate"] = ordered_json::object();
+    for (const auto& [name, value] : g->certificate) record["certificate"][name] = value;
+    j["generator"] = std::move(record);
+  }
   return j;
 }
 
@@ -211,7 +264,7 @@ void write_pretty(std::ostream& os, const ordered_json& j, int indent) {
 
 Scene parse_scene(const json& j, const std::string& file) {
   ObjectReader root(j, "", file);
-  check_format_version(root, file);
+  const int version = check_format_version(root, file);
   if (root.string("units") != kUnits)
     throw InputError(file, "units", std::string("must be \"") + kUnits + "\" (metres)");
 
@@ -259,6 +312,7 @@ Scene parse_scene(const json& j, const std::string& file) {
   scene.goal.size = goal.vec2("size");
   goal.finish();
 
+  if (version >= 2 && j.contains("generator")) scene.generator = read_generator(root.get("generator"), file);
   root.finish();
   validate_scene(scene, file);
   return scene;

@@ -1,0 +1,252 @@
+#include "generator/cell_puzzle.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+namespace segman::generator {
+namespace {
+
+/// A state's cells: [agent, object, boxes sorted]. The agent cell is the exact one reached; the
+/// key replaces it by the smallest cell of its free region.
+using Cells = std::vector<Cell>;
+
+constexpr std::uint8_t kFree = 0, kWall = 1, kBody = 2;
+
+int opposite(int d) { return (d + 2) % 4; }
+
+class Search {
+ public:
+  Search(const CellMap& map, Cell goal) : map_(map), goal_(goal) {
+    heuristic_ = map.distances(goal);
+  }
+
+  CellSolution run(Cells start, int max_expansions) {
+    CellSolution solution;
+    if (start[1] == goal_) {
+      solution.status = CellSolution::Status::Solved;
+      solution.object_route = {start[1]};
+      solution.visited.assign(static_cast<std::size_t>(map_.cell_count()), 0);
+      return solution;
+    }
+    if (heuristic_[static_cast<std::size_t>(start[1])] < 0) return solution;  // walls alone block
+    add(std::move(start), -1, 0);
+    while (!open_.empty()) {
+      const auto [f, index] = open_.top();
+      open_.pop();
+      (void)f;
+      if (solution.expanded >= max_expansions) {
+        solution.status = CellSolution::Status::BudgetExhausted;
+        return solution;
+      }
+      ++solution.expanded;
+      if (const int reached = expand(index); reached >= 0) {
+        finish(reached, solution);
+        return solution;
+      }
+    }
+    return solution;  // every state reachable was expanded: unsolvable
+  }
+
+ private:
+  struct Node {
+    Cells cells;
+    int parent;
+    int cost;  ///< pushes and pulls from the start
+  };
+
+  /// Occupancy of the lattice in a state: walls, bodies, free.
+  std::vector<std::uint8_t> occupancy(const Cells& cells) const {
+    std::vector<std::uint8_t> occ(static_cast<std::size_t>(map_.cell_count()), kFree);
+    for (Cell c = 0; c < map_.cell_count(); ++c)
+      if (map_.is_wall(c)) occ[static_cast<std::size_t>(c)] = kWall;
+    for (std::size_t i = 1; i < cells.size(); ++i) occ[static_cast<std::size_t>(cells[i])] = kBody;
+    return occ;
+  }
+
+  /// The agent's free region from `agent` (BFS order).
+  std::vector<Cell> region(Cell agent, const std::vector<std::uint8_t>& occ) const {
+    std::vector<Cell> cells{agent};
+    std::vector<std::uint8_t> seen(occ.size(), 0);
+    seen[static_cast<std::size_t>(agent)] = 1;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      for (int d = 0; d < 4; ++d) {
+        const Cell n = map_.step(cells[i], d);
+        if (n == kNoCell || seen[static_cast<std::size_t>(n)] || occ[static_cast<std::size_t>(n)] != kFree)
+          continue;
+        seen[static_cast<std::size_t>(n)] = 1;
+        cells.push_back(n);
+      }
+    return cells;
+  }
+
+  std::string key(const Cells& cells, const std::vector<Cell>& agent_region) const {
+    std::string k;
+    k.reserve(cells.size() * 2);
+    const Cell canonical = *std::min_element(agent_region.begin(), agent_region.end());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const Cell c = i == 0 ? canonical : cells[i];
+      k.push_back(static_cast<char>(c & 0xff));
+      k.push_back(static_cast<char>((c >> 8) & 0xff));
+    }
+    return k;
+  }
+
+  void add(Cells cells, int parent, int cost) {
+    if (cells.size() > 3) std::sort(cells.begin() + 2, cells.end());
+    const std::vector<std::uint8_t> occ = occupancy(cells);
+    std::string k = key(cells, region(cells[0], occ));
+    if (!seen_.insert(std::move(k)).second) return;
+    nodes_.push_back({std::move(cells), parent, cost});
+    const int index = static_cast<int>(nodes_.size()) - 1;
+    const int h = heuristic_[static_cast<std::size_t>(nodes_.back().cells[1])];
+    open_.push({cost + h, index});
+  }
+
+  /// Adds every successor of node `index`; returns the index of one with the object at the goal.
+  int expand(int index) {
+    const Cells cells = nodes_[static_cast<std::size_t>(index)].cells;
+    const int cost = nodes_[static_cast<std::size_t>(index)].cost;
+    const std::vector<std::uint8_t> occ = occupancy(cells);
+    const auto body_at = [&](Cell c) {
+      for (std::size_t i = 1; i < cells.size(); ++i)
+        if (cells[i] == c) return static_cast<int>(i);
+      return -1;
+    };
+    const auto is_free = [&](Cell c) { return c != kNoCell && occ[static_cast<std::size_t>(c)] == kFree; };
+    for (const Cell r : region(cells[0], occ)) {
+      for (int d = 0; d < 4; ++d) {
+        const Cell n = map_.step(r, d);
+        if (n == kNoCell) continue;
+        Cells next = cells;
+        bool moved = false;
+        if (const int pushed = body_at(n); pushed > 0) {
+          const Cell beyond = map_.step(n, d);
+          if (!is_free(beyond)) continue;
+          next[static_cast<std::size_t>(pushed)] = beyond;
+          next[0] = n;
+          moved = true;
+        } else if (is_free(n)) {
+          const Cell behind = map_.step(r, opposite(d));
+          if (const int pulled = behind == kNoCell ? -1 : body_at(behind); pulled > 0) {
+            next[static_cast<std::size_t>(pulled)] = r;
+            next[0] = n;
+            moved = true;
+          }
+        }
+        if (!moved) continue;
+        const std::size_t before = nodes_.size();
+        add(next, index, cost + 1);
+        if (nodes_.size() > before && nodes_.back().cells[1] == goal_)
+          return static_cast<int>(nodes_.size()) - 1;
+      }
+    }
+    return -1;
+  }
+
+  /// The solution ending at node `last`: counts, the object's route and the cells passed.
+  void finish(int last, CellSolution& solution) const {
+    solution.status = CellSolution::Status::Solved;
+    std::vector<int> chain;
+    for (int i = last; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) chain.push_back(i);
+    std::reverse(chain.begin(), chain.end());
+    solution.visited.assign(static_cast<std::size_t>(map_.cell_count()), 0);
+    solution.manipulations = static_cast<int>(chain.size()) - 1;
+    solution.object_route.push_back(nodes_[static_cast<std::size_t>(chain[0])].cells[1]);
+    for (std::size_t s = 1; s < chain.size(); ++s) {
+      const Cells& before = nodes_[static_cast<std::size_t>(chain[s - 1])].cells;
+      const Cells& after = nodes_[static_cast<std::size_t>(chain[s])].cells;
+      // The agent walks from its cell to where the push or pull starts, then makes it.
+      mark_walk(before, after, solution.visited);
+      if (after[1] != before[1]) {
+        ++solution.object_moves;
+        solution.object_route.push_back(after[1]);
+      }
+      for (std::size_t i = 2; i < after.size(); ++i) solution.visited[static_cast<std::size_t>(after[i])] = 1;
+    }
+    for (const Cell c : solution.object_route) solution.visited[static_cast<std::size_t>(c)] = 1;
+    solution.box_moves = solution.manipulations - solution.object_moves;
+  }
+
+  /// Marks the agent's walk of one move: a shortest path in the `before` state from its cell to
+  /// the free neighbour of its end cell it stepped from, and the end cell.
+  void mark_walk(const Cells& before, const Cells& after, std::vector<std::uint8_t>& visited) const {
+    const std::vector<std::uint8_t> occ = occupancy(before);
+    std::vector<std::uint8_t> blocked(occ.size(), 0);
+    for (std::size_t c = 0; c < occ.size(); ++c) blocked[c] = occ[c] == kBody;
+    const std::vector<int> dist = map_.distances(before[0], blocked);
+    // The start of the move is a region cell next to the agent's end cell.
+    Cell start = kNoCell;
+    for (int d = 0; d < 4 && start == kNoCell; ++d) {
+      const Cell n = map_.step(after[0], d);
+      if (n != kNoCell && dist[static_cast<std::size_t>(n)] >= 0 && occ[static_cast<std::size_t>(n)] == kFree)
+        start = n;
+    }
+    visited[static_cast<std::size_t>(after[0])] = 1;
+    if (start == kNoCell) return;
+    for (Cell c = start; dist[static_cast<std::size_t>(c)] > 0;) {  // walk back down the distances
+      visited[static_cast<std::size_t>(c)] = 1;
+      for (int d = 0; d < 4; ++d) {
+        const Cell n = map_.step(c, d);
+        if (n != kNoCell && dist[static_cast<std::size_t>(n)] == dist[static_cast<std::size_t>(c)] - 1) {
+          c = n;
+          break;
+        }
+      }
+    }
+    visited[static_cast<std::size_t>(before[0])] = 1;
+  }
+
+  const CellMap& map_;
+  Cell goal_;
+  std::vector<int> heuristic_;
+  std::vector<Node> nodes_;
+  std::unordered_set<std::string> seen_;
+  std::priority_queue<std::pair<int, int>, std::vector<std::pair<int, int>>, std::greater<>> open_;
+};
+
+}  // namespace
+
+CellPuzzle cell_puzzle_from_rows(const std::vector<std::string>& rows) {
+  if (rows.empty() || rows[0].empty()) throw std::invalid_argument("cell puzzle: no rows");
+  const int h = static_cast<int>(rows.size()), w = static_cast<int>(rows[0].size());
+  CellPuzzle p{CellMap(w, h), kNoCell, kNoCell, kNoCell, {}};
+  const auto once = [](Cell& slot, Cell c, char what) {
+    if (slot != kNoCell) throw std::invalid_argument(std::string("cell puzzle: two '") + what + "'");
+    slot = c;
+  };
+  for (int r = 0; r < h; ++r) {
+    const std::string& row = rows[static_cast<std::size_t>(r)];
+    if (static_cast<int>(row.size()) != w) throw std::invalid_argument("cell puzzle: ragged rows");
+    for (int x = 0; x < w; ++x) {
+      const Cell c = p.map.cell(x, h - 1 - r);
+      switch (row[static_cast<std::size_t>(x)]) {
+        case '#': p.map.set_wall(c, true); break;
+        case '.': break;
+        case 'A': once(p.agent, c, 'A'); break;
+        case 'O': once(p.object, c, 'O'); break;
+        case 'G': once(p.goal, c, 'G'); break;
+        case 'B': p.boxes.push_back(c); break;
+        default: throw std::invalid_argument("cell puzzle: unknown character in a row");
+      }
+    }
+  }
+  if (p.agent == kNoCell || p.object == kNoCell || p.goal == kNoCell)
+    throw std::invalid_argument("cell puzzle: needs one A, one O and one G");
+  return p;
+}
+
+CellSolution solve_cell_puzzle(const CellPuzzle& puzzle, BoxRule rule, int max_expansions) {
+  CellMap map = puzzle.map;
+  Cells start{puzzle.agent, puzzle.object};
+  for (const Cell b : puzzle.boxes) {
+    if (rule == BoxRule::AsWalls) map.set_wall(b, true);
+    if (rule == BoxRule::Movable) start.push_back(b);
+  }
+  return Search(map, puzzle.goal).run(std::move(start), max_expansions);
+}
+
+}  // namespace segman::generator

@@ -1,0 +1,38 @@
+// The procedural scene families: a layout of wall cells, the agent, goal object and goal on free
+// cells, and the boxes on the route a relaxed solution takes, kept only when the cell puzzle
+// certifies the scene (cell_puzzle.hpp):
+//   1. solvable with the boxes removed (the relaxed task);
+//   2. with boxes: not solvable with them as walls (they are critical), and solvable with them
+//      movable, each within the search budget.
+// A scene is a pure function of the parameters and its index, so a suite is made again exactly.
+#pragma once
+
+#include "generator/cell_puzzle.hpp"
+#include "generator/generator_parameters.hpp"
+#include "scene/scene.hpp"
+
+#include <optional>
+#include <string>
+
+namespace segman::generator {
+
+struct GeneratedScene {
+  Scene scene;
+  CellPuzzle puzzle;
+  CellSolution solution;  ///< with the boxes movable (the relaxed one when there are none)
+  int attempts = 0;       ///< candidate scenes drawn until one was certified
+};
+
+/// Scene number `index` of the suite `p`; std::nullopt when `p.attempts` candidates all failed
+/// the certificate (`why` then says which check failed most often).
+std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int index,
+                                             std::string* why = nullptr);
+
+/// The movable-box count of scene `index`: p.movables spread evenly over the suite.
+int movables_for(const GenerationParameters& p, int index);
+
+/// The scene of a certified puzzle: wall cells merged into maximal boxes, the outer fence, the
+/// bodies and the goal at cell centres.
+Scene scene_from_puzzle(const CellPuzzle& puzzle, const LatticeParameters& lattice);
+
+}  // namespace segman::generator

@@ -1,0 +1,75 @@
+// The knobs of the procedural scene families (`segman_bench generate`), each with its default and
+// where that default comes from. None is the paper's: the paper has no generated scenes. The
+// lattice defaults follow the grid puzzles of published procedural generators for SeGMan scenes
+// (a 4 m arena of 0.3 m cells, a 0.135 m agent, 0.18 m boxes); everything else is this project's
+// choice, made so that a default suite holds corridors one cell wide, turns in them, and boxes
+// that must be moved. docs/generator.md describes the families and the certificate.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace segman::generator {
+
+/// A closed range of a knob. A suite spreads integer knobs evenly over it (scene i takes
+/// min + i mod (max - min + 1)); a real knob is drawn uniformly in it per scene.
+template <class T>
+struct Range {
+  T min{};
+  T max{};
+};
+
+/// The lattice and the bodies on it, shared by every family.
+struct LatticeParameters {
+  int cells = 13;               ///< cells per side: 13 x 0.3 m is the reference's 3.9 m interior
+  double cell_size = 0.3;       ///< metres: a one-cell corridor leaves the agent 1.5 cm a side
+  double agent_radius = 0.135;  ///< metres
+  double object_side = 0.18;    ///< the goal object's square side, metres
+  double box_side = 0.18;       ///< a movable box's square side, metres
+  double body_corner_radius = 0.02;  ///< of the goal object and boxes: the reference's ssBox r
+  double outer_wall = 0.1;      ///< thickness of the fence round the interior: the reference's
+};
+
+/// `grid`: independent random wall cells.
+struct GridParameters {
+  Range<double> wall_density{0.20, 0.35};  ///< share of interior cells that are walls
+};
+
+/// `rooms`: the interior cut by full wall lines into rooms, joined by one-cell doorways.
+struct RoomsParameters {
+  Range<int> rooms_per_side{2, 3};       ///< rooms along x and along y
+  int min_room_cells = 3;                ///< a room's inner extent along either axis, at least
+  double extra_door_probability = 0.35;  ///< per wall shared by two rooms beyond a spanning tree
+  Range<double> clutter{0.0, 0.08};      ///< share of room cells that are wall cells (not at doors)
+};
+
+enum class Family { Grid, Rooms, Large };
+
+/// One `segman_bench generate` call: `count` scenes of one family.
+struct GenerationParameters {
+  Family family = Family::Grid;
+  int count = 10;
+  std::uint64_t seed = 1;
+  LatticeParameters lattice;
+  GridParameters grid;
+  RoomsParameters rooms;
+  Range<int> movables{0, 6};      ///< boxes that must be moved, spread over the suite
+  int min_goal_distance = 4;      ///< cells from the goal object to the goal, walls only
+  int attempts = 2000;            ///< candidate scenes per requested scene before giving up
+  int box_placements = 20;        ///< box placements tried per candidate layout
+  int solver_budget = 20000;      ///< states the cell puzzle search may expand per check
+  std::string name_prefix;        ///< scene names: <prefix>-<index>; default: the family's name
+};
+
+/// The defaults of a family: `large` is the grid family on 25 x 25 cells (a 7.5 m interior).
+GenerationParameters default_parameters(Family family);
+
+const char* family_name(Family family);
+/// Throws std::invalid_argument naming the knob when a value is out of range or inconsistent.
+void check_parameters(const GenerationParameters& p);
+
+/// The generator's algorithm version, recorded in every scene it writes.
+inline constexpr int kGeneratorVersion = 1;
+inline constexpr const char* kGeneratorProgram = "segman_bench generate";
+
+}  // namespace segman::generator
