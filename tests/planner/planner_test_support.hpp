@@ -2,6 +2,7 @@
 // plan the independent validator accepts.
 #pragma once
 
+#include "generator/families.hpp"
 #include "plan/validator.hpp"
 #include "planner/planner.hpp"
 #include "scene/scene_json.hpp"
@@ -10,12 +11,25 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace segman::test {
 
 /// scenes/<name>.json.
 inline Scene task(const std::string& name) {
   return load_scene(std::string(SEGMAN_SCENES_DIR) + "/" + name + ".json");
+}
+
+/// A scene drawn on the generator's lattice (0.3 m cells, 0.135 m agent, 0.18 m goal object and
+/// boxes; generator/cell_puzzle.hpp for the characters), for hand-built regression scenes.
+inline Scene lattice_scene(const std::string& name, const std::vector<std::string>& rows) {
+  const generator::CellPuzzle puzzle = generator::cell_puzzle_from_rows(rows);
+  Scene scene = generator::scene_from_puzzle(puzzle, generator::LatticeParameters{});
+  scene.task = name;
+  scene.paper_name = name;
+  scene.category = puzzle.boxes.empty() ? "no-obstacle" : "with-obstacle";
+  scene.source = "hand-drawn lattice (tests)";
+  return scene;
 }
 
 /// Solves `scene` with `planner` and `seed` (a 120 s deadline), requires a Solved outcome the

@@ -177,11 +177,12 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
 }
 
 const ReachabilityGrid& HybridManipulation::reachability() {
-  // Phase I moves only the goal object: its position is the configuration's key.
-  const Vec2 object = world_.body_position(goal_object_);
-  if (!grid_ || grid_object_ != object) {
+  // Keyed by every body's position: Phase I moves only the goal object, but this object lives
+  // across blockage rounds, and Phase II moves obstacles between them.
+  std::vector<Vec2> bodies = world_.configuration(Vec2::Zero()).bodies;
+  if (!grid_ || grid_bodies_ != bodies) {
     grid_.emplace(world_, 0, params_.reachability_cell);
-    grid_object_ = object;
+    grid_bodies_ = std::move(bodies);
   }
   return *grid_;
 }

@@ -72,8 +72,8 @@ class HybridManipulation {
   bool place_goal_object(ManipulationState& state, const Vec2& subgoal,
                          const std::vector<Vec2>& carry_guess, int level, const Vec2& onward,
                          int max_regrasps = -1);
-  /// The agent's free-space components in the World's current configuration (cached while the
-  /// goal object stays put): regrasp transits and the way back are not searched for across them.
+  /// The agent's free-space components in the World's current configuration (cached while no
+  /// body moves): regrasp transits and the way back are not searched for across them.
   const ReachabilityGrid& reachability();
   /// Steps per phase of a pick-and-place: SegmanParameters::slices[level] at most, but no more
   /// than the longer of the reach and the carry needs at slice_step per step (min_slices at
@@ -104,7 +104,7 @@ class HybridManipulation {
   Vec2 stuck_at_ = Vec2::Zero();     ///< the subgoal the last failed following could not reach
   Vec2 home_ = Vec2::Zero();         ///< the agent's position when run() started
   std::optional<ReachabilityGrid> grid_;
-  Vec2 grid_object_ = Vec2::Zero();  ///< the goal object's position grid_ was built for
+  std::vector<Vec2> grid_bodies_;    ///< the body positions grid_ was built for
 };
 
 }  // namespace segman
