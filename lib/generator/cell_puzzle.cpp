@@ -5,6 +5,7 @@
 #include <queue>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <unordered_set>
 
 namespace segman::generator {
@@ -20,8 +21,14 @@ int opposite(int d) { return (d + 2) % 4; }
 
 class Search {
  public:
-  Search(const CellMap& map, Cell goal) : map_(map), goal_(goal) {
-    heuristic_ = map.distances(goal);
+  Search(const CellMap& map, Cell goal)
+      : map_(map), goal_(goal), heuristic_(map.distances(goal)),
+        walls_(static_cast<std::size_t>(map.cell_count())), occ_(walls_.size()),
+        mark_(walls_.size(), 0), neighbours_(4 * walls_.size()) {
+    for (Cell c = 0; c < map.cell_count(); ++c) {
+      walls_[static_cast<std::size_t>(c)] = map.is_wall(c) ? kWall : kFree;
+      for (int d = 0; d < 4; ++d) neighbours_[static_cast<std::size_t>(4 * c + d)] = map.step(c, d);
+    }
   }
 
   CellSolution run(Cells start, int max_expansions) {
@@ -33,11 +40,11 @@ class Search {
       return solution;
     }
     if (heuristic_[static_cast<std::size_t>(start[1])] < 0) return solution;  // walls alone block
+    fill_occupancy(start);
     add(std::move(start), -1, 0);
     while (!open_.empty()) {
-      const auto [f, index] = open_.top();
+      const int index = std::get<2>(open_.top());
       open_.pop();
-      (void)f;
       if (solution.expanded >= max_expansions) {
         solution.status = CellSolution::Status::BudgetExhausted;
         return solution;
@@ -58,88 +65,89 @@ class Search {
     int cost;  ///< pushes and pulls from the start
   };
 
-  /// Occupancy of the lattice in a state: walls, bodies, free.
-  std::vector<std::uint8_t> occupancy(const Cells& cells) const {
-    std::vector<std::uint8_t> occ(static_cast<std::size_t>(map_.cell_count()), kFree);
-    for (Cell c = 0; c < map_.cell_count(); ++c)
-      if (map_.is_wall(c)) occ[static_cast<std::size_t>(c)] = kWall;
-    for (std::size_t i = 1; i < cells.size(); ++i) occ[static_cast<std::size_t>(cells[i])] = kBody;
-    return occ;
+  Cell neighbour(Cell c, int d) const { return neighbours_[static_cast<std::size_t>(4 * c + d)]; }
+  bool free_now(Cell c) const { return c != kNoCell && occ_[static_cast<std::size_t>(c)] == kFree; }
+
+  /// occ_ := the occupancy of a state (walls, its bodies, free).
+  void fill_occupancy(const Cells& cells) {
+    occ_ = walls_;
+    for (std::size_t i = 1; i < cells.size(); ++i) occ_[static_cast<std::size_t>(cells[i])] = kBody;
   }
 
-  /// The agent's free region from `agent` (BFS order).
-  std::vector<Cell> region(Cell agent, const std::vector<std::uint8_t>& occ) const {
-    std::vector<Cell> cells{agent};
-    std::vector<std::uint8_t> seen(occ.size(), 0);
-    seen[static_cast<std::size_t>(agent)] = 1;
-    for (std::size_t i = 0; i < cells.size(); ++i)
+  /// The agent's free region from `agent` in occ_ (BFS order) into region_; returns its smallest
+  /// cell, the region's name in the state key.
+  Cell flood(Cell agent) {
+    ++stamp_;
+    region_.clear();
+    region_.push_back(agent);
+    mark_[static_cast<std::size_t>(agent)] = stamp_;
+    Cell smallest = agent;
+    for (std::size_t i = 0; i < region_.size(); ++i)
       for (int d = 0; d < 4; ++d) {
-        const Cell n = map_.step(cells[i], d);
-        if (n == kNoCell || seen[static_cast<std::size_t>(n)] || occ[static_cast<std::size_t>(n)] != kFree)
-          continue;
-        seen[static_cast<std::size_t>(n)] = 1;
-        cells.push_back(n);
+        const Cell n = neighbour(region_[i], d);
+        if (!free_now(n) || mark_[static_cast<std::size_t>(n)] == stamp_) continue;
+        mark_[static_cast<std::size_t>(n)] = stamp_;
+        region_.push_back(n);
+        smallest = std::min(smallest, n);
       }
-    return cells;
+    return smallest;
   }
 
-  std::string key(const Cells& cells, const std::vector<Cell>& agent_region) const {
-    std::string k;
-    k.reserve(cells.size() * 2);
-    const Cell canonical = *std::min_element(agent_region.begin(), agent_region.end());
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      const Cell c = i == 0 ? canonical : cells[i];
-      k.push_back(static_cast<char>(c & 0xff));
-      k.push_back(static_cast<char>((c >> 8) & 0xff));
-    }
-    return k;
-  }
-
+  /// Adds the state `cells` (occ_ must be its occupancy) unless it was seen.
   void add(Cells cells, int parent, int cost) {
     if (cells.size() > 3) std::sort(cells.begin() + 2, cells.end());
-    const std::vector<std::uint8_t> occ = occupancy(cells);
-    std::string k = key(cells, region(cells[0], occ));
-    if (!seen_.insert(std::move(k)).second) return;
+    std::string key;
+    key.reserve(2 * cells.size());
+    const auto append = [&key](Cell c) {
+      key.push_back(static_cast<char>(c & 0xff));
+      key.push_back(static_cast<char>((c >> 8) & 0xff));
+    };
+    append(flood(cells[0]));
+    for (std::size_t i = 1; i < cells.size(); ++i) append(cells[i]);
+    if (!seen_.insert(std::move(key)).second) return;
+    const int h = heuristic_[static_cast<std::size_t>(cells[1])];
     nodes_.push_back({std::move(cells), parent, cost});
-    const int index = static_cast<int>(nodes_.size()) - 1;
-    const int h = heuristic_[static_cast<std::size_t>(nodes_.back().cells[1])];
-    open_.push({cost + h, index});
+    // Ties on f go to the deeper state: on the plateaus of box moves that finds a solution
+    // sooner and keeps A*'s optimality.
+    open_.push({cost + h, -cost, static_cast<int>(nodes_.size()) - 1});
   }
 
   /// Adds every successor of node `index`; returns the index of one with the object at the goal.
   int expand(int index) {
     const Cells cells = nodes_[static_cast<std::size_t>(index)].cells;
     const int cost = nodes_[static_cast<std::size_t>(index)].cost;
-    const std::vector<std::uint8_t> occ = occupancy(cells);
+    fill_occupancy(cells);
+    flood(cells[0]);
+    const std::vector<Cell> reachable = region_;
     const auto body_at = [&](Cell c) {
       for (std::size_t i = 1; i < cells.size(); ++i)
         if (cells[i] == c) return static_cast<int>(i);
       return -1;
     };
-    const auto is_free = [&](Cell c) { return c != kNoCell && occ[static_cast<std::size_t>(c)] == kFree; };
-    for (const Cell r : region(cells[0], occ)) {
+    for (const Cell r : reachable) {
       for (int d = 0; d < 4; ++d) {
-        const Cell n = map_.step(r, d);
-        if (n == kNoCell) continue;
-        Cells next = cells;
-        bool moved = false;
-        if (const int pushed = body_at(n); pushed > 0) {
-          const Cell beyond = map_.step(n, d);
-          if (!is_free(beyond)) continue;
-          next[static_cast<std::size_t>(pushed)] = beyond;
-          next[0] = n;
-          moved = true;
-        } else if (is_free(n)) {
-          const Cell behind = map_.step(r, opposite(d));
-          if (const int pulled = behind == kNoCell ? -1 : body_at(behind); pulled > 0) {
-            next[static_cast<std::size_t>(pulled)] = r;
-            next[0] = n;
-            moved = true;
-          }
+        const Cell n = neighbour(r, d);
+        if (n == kNoCell || occ_[static_cast<std::size_t>(n)] == kWall) continue;
+        int moved = -1;
+        Cell from = kNoCell, to = kNoCell;
+        if (occ_[static_cast<std::size_t>(n)] == kBody) {  // push
+          const Cell beyond = neighbour(n, d);
+          if (!free_now(beyond)) continue;
+          moved = body_at(n), from = n, to = beyond;
+        } else {  // step away: a pull when a body is behind
+          const Cell behind = neighbour(r, opposite(d));
+          if (behind == kNoCell || occ_[static_cast<std::size_t>(behind)] != kBody) continue;
+          moved = body_at(behind), from = behind, to = r;
         }
-        if (!moved) continue;
+        Cells next = cells;
+        next[static_cast<std::size_t>(moved)] = to;
+        next[0] = n;
+        occ_[static_cast<std::size_t>(from)] = kFree;
+        occ_[static_cast<std::size_t>(to)] = kBody;
         const std::size_t before = nodes_.size();
-        add(next, index, cost + 1);
+        add(std::move(next), index, cost + 1);
+        occ_[static_cast<std::size_t>(to)] = kFree;
+        occ_[static_cast<std::size_t>(from)] = kBody;
         if (nodes_.size() > before && nodes_.back().cells[1] == goal_)
           return static_cast<int>(nodes_.size()) - 1;
       }
@@ -174,7 +182,8 @@ class Search {
   /// Marks the agent's walk of one move: a shortest path in the `before` state from its cell to
   /// the free neighbour of its end cell it stepped from, and the end cell.
   void mark_walk(const Cells& before, const Cells& after, std::vector<std::uint8_t>& visited) const {
-    const std::vector<std::uint8_t> occ = occupancy(before);
+    std::vector<std::uint8_t> occ = walls_;
+    for (std::size_t i = 1; i < before.size(); ++i) occ[static_cast<std::size_t>(before[i])] = kBody;
     std::vector<std::uint8_t> blocked(occ.size(), 0);
     for (std::size_t c = 0; c < occ.size(); ++c) blocked[c] = occ[c] == kBody;
     const std::vector<int> dist = map_.distances(before[0], blocked);
@@ -202,10 +211,16 @@ class Search {
 
   const CellMap& map_;
   Cell goal_;
-  std::vector<int> heuristic_;
+  std::vector<int> heuristic_;               ///< the object's wall-only distance to the goal
+  std::vector<std::uint8_t> walls_, occ_;    ///< the lattice's walls; a state's occupancy
+  std::vector<int> mark_;                    ///< flood-fill marks, == stamp_ when visited
+  int stamp_ = 0;
+  std::vector<Cell> region_;                 ///< the last flood's cells
+  std::vector<Cell> neighbours_;             ///< 4 per cell, kNoCell outside
   std::vector<Node> nodes_;
   std::unordered_set<std::string> seen_;
-  std::priority_queue<std::pair<int, int>, std::vector<std::pair<int, int>>, std::greater<>> open_;
+  using Entry = std::tuple<int, int, int>;   ///< f, -cost, node index
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
 };
 
 }  // namespace

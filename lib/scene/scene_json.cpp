@@ -4,6 +4,7 @@
 #include "scene/input_file.hpp"
 #include "scene/scene_validation.hpp"
 
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -214,10 +215,19 @@ ordered_json to_ordered_json(const Scene& scene) {
     record["family"] = g->family;
     record["seed"] = g->seed;
     record["index"] = g->index;
-    record["parameters"] = ordered_json::object();
-    for (const auto& [name, value] : g->parameters) record["parameters"][name] = value;
-    record["certificate"] = ordered_json::object();
-    for (const auto& [name, value] : g->certificate) record["certificate"][name] = value;
+    // Counts are written as integers (3, not 3.0); they read back as the same double.
+    const auto numbers = [](const std::map<std::string, double>& values) {
+      ordered_json j = ordered_json::object();
+      for (const auto& [name, v] : values) {
+        if (std::abs(v) < 0x1.0p53 && v == std::trunc(v))
+          j[name] = static_cast<long long>(v);
+        else
+          j[name] = v;
+      }
+      return j;
+    };
+    record["parameters"] = numbers(g->parameters);
+    record["certificate"] = numbers(g->certificate);
     j["generator"] = std::move(record);
   }
   return j;
