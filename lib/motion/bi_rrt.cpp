@@ -1,5 +1,6 @@
 #include "motion/bi_rrt.hpp"
 
+#include "motion/lattice_path.hpp"
 #include "plan/polyline.hpp"
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -186,6 +187,8 @@ void check_parameters(const RrtParameters& p) {
   require(p.max_samples_per_try >= 1, "max_samples_per_try must be at least 1");
   require(p.time_budget_per_try > 0, "time_budget_per_try must be positive");
   require(p.endpoint_tolerance >= 0, "endpoint_tolerance must not be negative");
+  require(!p.lattice_fallback || (p.lattice_cell > 0 && p.lattice_max_points >= 1),
+          "lattice_cell and lattice_max_points must be positive");
 }
 
 PathResult make_result(PathResult::Status status, std::vector<Vec2> waypoints,
@@ -232,12 +235,22 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
   while (waypoints.empty() && tries < parameters.tries)
     waypoints = run_try(space, start, goal, parameters, tries++, drawn);
 
+  long lattice_expanded = 0;
+  bool lattice = false;
+  if (waypoints.empty() && parameters.lattice_fallback) {
+    LatticePath fallback = plan_lattice_path(space, start, goal, parameters);
+    lattice_expanded = fallback.expanded;
+    lattice = fallback.found;
+    waypoints = std::move(fallback.waypoints);
+  }
   const auto status =
       waypoints.empty() ? PathResult::Status::NoPathWithinBudget : PathResult::Status::Found;
   PathResult result =
       make_result(status, densify(waypoints, parameters.interpolate_max_step), begin);
   result.tries = tries;
   result.samples = drawn;
+  result.lattice = lattice;
+  result.lattice_expanded = lattice_expanded;
   return result;
 }
 

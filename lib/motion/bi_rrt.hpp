@@ -37,6 +37,8 @@ struct PathResult {
                                   ///< "no path within budget"
   double seconds = 0.0;           ///< wall time of the whole call
   int tries = 0;                  ///< tries run (<= RrtParameters::tries)
+  bool lattice = false;           ///< found by the lattice fallback (lattice_path.hpp)
+  long lattice_expanded = 0;      ///< lattice points the fallback expanded (0: not run)
   long samples = 0;               ///< uniform samples drawn over all tries
 };
 
@@ -53,7 +55,8 @@ PathResult plan_agent_path(const World& world, const Vec2& start, const Vec2& go
 PathResult plan_object_path(const World& world, int body, const Vec2& goal,
                             const ObjectSpaceOptions& options, const RrtParameters& parameters);
 
-/// The query behind both: a path from `start` to `goal` in any free space. Throws
+/// The query behind both: a path from `start` to `goal` in any free space: the Bi-RRT tries, then,
+/// if they all fail and RrtParameters::lattice_fallback is set, the lattice search. Throws
 /// std::invalid_argument for non-positive range, resolution, tries, sample cap or time budget.
 PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal,
                      const RrtParameters& parameters);

@@ -69,6 +69,19 @@ struct RrtParameters {
   /// object itself holds everywhere, since its own footprint is inside the inflated one.
   double object_own_footprint_zone_in_agent_diameters = 1.0;
 
+  /// When every Bi-RRT try fails, an A* search over a lattice of the same free space decides
+  /// (lattice_path.hpp). This project's choice: the sample cap ends the Bi-RRT in passages whose
+  /// free band is a few centimetres wide and metres long (one-cell corridors of generated scenes:
+  /// a 0.27 m agent in 0.3 m), where the lattice finds the path or proves there is none at its
+  /// resolution.
+  bool lattice_fallback = true;
+  /// Lattice spacing, metres: below the narrowest band it must thread (3 cm for the agent in a
+  /// one-cell corridor, less the validity margin), coarse enough that exhausting a 4 m arena
+  /// costs ~40 000 state checks, about one failing Bi-RRT try.
+  double lattice_cell = 0.02;
+  /// Expansions of one lattice search at most (a 7.7 m arena has ~150 000 lattice points).
+  long lattice_max_points = 400000;
+
   /// Post-processing (off by default: the raw RRTConnect waypoints are reported). When true, the
   /// path is shortened with OMPL's PathSimplifier::shortcutPath (seeded, motion-checked).
   bool simplify = false;

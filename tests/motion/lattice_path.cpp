@@ -1,0 +1,96 @@
+// The lattice fallback of the Bi-RRT (lattice_path.hpp): it threads a band a few centimetres wide
+// and metres long, an L-shaped one, whose path must turn; its path obeys the free space between
+// its points; it proves a closed band has no path by exhausting it; plan_path falls back to it.
+#include "motion/bi_rrt.hpp"
+#include "motion/lattice_path.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace segman;
+
+namespace {
+
+/// A 4 m x 4 m floor whose free part is an L of band half-width `half`: along y = 0 from
+/// x = -1.9 to x = 1.8, then up x = 1.8 to y = 1.9, optionally cut by a wall at x = 0.
+class LBand final : public FreeSpace {
+ public:
+  LBand(double half, bool cut) : FreeSpace(Vec2(-2, -2), Vec2(2, 2)), half_(half), cut_(cut) {}
+  bool is_free(const Vec2& q, double margin, double tolerance) const override {
+    const double h = half_ - margin + tolerance;
+    const bool along = std::abs(q.y()) <= h && q.x() >= -1.9 && q.x() <= 1.8 + h;
+    const bool up = std::abs(q.x() - 1.8) <= h && q.y() >= -h && q.y() <= 1.9;
+    const bool wall = cut_ && std::abs(q.x()) <= 0.05 + margin;
+    return (along || up) && !wall;
+  }
+
+ private:
+  double half_;
+  bool cut_;
+};
+
+}  // namespace
+
+TEST_CASE("lattice path: threads a 3 cm band 5.6 m long round a turn", "[motion][lattice]") {
+  const LBand band(0.015, false);
+  RrtParameters params;
+  const Vec2 start(-1.9, 0.0), goal(1.8, 1.9);
+  const LatticePath path = plan_lattice_path(band, start, goal, params);
+  REQUIRE(path.found);
+  REQUIRE(path.waypoints.size() >= 2);
+  CHECK((path.waypoints.front() - start).norm() < 1e-9);
+  CHECK((path.waypoints.back() - goal).norm() < 1e-9);
+  // Shortcut but still round the corner: about 3.7 m + 1.9 m, never shorter than that.
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.waypoints.size(); ++i) {
+    const double step = (path.waypoints[i] - path.waypoints[i - 1]).norm();
+    CHECK(step <= params.range + 1e-9);
+    length += step;
+    // Free between the points too, at a tenth of the motion resolution.
+    const int n = static_cast<int>(std::ceil(step / (0.1 * params.motion_resolution)));
+    for (int k = 0; k <= n; ++k) {
+      const Vec2 q = path.waypoints[i - 1] + (path.waypoints[i] - path.waypoints[i - 1]) * k / n;
+      INFO("at (" << q.x() << ", " << q.y() << ")");
+      REQUIRE(band.is_free(q, 0.0, 0.0));
+    }
+  }
+  CHECK(length >= 3.7 + 1.9 - 0.05);
+  CHECK(length <= 3.7 + 1.9 + 0.1);
+}
+
+TEST_CASE("lattice path: a band cut by a wall has none, and the search says it exhausted it",
+          "[motion][lattice]") {
+  const LBand band(0.015, true);
+  const LatticePath path = plan_lattice_path(band, Vec2(-1.9, 0.0), Vec2(1.8, 1.9), RrtParameters{});
+  CHECK_FALSE(path.found);
+  CHECK(path.exhausted);
+  CHECK(path.waypoints.empty());
+  CHECK(path.expanded > 0);
+}
+
+TEST_CASE("lattice path: the point cap ends the search without claiming exhaustion",
+          "[motion][lattice]") {
+  const LBand band(0.015, false);
+  RrtParameters params;
+  params.lattice_max_points = 50;
+  const LatticePath path = plan_lattice_path(band, Vec2(-1.9, 0.0), Vec2(1.8, 1.9), params);
+  CHECK_FALSE(path.found);
+  CHECK_FALSE(path.exhausted);
+  CHECK(path.expanded <= 50);
+}
+
+TEST_CASE("plan_path: where the Bi-RRT's sample cap ends every try, the lattice finds the path",
+          "[motion][lattice]") {
+  const LBand band(0.015, false);
+  RrtParameters params;
+  params.tries = 1;
+  params.max_samples_per_try = 200;  // far too few for RRTConnect to thread 5.6 m of 3 cm band
+  params.seed = 7;
+  const PathResult result = plan_path(band, Vec2(-1.9, 0.0), Vec2(1.8, 1.9), params);
+  CHECK(result.found);
+  CHECK(result.lattice);
+  CHECK(result.lattice_expanded > 0);
+  params.lattice_fallback = false;
+  CHECK_FALSE(plan_path(band, Vec2(-1.9, 0.0), Vec2(1.8, 1.9), params).found);
+}
