@@ -1,7 +1,9 @@
 #include "benchmark/protocol.hpp"
 
 #include "benchmark/csv.hpp"
+#include "benchmark/suite_summary.hpp"
 #include "benchmark/table.hpp"
+#include "scene/scene_json.hpp"
 #include "scene/input_error.hpp"
 #include "world/scene_check.hpp"
 
@@ -42,6 +44,39 @@ std::pair<std::vector<std::string>, std::vector<std::string>> manifest_orders(co
   }
   const ProtocolConfig protocol = Manifest::load(path).protocol();
   return {protocol.task_names(), protocol.planners};
+}
+
+/// The scene file of every task of the run folder `dir`, from its manifest (a merged folder's
+/// from the folders it was merged from, where they are still there).
+void add_scene_files(const fs::path& dir, std::map<std::string, fs::path>& files, int depth = 0) {
+  const fs::path path = dir / kManifest;
+  if (!fs::is_regular_file(path) || depth > 1) return;
+  std::ifstream in(path);
+  const auto json = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (json.is_object() && json.contains("merged_from")) {
+    if (!json["merged_from"].is_array()) return;
+    for (const auto& source : json["merged_from"])
+      if (source.is_object() && source.contains("folder") && source["folder"].is_string())
+        add_scene_files(source["folder"].get<std::string>(), files, depth + 1);
+    return;
+  }
+  const Manifest manifest = Manifest::load(path);
+  for (const auto& task : manifest.protocol().tasks) files.emplace(task.task, task.scene_file);
+}
+
+/// The generated scenes among `files` (a scene that is gone or unreadable is left out).
+std::map<std::string, SuiteTask> suite_tasks(const std::map<std::string, fs::path>& files) {
+  std::map<std::string, SuiteTask> tasks;
+  for (const auto& [task, file] : files) {
+    try {
+      const Scene scene = load_scene(file);
+      if (scene.generator)
+        tasks[task] = SuiteTask{scene.generator->family, static_cast<int>(scene.movable_obstacles.size())};
+    } catch (const InputError& e) {
+      spdlog::warn("suite summary: {}", e.what());
+    }
+  }
+  return tasks;
 }
 
 /// Appends to `order` the items of `more` it does not hold yet.
@@ -168,6 +203,7 @@ MergedRuns merge_runs(const std::vector<fs::path>& run_dirs) {
     const auto [tasks, planners] = manifest_orders(run_dirs[d]);
     extend_order(merged.task_order, tasks);
     extend_order(merged.planner_order, planners);
+    add_scene_files(run_dirs[d], merged.scene_files);
     for (auto& r : read_runs_csv(runs).records) {
       if (!seen.insert(r.run.key()).second) {
         ++merged.duplicates;
@@ -191,6 +227,12 @@ void write_tables(const fs::path& out_dir, const MergedRuns& runs, const fs::pat
   write_file_atomically(out_dir / "table.csv", table_csv(rows));
   write_file_atomically(out_dir / "table.md",
                         table_markdown(rows, paper, "SeGMan benchmark: " + out_dir.filename().string()));
+  const std::map<std::string, SuiteTask> suite = suite_tasks(runs.scene_files);
+  if (suite.empty()) return;
+  const auto summary = suite_summary(runs.records, suite, runs.planner_order);
+  write_file_atomically(out_dir / "suite.csv", suite_summary_csv(summary));
+  write_file_atomically(out_dir / "suite.md",
+                        suite_summary_markdown(summary, "Generated suite: " + out_dir.filename().string()));
 }
 
 MergedRuns build_tables(const std::vector<fs::path>& run_dirs, const std::optional<fs::path>& out_dir,

@@ -12,6 +12,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,10 +64,13 @@ struct MergedRuns {
   std::vector<std::string> task_order;     ///< from the folders' manifests, when present
   std::vector<std::string> planner_order;  ///< likewise
   int duplicates = 0;
+  /// Task -> scene file, from the manifests (for the suite summary of generated scenes).
+  std::map<std::string, std::filesystem::path> scene_files;
 };
 MergedRuns merge_runs(const std::vector<std::filesystem::path>& run_dirs);
 
-/// Writes table.csv and table.md of `runs` into `out_dir`.
+/// Writes table.csv and table.md of `runs` into `out_dir`, and suite.csv and suite.md
+/// (suite_summary.hpp) when some of its tasks are generated scenes.
 void write_tables(const std::filesystem::path& out_dir, const MergedRuns& runs,
                   const std::filesystem::path& paper_table);
 
