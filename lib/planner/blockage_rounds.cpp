@@ -31,6 +31,7 @@ PlanningOutcome solve_in_blockage_rounds(const Scene& scene, HybridManipulation&
       case Kind::Timeout: return not_solved(Status::Timeout, result.reason);
       case Kind::Failed: return not_solved(Status::Failed, result.reason);
       case Kind::AgentCannotReachGoalObject:
+      case Kind::AgentCannotReachCarrySide:
       case Kind::NoObjectPath: break;
     }
     if (scene.movable_obstacles.empty())
@@ -38,9 +39,11 @@ PlanningOutcome solve_in_blockage_rounds(const Scene& scene, HybridManipulation&
     if (round >= max_rounds)
       return not_solved(Status::Failed, result.reason + " (obstacle removal round limit " +
                                             std::to_string(max_rounds) + " reached)");
-    const BlockedPath blocked = result.kind == Kind::AgentCannotReachGoalObject
-                                    ? BlockedPath::AgentToGoalObject
-                                    : BlockedPath::GoalObjectToGoal;
+    const Blockage blocked{result.kind == Kind::AgentCannotReachGoalObject ? BlockedPath::AgentToGoalObject
+                           : result.kind == Kind::AgentCannotReachCarrySide
+                               ? BlockedPath::AgentToCarrySide
+                               : BlockedPath::GoalObjectToGoal,
+                           result.avoid, result.sides};
     spdlog::debug("{}: {}; obstacle removal round {}", planner, result.reason, round);
     if (const std::optional<ClearingFailure> failure = clear(state, blocked, round)) {
       if (failure->status == Status::Timeout) return not_solved(Status::Timeout, failure->reason);

@@ -22,7 +22,7 @@ struct ClearingFailure {
   std::string reason;
 };
 using ClearBlockage = std::function<std::optional<ClearingFailure>(
-    ManipulationState& state, BlockedPath blocked, int round)>;
+    ManipulationState& state, const Blockage& blocked, int round)>;
 
 /// Runs the loop from `state` (the World in its configuration) with at most `max_rounds`
 /// clearings. The outcome's plan is labelled with `planner` and `seed`.

@@ -32,7 +32,7 @@ PlanningOutcome SegmanPlanner::plan(const Scene& scene, std::uint64_t seed,
 
   // At each blockage by movable obstacles, Phase II from the state Phase I stopped in; Phase I
   // continues from the configuration Phase II reached (its relocations are part of the plan).
-  const ClearBlockage obstacle_removal = [&](ManipulationState& state, BlockedPath blocked,
+  const ClearBlockage obstacle_removal = [&](ManipulationState& state, const Blockage& blocked,
                                              int round) -> std::optional<ClearingFailure> {
     const ObstacleRemovalOutcome removal = phase_two.run(state, blocked);
     trace_.rounds.push_back(phase_two.record());

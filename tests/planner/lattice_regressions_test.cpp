@@ -27,6 +27,15 @@ Plan solve(const std::string& name, const std::vector<std::string>& rows, std::u
   return test::solved_plan(planner, test::lattice_scene(name, rows), seed);
 }
 
+/// Solves the drawing for every seed; each plan must move a box.
+void require_solved_moving_a_box(const std::string& name, const std::vector<std::string>& rows,
+                                 std::initializer_list<std::uint64_t> seeds) {
+  for (const std::uint64_t seed : seeds) {
+    const Plan plan = solve(name, rows, seed);
+    CHECK(test::obstacle_transfers(plan, test::lattice_scene(name, rows)) >= 1);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("a box in the only doorway: Phase I sees the doorway Phase II opened",
@@ -42,8 +51,19 @@ TEST_CASE("a box in the only doorway: Phase I sees the doorway Phase II opened",
                                       "##B##",
                                       ".....",
                                       ".O..G"};
-  for (const std::uint64_t seed : {1, 2, 4}) {
-    const Plan plan = solve("doorway-box", rows, seed);
-    CHECK(test::obstacle_transfers(plan, test::lattice_scene("doorway-box", rows)) >= 1);
-  }
+  require_solved_moving_a_box("doorway-box", rows, {1, 2, 4});
+}
+
+TEST_CASE("the goal object in front of the only box to move: Phase II sets it aside first",
+          "[planner][segman][lattice]") {
+  // The box closes the doorway to the goal's room; the goal object stands against it, and the
+  // agent enters the room from below, under the goal object. Every side of the box the agent
+  // could push from is behind the goal object, so Phase II found no object of {box} reachable and
+  // dropped the only node; it now relocates the goal object out of the way, then the box.
+  const std::vector<std::string> rows{"...#...",
+                                      "..OB.G.",
+                                      "...#...",
+                                      "##.####",
+                                      "..A...."};
+  require_solved_moving_a_box("goal-object-in-the-way", rows, {1, 2, 3});
 }

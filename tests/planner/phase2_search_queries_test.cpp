@@ -4,6 +4,7 @@
 #include "planner/phase2/blocked_path.hpp"
 #include "planner/phase2/grasp_neighbourhood.hpp"
 #include "planner/phase2/object_set_selection.hpp"
+#include "planner_test_support.hpp"
 #include "scene/scene_json.hpp"
 
 #include <catch2/catch.hpp>
@@ -116,4 +117,33 @@ TEST_CASE("the first batch of Four Blocks keeps the two pairs that open the agen
   CHECK(scores.weight(0) ==
         Approx(0.25 * std::sqrt(scores.cluster_ratio(0)) * 0.64).epsilon(1e-12));
   CHECK(scores.weight(1) == Approx(0.25 * std::sqrt(scores.cluster_ratio(1))).epsilon(1e-12));
+}
+
+TEST_CASE("a box just inside a doorway is picked from the doorway, its one reachable side",
+          "[phase2][search][lattice]") {
+  // The box stands in the lower room right behind the doorway; the agent is up and to the left,
+  // so the side facing it (west), the bottom one and random touch points lie in the closed
+  // room, the east one in the fence. Phase II's pick
+  // plans once tried the facing side and two random ones, and declared such a box unreachable
+  // (a generated Rooms scene failed so: every node of the forest dropped).
+  const Scene scene = test::lattice_scene("doorway-pick", {"A......",
+                                                           "..O....",
+                                                           ".......",
+                                                           "######.",
+                                                           "......B",
+                                                           ".......",
+                                                           "..G...."});
+  World world(scene);
+  const int box = scene.body_index(scene.movable_obstacles.front());
+  const Vec2 doorway = world.body_position(box) + Vec2(0.0, 0.3);
+  const SegmanParameters params = reachability_parameters(SegmanParameters{});
+  for (const std::uint64_t seed : {1, 2, 3, 4, 5, 6, 7, 8}) {
+    std::mt19937_64 rng(seed);
+    const PickPlan pick = find_pick_plan_if_approachable(world, scene.agent.position, box,
+                                                         params, rng, Deadline(30.0));
+    INFO("seed " << seed << ": " << pick.reason);
+    REQUIRE(pick.found);
+    // The grasp is on the doorway side: within 0.1 m of the doorway cell's centre.
+    CHECK((pick.agent_path.back() - doorway).norm() < 0.1);
+  }
 }

@@ -31,9 +31,10 @@ class BlockingObstacleRelocation {
 
   /// Moves the obstacles on the blocked path; "" on success, else why it failed. `state` is
   /// extended by the relocations made (the World follows it).
-  std::string run(ManipulationState& state, BlockedPath blocked, int& relocations) {
+  std::string run(ManipulationState& state, const Blockage& blockage, int& relocations) {
+    const BlockedPath blocked = blockage.path;
     const std::vector<int> movable = scene_.movable_obstacle_indices();
-    const BlockedPathQuery query(world_, blocked, params_.phase1);
+    const BlockedPathQuery query(world_, blockage, params_.phase1);
     const PathResult relaxed = query.path_with_removed(state.configuration.agent, movable, rng_);
     if (!relaxed.found) return std::string("no path even without the movable obstacles (") +
                                to_string(blocked) + ")";
@@ -51,7 +52,7 @@ class BlockingObstacleRelocation {
   /// The footprint that sweeps the blocked path at q: the agent disc (type 0) or the goal
   /// object's bound (type 1), as a rounded box.
   RoundedBox swept_at(const Vec2& q, BlockedPath blocked) const {
-    if (blocked == BlockedPath::AgentToGoalObject) {
+    if (blocked != BlockedPath::GoalObjectToGoal) {
       const double r = scene_.agent.radius;
       return RoundedBox{q, Vec2::Constant(2.0 * r), r};
     }
@@ -155,7 +156,7 @@ PlanningOutcome HmapPlanner::solve(const Scene& scene, std::uint64_t seed,
   HybridManipulation waypoints(scene, world, params_.phase1, rng, deadline,
                                SubgoalPolicy::EveryWaypoint);
   BlockingObstacleRelocation relocation(scene, world, params_, rng, deadline);
-  const ClearBlockage relocate = [&](ManipulationState& state, BlockedPath blocked,
+  const ClearBlockage relocate = [&](ManipulationState& state, const Blockage& blocked,
                                      int) -> std::optional<ClearingFailure> {
     const std::string failed = relocation.run(state, blocked, relocations_);
     world.set_configuration(state.configuration);

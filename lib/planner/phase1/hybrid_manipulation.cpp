@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace segman {
 
@@ -50,13 +51,16 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
     }
     // 2-4. Object path and Algorithm 1, coarse to fine; at the finest level the place where the
     // object got stuck becomes a blocker, once, to force a different route.
-    std::vector<RoundedBox> blockers;
+    std::vector<RoundedBox> blockers = std::exchange(avoid_, {});
     const int first_attempt =
         finest_level_reached && params_.resume_at_finest_level ? levels - 1 : 0;
     for (int attempt = first_attempt; attempt <= levels; ++attempt) {
       const int level = std::min(attempt, levels - 1);
       if (level == levels - 1) finest_level_reached = true;
       if (attempt == levels) {
+        // Stuck just before the goal: no blocker can force another route without closing the
+        // goal (or the object's own place) too.
+        if (!stuck_blocker_fits_) break;
         blockers.push_back(
             RoundedBox{stuck_at_, Vec2::Constant(params_.stuck_blocker_side), 0.0});
         spdlog::debug("phase I: blocker at ({:.3f}, {:.3f}) for a different object path",
@@ -71,9 +75,25 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
         case Following::NoPath:
           if (attempt == first_attempt && blockers.empty())
             return {Kind::NoObjectPath, "no object path from the goal object to the goal"};
+          if (!scene_.movable_obstacles.empty()) {
+            // The stuck places closed every route: moving obstacles may open another.
+            avoid_ = blockers;
+            return {Kind::NoObjectPath,
+                    "no object path but through where the goal object got stuck", blockers};
+          }
           attempt = levels;  // the blocker closed every route: back to a new pick plan
           break;
-        case Following::Stuck: break;
+        case Following::Stuck:
+          // Stuck at the finest level: if only movable obstacles keep the agent from the side
+          // the carry must be made from, that is a blockage for the obstacle removal.
+          if (level == levels - 1) {
+            std::vector<Vec2> sides = sides_only_obstacles_keep_from(state);
+            if (!sides.empty())
+              return {Kind::AgentCannotReachCarrySide,
+                      "the agent cannot reach the side of the goal object the next carry needs",
+                      {}, std::move(sides)};
+          }
+          break;
       }
     }
     spdlog::debug("phase I: iteration {} could not follow the object path; new pick plan",
@@ -147,6 +167,11 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
   double s = subgoals[last];
   while (s < path.length() && (path.at(s) - object).norm() < clearance) s += kSearchStep;
   stuck_at_ = path.at(s);
+  stuck_towards_ = path.at(subgoals[std::min<std::size_t>(last + 1, subgoals.size() - 1)]);
+  RoundedBox at_goal = object_as_agent_footprint(scene_, goal_object_, 0.0);
+  at_goal.center += scene_.goal.center;
+  const RoundedBox blocker{stuck_at_, Vec2::Constant(params_.stuck_blocker_side), 0.0};
+  stuck_blocker_fits_ = s < path.length() && rounded_box_distance(blocker, at_goal) > 0.0;
   return Following::Stuck;
 }
 
@@ -217,6 +242,38 @@ bool HybridManipulation::place_around_corner(ManipulationState& state, const Vec
     world_.set_configuration(state.configuration);
   }
   return false;
+}
+
+std::vector<Vec2> HybridManipulation::sides_only_obstacles_keep_from(
+    const ManipulationState& state) {
+  if (scene_.movable_obstacles.empty()) return {};
+  const Vec2 object = world_.body_position(goal_object_);
+  const Vec2 carry = stuck_towards_ - object;
+  if (carry.norm() < 1e-9) return {};
+  // Every wall is axis-aligned: the carry's main axis is the one a corridor leaves it.
+  const int axis = std::abs(carry.x()) >= std::abs(carry.y()) ? 0 : 1;
+  const Vec2 along = Vec2::Unit(axis) * (carry[axis] > 0.0 ? 1.0 : -1.0);
+  const BodyBounds bounds = body_bounds(world_, goal_object_);
+  const double reach = bounds.half_size[axis] + scene_.agent.radius;
+  BodyMask obstacles = 0;
+  for (const int b : scene_.movable_obstacle_indices()) obstacles |= body_bit(b);
+  const double tolerance = params_.komo.penetration_tolerance;
+  const Vec2 agent = state.configuration.agent;
+  std::optional<ReachabilityGrid> without_obstacles;
+  std::vector<Vec2> sides;
+  for (const Vec2& side : {Vec2(bounds.center - along * reach), Vec2(bounds.center + along * reach)}) {
+    if (world_.disc_collides(side, scene_.agent.radius, obstacles, tolerance)) continue;  // a wall
+    const bool reachable_now = !world_.disc_collides(side, scene_.agent.radius, 0, tolerance) &&
+                               reachability().may_connect(agent, side);
+    if (reachable_now) return {};  // the agent can get there: obstacles are not what stops it
+    if (!without_obstacles) without_obstacles.emplace(world_, obstacles, params_.reachability_cell);
+    if (without_obstacles->may_connect(agent, side)) sides.push_back(side);
+  }
+  if (!sides.empty())
+    spdlog::debug("phase I: stuck carry towards ({:.3f}, {:.3f}): {} side(s) only movable "
+                  "obstacles keep the agent from",
+                  stuck_towards_.x(), stuck_towards_.y(), sides.size());
+  return sides;
 }
 
 bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2& onward) {

@@ -8,7 +8,11 @@
 //      resuming at the finest level (SegmanParameters::resume_at_finest_level).
 // The two ways it can be blocked are returned to the caller, which hands them to Phase II
 // (obstacle removal): type 0, the agent cannot reach the goal object; type 1, the goal object
-// has no path to the goal.
+// has no path to the goal, or (when the scene has movable obstacles) none but through a place
+// where the object got stuck (step 4: "a new pick, possibly with obstacles removed").
+// The k-order program cannot follow an object path round a turn of a one-cell corridor when the
+// agent has no way to the object's far side; a route that needs obstacles moved is then the
+// only one, and Phase I alone would spend its outer iterations on the route it cannot follow.
 #pragma once
 
 #include "motion/reachability_grid.hpp"
@@ -29,12 +33,18 @@ struct PhaseOneOutcome {
   enum class Kind {
     Reached,                     ///< the goal object is at the goal
     AgentCannotReachGoalObject,  ///< blocked, type 0: no pick plan for the goal object
+    AgentCannotReachCarrySide,   ///< blocked, type 0: stuck, the carry's push/pull side unreachable
     NoObjectPath,                ///< blocked, type 1: no object path to the goal
     Failed,                      ///< outer iteration limit
     Timeout,                     ///< the deadline expired
   };
   Kind kind = Kind::Failed;
   std::string reason;
+  /// NoObjectPath only: where the goal object got stuck on every route Phase I found; a route
+  /// that opens must avoid them (Blockage::avoid).
+  std::vector<RoundedBox> avoid = {};
+  /// AgentCannotReachCarrySide only: the agent positions from which the stuck carry can be made.
+  std::vector<Vec2> sides = {};
 };
 
 /// Subgoals of the goal object over the runs of one HybridManipulation. A corner carry
@@ -92,6 +102,12 @@ class HybridManipulation {
   /// crossing, the object behind it in the only way back), and no later pick-and-place can undo
   /// that. Always true when `onward` is zero (the goal is reached) or both points are covered.
   bool can_carry_on(const ManipulationState& state, const Vec2& onward);
+  /// Of the two sides of the goal object from which its stuck carry (towards stuck_towards_) is
+  /// made, a push from behind or a pull from ahead along the carry's main axis, those that only
+  /// movable obstacles keep the agent from: free of walls for the agent disc, not reachable in
+  /// the World's configuration, reachable with the movable obstacles removed (reachability
+  /// grids). Empty when the scene has none or the agent can reach a side already.
+  std::vector<Vec2> sides_only_obstacles_keep_from(const ManipulationState& state);
 
   const Scene& scene_;
   World& world_;
@@ -102,7 +118,12 @@ class HybridManipulation {
   SubgoalCounts counts_;
   int goal_object_;
   Vec2 stuck_at_ = Vec2::Zero();     ///< the subgoal the last failed following could not reach
+  bool stuck_blocker_fits_ = false;  ///< a blocker at stuck_at_ leaves the object and goal free
+  Vec2 stuck_towards_ = Vec2::Zero();  ///< the next subgoal the stuck object could not reach
   Vec2 home_ = Vec2::Zero();         ///< the agent's position when run() started
+  /// The stuck places of the last blockage handed over: the next run's first object path avoids
+  /// them, since the obstacle removal opened a route that does.
+  std::vector<RoundedBox> avoid_;
   std::optional<ReachabilityGrid> grid_;
   std::vector<Vec2> grid_bodies_;    ///< the body positions grid_ was built for
 };

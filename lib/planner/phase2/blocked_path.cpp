@@ -7,12 +7,14 @@ namespace segman {
 const char* to_string(BlockedPath path) {
   switch (path) {
     case BlockedPath::AgentToGoalObject: return "type 0: the agent cannot reach the goal object";
+    case BlockedPath::AgentToCarrySide:
+      return "type 0: the agent cannot reach the side of the goal object the next carry needs";
     case BlockedPath::GoalObjectToGoal: break;
   }
   return "type 1: the goal object has no path to the goal";
 }
 
-int blockage_type(BlockedPath path) { return path == BlockedPath::AgentToGoalObject ? 0 : 1; }
+int blockage_type(BlockedPath path) { return path == BlockedPath::GoalObjectToGoal ? 1 : 0; }
 
 PickPlan find_pick_plan_if_approachable(const World& world, const Vec2& agent, int body,
                                         const SegmanParameters& params, std::mt19937_64& rng,
@@ -23,7 +25,10 @@ PickPlan find_pick_plan_if_approachable(const World& world, const Vec2& agent, i
   const PathResult approach = plan_path_to_grasp_neighbourhood(world, agent, body, 0, rrt);
   if (!approach.found)
     return PickPlan{false, {}, 0, "no agent path to the object: " + approach.failure};
-  return find_pick_plan(world, agent, body, 0, params, rng, deadline);
+  // The grasp trials start from the sides the agent can reach: a box just behind a doorway has
+  // one such side, which random touch points rarely draw.
+  const ReachabilityGrid grid(world, 0, params.reachability_cell);
+  return find_pick_plan(world, agent, body, 0, params, rng, deadline, &grid);
 }
 
 SegmanParameters reachability_parameters(const SegmanParameters& params) {
@@ -33,10 +38,12 @@ SegmanParameters reachability_parameters(const SegmanParameters& params) {
   return reach;
 }
 
-BlockedPathQuery::BlockedPathQuery(const World& world, BlockedPath path,
+BlockedPathQuery::BlockedPathQuery(const World& world, const Blockage& blockage,
                                    const SegmanParameters& params)
     : world_(world),
-      path_(path),
+      path_(blockage.path),
+      avoid_(blockage.avoid),
+      sides_(blockage.sides),
       params_(params),
       reach_params_(reachability_parameters(params)),
       goal_object_(world.scene().goal_object_index()) {}
@@ -44,6 +51,8 @@ BlockedPathQuery::BlockedPathQuery(const World& world, BlockedPath path,
 PathResult BlockedPathQuery::path_with_removed(const Vec2& agent, const ObjectSet& removed,
                                                std::mt19937_64& rng) const {
   const BodyMask passable = body_mask(removed);
+  if (path_ == BlockedPath::AgentToCarrySide)
+    return path_to_a_side(agent, passable, params_.phase2.elimination_rrt_tries, rng);
   if (path_ == BlockedPath::AgentToGoalObject) {
     RrtParameters rrt = params_.pick_path;
     rrt.tries = params_.phase2.elimination_rrt_tries;
@@ -52,15 +61,32 @@ PathResult BlockedPathQuery::path_with_removed(const Vec2& agent, const ObjectSe
   }
   ObjectSpaceOptions space;
   space.passable = passable;
+  space.blockers = avoid_;
   RrtParameters rrt = RrtParameters::object_path(0);
   rrt.tries = params_.phase2.elimination_rrt_tries;
   rrt.seed = rng();
   return plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt);
 }
 
+PathResult BlockedPathQuery::path_to_a_side(const Vec2& agent, BodyMask passable, int tries,
+                                           std::mt19937_64& rng) const {
+  PathResult result;
+  result.failure = "no carry side given";
+  for (const Vec2& side : sides_) {
+    RrtParameters rrt = params_.pick_path;
+    rrt.tries = tries;
+    rrt.seed = rng();
+    result = plan_agent_path(world_, agent, side, passable, rrt);
+    if (result.found) break;
+  }
+  return result;
+}
+
 bool BlockedPathQuery::is_clear(const Vec2& agent, std::mt19937_64& rng,
                                 const Deadline& deadline) const {
   if (deadline.expired()) return false;
+  if (path_ == BlockedPath::AgentToCarrySide)
+    return path_to_a_side(agent, 0, params_.phase2.termination_rrt_tries, rng).found;
   if (path_ == BlockedPath::AgentToGoalObject) {
     return find_pick_plan_if_approachable(world_, agent, goal_object_, reach_params_, rng,
                                           deadline)
@@ -69,7 +95,9 @@ bool BlockedPathQuery::is_clear(const Vec2& agent, std::mt19937_64& rng,
   RrtParameters rrt = RrtParameters::object_path(0);
   rrt.tries = params_.phase2.termination_rrt_tries;
   rrt.seed = rng();
-  return plan_object_path(world_, goal_object_, world_.scene().goal.center, {}, rrt).found;
+  ObjectSpaceOptions space;
+  space.blockers = avoid_;
+  return plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt).found;
 }
 
 }  // namespace segman

@@ -2,8 +2,10 @@
 // forward search asks about it:
 //   preliminary elimination (IV-B.2): would the path exist if the objects of o_set were deleted?
 //   termination (IV-B.1): does a node's configuration x have the path?
-// The path is the one Phase I found blocked (paper IV-A.1, IV-A.2; SPEC.md sections 4-5):
-//   type 0: the agent cannot reach the goal object (no pick plan);
+// The path is the one Phase I found blocked (paper IV-A.1, IV-A.2, step 4):
+//   type 0: the agent cannot reach the goal object (no pick plan), or cannot reach the side of
+//           it from which the carry Phase I got stuck on must be made (a push from behind or a
+//           pull from ahead, round a turn of a one-cell corridor, say);
 //   type 1: the goal object has no path to the goal in the object-as-agent space.
 #pragma once
 
@@ -21,7 +23,23 @@ namespace segman {
 
 enum class BlockedPath {
   AgentToGoalObject,  ///< type 0: no pick plan for the goal object
+  AgentToCarrySide,   ///< type 0: no agent path to a side of the goal object a carry needs
   GoalObjectToGoal,   ///< type 1: no object path from the goal object to the goal
+};
+
+/// A blocked path as Phase I hands it over. For type 1, `avoid` holds the places where Phase I
+/// got the goal object stuck following every object path it found (its stuck blockers, paper
+/// IV-A step 4): an object path exists, but not one Phase I can follow, so Phase II must open one
+/// that avoids them ("a new pick, possibly with obstacles removed").
+/// For AgentToCarrySide, `sides` are the agent positions (touching the goal object) from which
+/// the carry can be made; the path is clear once the agent can reach one of them.
+struct Blockage {
+  Blockage(BlockedPath path, std::vector<RoundedBox> avoid = {},  // NOLINT: a plain blocked path
+           std::vector<Vec2> sides = {})
+      : path(path), avoid(std::move(avoid)), sides(std::move(sides)) {}
+  BlockedPath path;
+  std::vector<RoundedBox> avoid;  ///< object-as-agent blockers (GoalObjectToGoal)
+  std::vector<Vec2> sides;        ///< agent positions to reach (AgentToCarrySide)
 };
 
 /// "type 0: agent cannot reach the goal object" / "type 1: ...", for logs and dumps.
@@ -33,28 +51,38 @@ int blockage_type(BlockedPath path);
 /// World in the configuration asked about). Every random choice comes from the caller's rng.
 class BlockedPathQuery {
  public:
-  BlockedPathQuery(const World& world, BlockedPath path, const SegmanParameters& params);
+  BlockedPathQuery(const World& world, const Blockage& blockage, const SegmanParameters& params);
 
   BlockedPath path() const { return path_; }
+  /// The stuck places every object path (type 1) avoids.
+  const std::vector<RoundedBox>& avoid() const { return avoid_; }
 
   /// Preliminary elimination: the blocked path with the objects of `removed` deleted (passable).
   ///   type 0: an agent path from `agent` into the grasp neighbourhood of the goal object,
   ///           ending at its centre (*ref* find_collision_pairs sets the goal object's contact
-  ///           off and plans to its centre; here the disc may also not fit at the centre).
-  ///   type 1: an object-as-agent path of the goal object to the goal.
+  ///           off and plans to its centre; here the disc may also not fit at the centre);
+  ///           for a carry side, an agent path to one of the sides.
+  ///   type 1: an object-as-agent path of the goal object to the goal, avoiding avoid().
   /// Bi-RRT with Phase2Parameters::elimination_rrt_tries restarts.
   PathResult path_with_removed(const Vec2& agent, const ObjectSet& removed,
                                std::mt19937_64& rng) const;
 
+  /// The first agent path found from `agent` to one of the carry sides, `passable` deleted.
+  PathResult path_to_a_side(const Vec2& agent, BodyMask passable, int tries,
+                            std::mt19937_64& rng) const;
+
   /// Termination: the blocked path exists in the current configuration.
   ///   type 0: a pick plan for the goal object (find_pick_plan_if_approachable with
-  ///           reach_grasp_trials grasps of reach_rrt_tries Bi-RRT restarts);
-  ///   type 1: an object path to the goal (termination_rrt_tries restarts).
+  ///           reach_grasp_trials grasps of reach_rrt_tries Bi-RRT restarts); for a carry side,
+  ///           an agent path to one of the sides (termination_rrt_tries restarts);
+  ///   type 1: an object path to the goal avoiding avoid() (termination_rrt_tries restarts).
   bool is_clear(const Vec2& agent, std::mt19937_64& rng, const Deadline& deadline) const;
 
  private:
   const World& world_;
   BlockedPath path_;
+  std::vector<RoundedBox> avoid_;
+  std::vector<Vec2> sides_;
   const SegmanParameters& params_;
   SegmanParameters reach_params_;  ///< reachability_parameters(params_)
   int goal_object_;

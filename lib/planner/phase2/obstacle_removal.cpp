@@ -1,5 +1,7 @@
 #include "planner/phase2/obstacle_removal.hpp"
 
+#include "motion/reachability_grid.hpp"
+#include "optimization/grasp.hpp"
 #include "optimization/pick_and_place.hpp"
 #include "plan/validator.hpp"
 #include "planner/phase1/pick_plan.hpp"
@@ -102,7 +104,7 @@ class ForwardSearch {
  public:
   ForwardSearch(const Scene& scene, World& world, const SegmanParameters& params,
                 std::mt19937_64& rng, const Deadline& deadline, bool pictures,
-                const ManipulationState& start, BlockedPath blocked, SearchRoundRecord& record)
+                const ManipulationState& start, const Blockage& blocked, SearchRoundRecord& record)
       : scene_(scene),
         world_(world),
         p2_(params.phase2),
@@ -141,7 +143,13 @@ class ForwardSearch {
   void expand(SearchNode& node, int expansion);
   /// Relocations of the k-th object of the node's subset (paper IV-B.5); returns the kept
   /// children's count.
-  int relocate(SearchNode& node, int k, RelocationRecord& record);
+  int relocate(SearchNode& node, int body, const std::vector<Vec2>& transit,
+               RelocationRecord& record);
+  /// A node none of whose objects is reachable, in a type 1 blockage, where the goal object
+  /// alone stands between the agent and one of them: the goal object is relocated instead (its
+  /// children keep the subset), and Phase I carries it on from where it is put. Returns the kept
+  /// children's count (0 also when the goal object is not what is in the way).
+  int set_goal_object_aside(SearchNode& node, int expansion);
   /// One pick-and-place of `body` from `base` towards `subgoal`, soft positionDiff, committed
   /// through the validator on a copy of `base`; the attempt is recorded in `record`.
   std::optional<ManipulationState> try_relocation(const ManipulationState& base, int body,
@@ -478,9 +486,15 @@ void ForwardSearch::expand(SearchNode& node, int expansion) {
     record.reachable = reach(node, static_cast<int>(k)).reachable;
     if (record.reachable) {
       any_reachable = true;
-      kept += relocate(node, static_cast<int>(k), record);
+      const std::vector<Vec2> transit = reach(node, static_cast<int>(k)).transit;
+      kept += relocate(node, tree.subset[k], transit, record);
     }
     node.relocations.push_back(std::move(record));
+  }
+  if (!any_reachable && !deadline_.expired()) {
+    const int aside = set_goal_object_aside(node, expansion);
+    any_reachable = aside > 0;
+    kept += aside;
   }
   tree.reached_depth = std::max(tree.reached_depth, node.depth + 1);
   if (!any_reachable && !deadline_.expired()) {
@@ -496,12 +510,48 @@ void ForwardSearch::expand(SearchNode& node, int expansion) {
   spdlog::debug("phase II: node {} expanded, {} children kept", node.id, kept);
 }
 
-int ForwardSearch::relocate(SearchNode& node, int k, RelocationRecord& record) {
+int ForwardSearch::set_goal_object_aside(SearchNode& node, int expansion) {
+  const int goal_object = scene_.goal_object_index();
+  if (query_.path() != BlockedPath::GoalObjectToGoal || node.moved_object == goal_object) return 0;
+  world_.set_configuration(node.state.configuration);
+  const Vec2 agent = node.state.configuration.agent;
+  const double radius = scene_.agent.radius;
+  const double tolerance = reach_params_.komo.penetration_tolerance;
+  // Is an object of o_set reachable once the goal object is out of the way? The agent disc at the
+  // middle of each of its sides, free of everything but the goal object, in the agent's component
+  // of the lattice without it.
+  const ReachabilityGrid without_goal_object(world_, body_bit(goal_object),
+                                             reach_params_.reachability_cell);
+  bool behind_goal_object = false;
+  for (const int body : trees_[node.tree].subset) {
+    const BodyBounds bounds = body_bounds(world_, body);
+    for (int axis = 0; axis < 2 && !behind_goal_object; ++axis)
+      for (const double sign : {-1.0, 1.0}) {
+        const Vec2 side = bounds.center + sign * Vec2::Unit(axis) * (bounds.half_size[axis] + radius);
+        if (world_.disc_collides(side, radius, body_bit(goal_object), tolerance)) continue;
+        if (without_goal_object.may_connect(agent, side)) behind_goal_object = true;
+      }
+  }
+  if (!behind_goal_object) return 0;
+  const PickPlan pick = find_pick_plan_if_approachable(world_, agent, goal_object, reach_params_,
+                                                       rng_, deadline_);
+  if (!pick.found) return 0;
+  spdlog::debug("phase II: node {}: the goal object is in the way of {}: setting it aside",
+                node.id, names_of(scene_, trees_[node.tree].subset));
+  RelocationRecord record;
+  record.expansion = expansion;
+  record.object = scene_.bodies[goal_object].name;
+  record.reachable = true;
+  const int kept = relocate(node, goal_object, pick.agent_path, record);
+  node.relocations.push_back(std::move(record));
+  return kept;
+}
+
+int ForwardSearch::relocate(SearchNode& node, int body, const std::vector<Vec2>& transit,
+                            RelocationRecord& record) {
   SearchTree& tree = trees_[node.tree];
-  const int body = tree.subset[k];
   // The agent goes to the object first: the pick plan's transit, through the validator.
   ManipulationState base = node.state;
-  const std::vector<Vec2> transit = reach(node, k).transit;
   if (!transit.empty()) {
     if (const std::string rejected = commit_transit(base, scene_, transit); !rejected.empty()) {
       spdlog::debug("phase II: transit to '{}' rejected by the validator: {}", record.object,
@@ -623,11 +673,13 @@ ObstacleRemoval::ObstacleRemoval(const Scene& scene, World& world, const SegmanP
   params_.phase2.validate();
 }
 
-ObstacleRemovalOutcome ObstacleRemoval::run(const ManipulationState& start, BlockedPath blocked) {
+ObstacleRemovalOutcome ObstacleRemoval::run(const ManipulationState& start, const Blockage& blocked) {
   const auto started = std::chrono::steady_clock::now();
   record_ = SearchRoundRecord{};
-  record_.blockage_type = blockage_type(blocked);
-  record_.blocked = to_string(blocked);
+  record_.blockage_type = blockage_type(blocked.path);
+  record_.blocked = to_string(blocked.path);
+  if (!blocked.avoid.empty())
+    record_.blocked += " (avoiding " + std::to_string(blocked.avoid.size()) + " stuck place(s))";
   record_.agent_start = start.configuration.agent;
   spdlog::debug("phase II: obstacle removal, {}", record_.blocked);
   ForwardSearch search(scene_, world_, params_, rng_, deadline_, record_pictures_, start, blocked,

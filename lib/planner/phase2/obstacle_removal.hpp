@@ -60,7 +60,7 @@ class ObstacleRemoval {
 
   /// Searches for a configuration reachable from `start` (the World must be in its
   /// configuration) in which `blocked` exists, moving only the scene's movable obstacles.
-  ObstacleRemovalOutcome run(const ManipulationState& start, BlockedPath blocked);
+  ObstacleRemovalOutcome run(const ManipulationState& start, const Blockage& blocked);
 
   /// What the last run() did: trees, clusters, every node with its scores and LOG areas.
   const SearchRoundRecord& record() const { return record_; }
