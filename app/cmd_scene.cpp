@@ -38,11 +38,15 @@ void add_import_rai_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("import-rai", "convert a rai .g scene to the JSON scene format");
   sub->add_option("file", opts->input, "the .g file")->required();
-  sub->add_option("--agent", opts->rai.agent, "frame of the disc agent")->capture_default_str();
-  sub->add_option("--object", opts->rai.object, "frame of the goal object")->capture_default_str();
-  sub->add_option("--goal", opts->rai.goal, "frame of the goal region")->capture_default_str();
+  sub->add_option("--agent", opts->rai.agent,
+                  "frame of the disc agent (default: the frame marked agent or gripper, else ego)");
+  sub->add_option("--object", opts->rai.object,
+                  "frame of the goal object (default: the frame marked movable_go, else obj)");
+  sub->add_option("--goal", opts->rai.goal,
+                  "frame of the goal region (default: the frame marked goal, else goal)");
   sub->add_option("--obstacles", opts->obstacles,
-                  "comma-separated movable obstacles the planner may move");
+                  "comma-separated movable obstacles the planner may move (default: the frames "
+                  "marked movable_o)");
   sub->add_option("--task", opts->rai.task, "task name (default: the file's stem)");
   sub->add_option("--paper-name", opts->rai.paper_name, "name of the task in the paper");
   sub->add_option("--category", opts->rai.category, "no-obstacle or with-obstacle");

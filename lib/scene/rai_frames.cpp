@@ -175,6 +175,10 @@ Frame read_frame(const Definition& def, const std::map<std::string, int>& index_
       frame.absolute = pose_from_value(x->value, def.file, field + ": " + key);
   for (const char* key : {"A", "B", "rel"})
     if (find_node(a, key)) frame.unsupported_key = key;
+  for (const char* key : {"agent", "goal", "movable_go", "movable_o"})
+    if (find_node(a, key)) frame.markers.emplace_back(key);
+  if (const Node* logical = find_node(a, "logical"); logical && logical->is_graph())
+    for (const Node& n : std::get<Graph>(logical->value)) frame.markers.push_back(n.key);
   return frame;
 }
 

@@ -44,6 +44,9 @@ struct Frame {
   std::optional<Pose> relative;    ///< `Q`
   std::optional<Pose> absolute;    ///< `X`; ignored when `relative` is set
   std::string unsupported_key;     ///< a pose key this importer does not interpret (A, B, rel)
+  /// Role markers: the frame's attributes among agent, goal, movable_go, movable_o, and the keys
+  /// of its `logical: { ... }` subgraph (e.g. gripper, object), in the order written.
+  std::vector<std::string> markers;
   std::string file;                ///< where the (last) definition was written
   int line = 0;
 };

@@ -37,7 +37,15 @@ class SceneBuilder {
   SceneBuilder(const std::filesystem::path& g_file, const RaiImportOptions& options,
                const SceneLimits& limits)
       : file_(g_file.string()), options_(options), limits_(limits),
-        tree_(rai::read_graph_file(g_file, limits)) {}
+        tree_(rai::read_graph_file(g_file, limits)) {
+    agent_name_ = role(options_.agent, {"agent", "gripper"}, "ego", "--agent");
+    object_name_ = role(options_.object, {"movable_go"}, "obj", "--object");
+    goal_name_ = role(options_.goal, {"goal"}, "goal", "--goal");
+    obstacles_ = options_.obstacles;
+    if (obstacles_.empty())
+      for (const Frame& f : tree_.frames())
+        if (marked(f, {"movable_o"}) && f.name != object_name_) obstacles_.push_back(f.name);
+  }
 
   Scene build(const std::filesystem::path& g_file) {
     Scene scene;
@@ -45,12 +53,12 @@ class SceneBuilder {
     scene.paper_name = options_.paper_name.empty() ? scene.task : options_.paper_name;
     scene.category = !options_.category.empty()
                          ? options_.category
-                         : (options_.obstacles.empty() ? "no-obstacle" : "with-obstacle");
+                         : (obstacles_.empty() ? "no-obstacle" : "with-obstacle");
     scene.source = "rai " + g_file.filename().string();
 
     floor_ = required_frame(options_.floor, "floor", "--floor");
-    agent_ = required_frame(options_.agent, "agent", "--agent");
-    goal_ = required_frame(options_.goal, "goal", "--goal");
+    agent_ = required_frame(agent_name_, "agent", "--agent");
+    goal_ = required_frame(goal_name_, "goal", "--goal");
     read_arena(scene);
     read_agent(scene);
     read_goal(scene);
@@ -65,6 +73,28 @@ class SceneBuilder {
   [[noreturn]] void fail(int frame, const std::string& problem) const {
     const Frame& f = tree_.frames()[frame];
     throw InputError(f.file, "frame '" + f.name + "'", problem);
+  }
+
+  static bool marked(const Frame& f, std::initializer_list<const char*> markers) {
+    for (const std::string& m : f.markers)
+      for (const char* wanted : markers)
+        if (m == wanted) return true;
+    return false;
+  }
+
+  /// The frame of a role: `option` when given, else the one frame with one of `markers`, else
+  /// `fallback`. Two marked frames: the file must say which (InputError naming both).
+  std::string role(const std::string& option, std::initializer_list<const char*> markers,
+                   const char* fallback, const char* flag) const {
+    if (!option.empty()) return option;
+    std::vector<std::string> found;
+    for (const Frame& f : tree_.frames())
+      if (marked(f, markers)) found.push_back(f.name);
+    if (found.size() > 1)
+      throw InputError(file_, flag,
+                       "frames '" + found[0] + "' and '" + found[1] + "' both carry the " +
+                           *markers.begin() + " marker (choose one with " + flag + ")");
+    return found.empty() ? fallback : found.front();
   }
 
   int required_frame(const std::string& name, const char* role, const char* flag) const {
@@ -252,15 +282,17 @@ class SceneBuilder {
       fail(frame, "is not a movable body (" + std::string(flag) +
                       " needs a frame with joint: rigid and a contact shape)");
     };
-    require_body(options_.object, "goal object", "--object");
-    scene.goal_object = options_.object;
-    for (const auto& name : options_.obstacles)
+    require_body(object_name_, "goal object", "--object");
+    scene.goal_object = object_name_;
+    for (const auto& name : obstacles_)
       require_body(name, "movable obstacle", "--obstacles");
-    scene.movable_obstacles = options_.obstacles;
+    scene.movable_obstacles = obstacles_;
   }
 
   std::string file_;
   const RaiImportOptions& options_;
+  std::string agent_name_, object_name_, goal_name_;  ///< the roles' frames (options or markers)
+  std::vector<std::string> obstacles_;
   const SceneLimits& limits_;
   FrameTree tree_;
   int floor_ = -1, agent_ = -1, goal_ = -1;

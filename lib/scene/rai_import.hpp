@@ -12,6 +12,11 @@
 //               except the floor and the goal
 //   goal        the frame named `goal`: its world x, y and x, y extents
 //   obstacles   `obstacles`, which must all be bodies; the goal object is `object`
+// Roles left empty in the options are read from the markers rai scene files carry: the agent is
+// the frame marked `agent` (an attribute, or a key of its `logical: { ... }`; `gripper` in the
+// reference files), the goal object the frame marked `movable_go`, the movable obstacles every frame marked `movable_o`, the goal the frame
+// marked `goal`. Without a marker the names ego, obj and goal are used, and no obstacles. Two
+// frames with the marker of a single role are an InputError naming both and the option to use.
 // Shapes: ssBox size [sx sy sz r] -> extents sx, sy and corner radius r; box [sx sy sz] -> r = 0;
 // a cylinder used as a wall or body part becomes the rounded box of size 2r x 2r and corner
 // radius r, which is exactly a disc. Heights (z) are ignored. Frames without a shape, camera and
@@ -36,8 +41,11 @@
 namespace segman {
 
 struct RaiImportOptions {
-  std::string agent = "ego", object = "obj", goal = "goal";
-  std::vector<std::string> obstacles;  ///< the movable obstacles the planner may move
+  /// Frames of the agent, the goal object and the goal; empty: from the markers, else ego, obj,
+  /// goal.
+  std::string agent, object, goal;
+  /// The movable obstacles the planner may move; empty: the frames marked movable_o.
+  std::vector<std::string> obstacles;
   std::string task;        ///< default: the file's stem
   std::string paper_name;  ///< default: the task name
   std::string category;    ///< default: "with-obstacle" if obstacles are given, else "no-obstacle"

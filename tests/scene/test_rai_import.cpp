@@ -231,3 +231,45 @@ TEST_CASE("the imported scene passes the scene rules", "[rai][import]") {
                                   "contact:1 }\n"),
                       Contains("walls[4].size") && Contains("must be positive"));
 }
+
+TEST_CASE("without options the roles come from the markers rai scene files carry",
+          "[rai][import][markers]") {
+  // As procedurally generated rai scenes write them: the agent `logical: { agent }`, the goal
+  // object `movable_go`, the obstacles `movable_o`, the goal `goal`; none named ego, obj or goal.
+  test::ScratchDir dir;
+  const std::string base = "Include: <" + test::test_data("rai/base.g").string() + ">\n";
+  const std::string frames =
+      "robot (world) { shape:cylinder, Q:[0 0 0.1], size:[.2 .15], contact:1, "
+      "logical: { agent } }\n"
+      "obj1 (world) { shape:box, Q:[0 -0.5 0.1], size:[.1 .1 .1], joint:rigid, contact:1, "
+      "movable_go }\n"
+      "obj2 (world) { shape:box, Q:[0.5 -0.5 0.1], size:[.1 .1 .1], joint:rigid, contact:1, "
+      "movable_o }\n"
+      "obj3 (world) { shape:box, Q:[-0.5 -0.5 0.1], size:[.1 .1 .1], joint:rigid, contact:1, "
+      "movable_o }\n"
+      "goal1 (world) { shape:box, Q:[-0.5 0.5 0], size:[.3 .2 .1], goal }\n";
+  const Scene s = import_rai(dir.write("marked.g", base + frames), RaiImportOptions{});
+  CHECK(s.agent.name == "robot");
+  CHECK(s.goal_object == "obj1");
+  CHECK(s.movable_obstacles == std::vector<std::string>{"obj2", "obj3"});
+  CHECK(s.category == "with-obstacle");
+  CHECK(s.goal.center == Vec2(-0.5, 0.5));
+  CHECK(s.goal.size == Vec2(0.3, 0.2));
+
+  // Options still win over markers.
+  RaiImportOptions options;
+  options.object = "obj2";
+  options.obstacles = {"obj3"};
+  const Scene chosen = import_rai(dir.write("marked.g", base + frames), options);
+  CHECK(chosen.goal_object == "obj2");
+  CHECK(chosen.movable_obstacles == std::vector<std::string>{"obj3"});
+
+  // Two goal objects marked: the file must say which, in one line naming both and the option.
+  const auto twice = dir.write(
+      "twice.g", base + frames +
+                     "obj4 (world) { shape:box, Q:[0.5 0.5 0.1], size:[.1 .1 .1], joint:rigid, "
+                     "contact:1, movable_go }\n");
+  REQUIRE_THROWS_WITH(import_rai(twice, RaiImportOptions{}),
+                      Catch::Contains("twice.g") && Catch::Contains("'obj1' and 'obj4'") &&
+                          Catch::Contains("--object") && !Catch::Contains("\n"));
+}
