@@ -47,7 +47,13 @@ PlanningOutcome solve_in_blockage_rounds(const Scene& scene, HybridManipulation&
     spdlog::debug("{}: {}; obstacle removal round {}", planner, result.reason, round);
     if (const std::optional<ClearingFailure> failure = clear(state, blocked, round)) {
       if (failure->status == Status::Timeout) return not_solved(Status::Timeout, failure->reason);
-      return not_solved(failure->status, result.reason + "; " + failure->reason);
+      if (!result.phase_one_could_go_on)
+        return not_solved(failure->status, result.reason + "; " + failure->reason);
+      // A stuck carry Phase I handed over early: the clearing failed, so Phase I goes on alone
+      // from the same state (the World is back in its configuration).
+      spdlog::debug("{}: {}; Phase I goes on without handing stuck carries over", planner,
+                    failure->reason);
+      phase_one.keep_stuck_carries();
     }
   }
 }

@@ -75,23 +75,24 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
         case Following::NoPath:
           if (attempt == first_attempt && blockers.empty())
             return {Kind::NoObjectPath, "no object path from the goal object to the goal"};
-          if (!scene_.movable_obstacles.empty()) {
+          if (hand_over_stuck_carries_ && !scene_.movable_obstacles.empty()) {
             // The stuck places closed every route: moving obstacles may open another.
             avoid_ = blockers;
             return {Kind::NoObjectPath,
-                    "no object path but through where the goal object got stuck", blockers};
+                    "no object path but through where the goal object got stuck", blockers, {},
+                    true};
           }
           attempt = levels;  // the blocker closed every route: back to a new pick plan
           break;
         case Following::Stuck:
           // Stuck at the finest level: if only movable obstacles keep the agent from the side
           // the carry must be made from, that is a blockage for the obstacle removal.
-          if (level == levels - 1) {
+          if (level == levels - 1 && hand_over_stuck_carries_) {
             std::vector<Vec2> sides = sides_only_obstacles_keep_from(state);
             if (!sides.empty())
               return {Kind::AgentCannotReachCarrySide,
                       "the agent cannot reach the side of the goal object the next carry needs",
-                      {}, std::move(sides)};
+                      {}, std::move(sides), true};
           }
           break;
       }

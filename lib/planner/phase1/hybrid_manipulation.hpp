@@ -45,6 +45,10 @@ struct PhaseOneOutcome {
   std::vector<RoundedBox> avoid = {};
   /// AgentCannotReachCarrySide only: the agent positions from which the stuck carry can be made.
   std::vector<Vec2> sides = {};
+  /// The blockage is one Phase I handed over while it still had outer iterations to try (a
+  /// stuck carry): if it cannot be cleared, Phase I may go on alone
+  /// (HybridManipulation::keep_stuck_carries).
+  bool phase_one_could_go_on = false;
 };
 
 /// Subgoals of the goal object over the runs of one HybridManipulation. A corner carry
@@ -67,6 +71,14 @@ class HybridManipulation {
 
   /// Extends `state` until the goal object is at the goal, or says why it cannot.
   PhaseOneOutcome run(ManipulationState& state);
+
+  /// From now on a stuck carry is not handed over as a blockage: Phase I keeps to its own outer
+  /// iterations (new pick plans, stuck-place blockers), as when the scene has no movable obstacles.
+  /// For a blockage the obstacle removal could not clear.
+  void keep_stuck_carries() {
+    hand_over_stuck_carries_ = false;
+    avoid_.clear();
+  }
 
   /// Subgoals tried and reached so far, over every run().
   const SubgoalCounts& subgoal_counts() const { return counts_; }
@@ -124,6 +136,7 @@ class HybridManipulation {
   /// The stuck places of the last blockage handed over: the next run's first object path avoids
   /// them, since the obstacle removal opened a route that does.
   std::vector<RoundedBox> avoid_;
+  bool hand_over_stuck_carries_ = true;
   std::optional<ReachabilityGrid> grid_;
   std::vector<Vec2> grid_bodies_;    ///< the body positions grid_ was built for
 };
