@@ -49,7 +49,8 @@ class PlanReader {
                 {key::kFormatVersion, key::kTask, key::kPlanner, key::kSeed, key::kPlanningTime,
                  key::kPnpCount, key::kSegments});
     const json& version = member(root, "", key::kFormatVersion);
-    if (!version.is_number_integer() || version.get<std::int64_t>() != Plan::kFormatVersion)
+    expect_type(version.is_number_integer(), version, key::kFormatVersion, "an integer");
+    if (version.get<std::int64_t>() != Plan::kFormatVersion)
       fail(key::kFormatVersion, "unsupported format_version " + version.dump() + " (expected " +
                                     std::to_string(Plan::kFormatVersion) + ")");
     Plan plan;

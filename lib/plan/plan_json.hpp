@@ -38,8 +38,8 @@ namespace segman {
 /// or a pnp_count that disagrees with the segments.
 Plan parse_plan(const nlohmann::json& json, const std::string& file);
 
-/// Reads and parses a plan file; also throws InputError when the file cannot be read or is not
-/// JSON (truncated, empty, ...).
+/// Reads and parses a plan file; also throws InputError when the file cannot be read, is not
+/// JSON (truncated, empty, ...) or nests deeper than SceneLimits::max_json_depth.
 Plan load_plan(const std::filesystem::path& file);
 
 /// The JSON form of `plan` (pnp_count included). Throws std::invalid_argument if the plan holds a

@@ -31,13 +31,32 @@ std::string read_text_file(const std::filesystem::path& path) {
   return text.str();
 }
 
-nlohmann::json read_json_file(const std::filesystem::path& path) {
-  const std::string text = read_text_file(path);
+nlohmann::json parse_json_text(std::string_view text, const std::string& file,
+                               const SceneLimits& limits) {
+  // The parser itself is iterative; the depth is checked as each array or object opens, so a
+  // hostile document never reaches code that recurses over it.
+  struct TooDeep {};
+  const auto depth_limit = [&limits](int depth, nlohmann::json::parse_event_t event,
+                                     nlohmann::json&) {
+    const bool opens = event == nlohmann::json::parse_event_t::object_start ||
+                       event == nlohmann::json::parse_event_t::array_start;
+    if (opens && depth >= limits.max_json_depth) throw TooDeep{};
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, depth_limit);
+  } catch (const TooDeep&) {
+    throw InputError(file, "",
+                     "arrays and objects nested more than " +
+                         std::to_string(limits.max_json_depth) +
+                         " levels deep (SceneLimits::max_json_depth)");
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string(), "", "not valid JSON: " + strip_exception_id(e.what()));
+    throw InputError(file, "", "not valid JSON: " + strip_exception_id(e.what()));
   }
+}
+
+nlohmann::json read_json_file(const std::filesystem::path& path, const SceneLimits& limits) {
+  return parse_json_text(read_text_file(path), path.string(), limits);
 }
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {

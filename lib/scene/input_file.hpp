@@ -2,10 +2,13 @@
 // bad path or a broken JSON document gives exit code 2, never an escaped library exception).
 #pragma once
 
+#include "scene/scene_limits.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace segman {
 
@@ -13,10 +16,15 @@ namespace segman {
 /// not a regular file (a directory, ...) or cannot be opened.
 std::string read_text_file(const std::filesystem::path& path);
 
+/// `text` parsed as JSON, `file` naming it in errors (the rules of read_json_file).
+nlohmann::json parse_json_text(std::string_view text, const std::string& file,
+                               const SceneLimits& limits = {});
+
 /// read_text_file() parsed as JSON. Every nlohmann error (syntax, truncation, and the
 /// out_of_range "number overflow" of literals like 1e999, which is not a parse_error) becomes
-/// InputError(file, "", "not valid JSON: <nlohmann's message without its exception id>").
-nlohmann::json read_json_file(const std::filesystem::path& path);
+/// InputError(file, "", "not valid JSON: <nlohmann's message without its exception id>"); arrays
+/// and objects nested deeper than limits.max_json_depth are InputError(file, "", ...) too.
+nlohmann::json read_json_file(const std::filesystem::path& path, const SceneLimits& limits = {});
 
 /// Writes `text` to `path` (replacing it). InputError(file, "", problem) when the file cannot be
 /// opened for writing (an unwritable folder, ...) or the write fails.

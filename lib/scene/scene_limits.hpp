@@ -24,6 +24,12 @@ struct SceneLimits {
   /// thousands of nested braces) is rejected with a message instead of exhausting the stack.
   int max_include_depth = 16;
   int max_brace_depth = 64;
+
+  /// Most levels of nested arrays and objects a JSON input file (scene or plan) may have. A scene
+  /// nests 4 levels deep (bodies[i].parts[k].size), a plan 4 (segments[i].agent_path[k]); a
+  /// deeper document is rejected while it is parsed, before any code walks it recursively (a value
+  /// nested 100,000 levels deep exhausts the stack of a recursive dump()).
+  int max_json_depth = 32;
 };
 
 }  // namespace segman
