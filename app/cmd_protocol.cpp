@@ -70,11 +70,11 @@ std::vector<benchmark::ProtocolConfig::Task> select_tasks(const ProtocolOptions&
     try {
       pattern = std::regex(o.filter, std::regex::ECMAScript);
     } catch (const std::regex_error& e) {
-      throw InputError("--filter", "", "'" + o.filter + "' is not a valid regular expression");
+      throw InputError("--filter", "", quote(o.filter) + " is not a valid regular expression");
     }
     for (const auto& task : task_names())
       if (std::regex_search(task, pattern)) names.push_back(task);
-    if (names.empty()) throw InputError("--filter", "", "'" + o.filter + "' matches no task");
+    if (names.empty()) throw InputError("--filter", "", quote(o.filter) + " matches no task");
   }
   std::vector<benchmark::ProtocolConfig::Task> tasks;
   for (const auto& name : names) {

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::Error& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "segman_bench: " << e.what() << " (see --help)\n";
+    std::cerr << "segman_bench: " << segman::one_line(e.what()) << " (see --help)\n";
     return kExitBadInput;
   }
   configure_logging(verbose, log_level);

@@ -53,7 +53,7 @@ fs::path resolve_scene(const std::string& name_or_file, const std::string& optio
   if (fs::is_regular_file(in_catalogue)) return in_catalogue;
   std::string known;
   for (const auto& t : task_names()) known += (known.empty() ? "" : ", ") + t;
-  throw InputError(option, "", "unknown task '" + name_or_file + "' (known: " + known + ")");
+  throw InputError(option, "", "unknown task " + quote(name_or_file) + " (known: " + known + ")");
 }
 
 }  // namespace segman::app

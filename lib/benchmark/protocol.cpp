@@ -109,16 +109,16 @@ fs::path default_run_dir(const fs::path& root, const Shard& shard) {
 void create_run_dir(const fs::path& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec))
-    throw InputError("--out", "", "'" + dir.string() + "' already exists (an earlier run is never "
-                                                       "overwritten; use --resume to continue it)");
+    throw InputError("--out", "", quote(dir.string()) + " already exists (an earlier run is never "
+                                                      "overwritten; use --resume to continue it)");
   if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
   if (ec || !fs::create_directory(dir, ec) || ec)
-    throw InputError("--out", "", "cannot create '" + dir.string() + "'" +
+    throw InputError("--out", "", "cannot create " + quote(dir.string()) +
                                       (ec ? ": " + ec.message() : std::string()));
   fs::create_directory(dir / "plans", ec);
   if (!ec) fs::create_directory(dir / "logs", ec);
   if (ec || ::access(dir.c_str(), W_OK) != 0)
-    throw InputError("--out", "", "'" + dir.string() + "' is not writable");
+    throw InputError("--out", "", quote(dir.string()) + " is not writable");
 }
 
 std::vector<TaskInfo> load_tasks(const ProtocolConfig& config) {
@@ -139,7 +139,7 @@ ProtocolOutcome start_protocol(const ProtocolConfig& config, const fs::path& run
 
 ProtocolOutcome resume_protocol(const fs::path& run_dir, const SessionOptions& options) {
   if (!fs::is_directory(run_dir))
-    throw InputError("--resume", "", "'" + run_dir.string() + "' is not a folder");
+    throw InputError("--resume", "", quote(run_dir.string()) + " is not a folder");
   Manifest manifest = Manifest::load(run_dir / kManifest);
   auto tasks = load_tasks(manifest.protocol());  // the scenes must load before anything is touched
   const RunsCsvContents contents = read_runs_csv(run_dir / kRuns);
@@ -207,10 +207,10 @@ MergedRuns build_tables(const std::vector<fs::path>& run_dirs, const std::option
   }
   const fs::path& out = *out_dir;
   if (fs::exists(out / kRuns))
-    throw InputError("--out", "", "'" + out.string() + "' already holds a runs.csv");
+    throw InputError("--out", "", quote(out.string()) + " already holds a runs.csv");
   std::error_code ec;
   fs::create_directories(out, ec);
-  if (ec) throw InputError("--out", "", "cannot create '" + out.string() + "': " + ec.message());
+  if (ec) throw InputError("--out", "", "cannot create " + quote(out.string()) + ": " + ec.message());
   // Plan paths are relative to the folder a runs.csv lives in: re-anchor them at `out`.
   for (std::size_t i = 0; i < merged.records.size(); ++i) {
     std::string& plan = merged.records[i].plan_file;

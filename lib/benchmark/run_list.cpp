@@ -16,7 +16,7 @@ std::uint64_t seed_for_repeat(std::uint64_t base_seed, int repeat) {
 
 Shard Shard::parse(const std::string& text) {
   const auto bad = [&text] {
-    return InputError("--shard", "", "'" + text + "' is not K/N with 1 <= K <= N");
+    return InputError("--shard", "", quote(text) + " is not K/N with 1 <= K <= N");
   };
   const auto slash = text.find('/');
   if (slash == std::string::npos) throw bad();

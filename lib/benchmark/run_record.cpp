@@ -50,7 +50,7 @@ class FieldReader {
   }
   InputError bad(std::size_t row, std::string_view column, const std::string& value) const {
     return InputError(file_, fmt::format("line {} {}", row + 2, column),
-                      "'" + value + "' is not a valid value");
+                      quote(value) + " is not a valid value");
   }
 
  private:

@@ -21,7 +21,7 @@ std::unique_ptr<Planner> make_planner(const std::string& name) {
     known += n;
   }
   throw InputError("--planner", "",
-                   "unknown planner '" + name + "' (" +
+                   "unknown planner " + quote(name) + " (" +
                        (known.empty() ? std::string("no planner is registered yet")
                                       : "registered: " + known) +
                        ")");

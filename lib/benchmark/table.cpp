@@ -82,7 +82,7 @@ std::optional<double> read_optional(const std::string& text, const std::string& 
   const double v = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size() || !std::isfinite(v))
     throw InputError(file, fmt::format("line {} {}", line, column),
-                     "'" + text + "' is not a number");
+                     quote(text) + " is not a number");
   return v;
 }
 

@@ -34,8 +34,10 @@ constexpr const char* kTransfer = "transfer";
 std::string indexed(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
-std::string member_path(const std::string& path, const char* name) {
-  return path.empty() ? std::string(name) : path + "." + name;
+/// The JSON path of member `name` of the object at `path`; the name may be the user's (an
+/// unknown key).
+std::string member_path(const std::string& path, const std::string& name) {
+  return path.empty() ? printable(name) : path + "." + printable(name);
 }
 
 /// Reads one plan document, naming `file` and the JSON path of the offending field on error.
@@ -103,7 +105,7 @@ class PlanReader {
     for (const auto& item : object.items()) {
       bool known = false;
       for (const char* name : allowed) known = known || item.key() == name;
-      if (!known) fail(member_path(path, item.key().c_str()), "unknown key");
+      if (!known) fail(member_path(path, item.key()), "unknown key");
     }
   }
 
@@ -157,7 +159,7 @@ class PlanReader {
           point_of(member(value, path, key::kOffset), member_path(path, key::kOffset));
     } else {
       fail(kind_path,
-           "unknown segment kind \"" + kind + "\" (expected \"transit\" or \"transfer\")");
+           "unknown segment kind " + quote(kind) + " (expected \"transit\" or \"transfer\")");
     }
 
     const std::string agent_path = member_path(path, key::kAgentPath);

@@ -1,5 +1,6 @@
 #include "plan/validator.hpp"
 
+#include "scene/input_error.hpp"
 #include "world/world.hpp"
 
 #include <algorithm>
@@ -23,7 +24,6 @@ std::string point(const Vec2& p) {
   std::snprintf(buffer, sizeof buffer, "(%.4f, %.4f)", p.x(), p.y());
   return buffer;
 }
-std::string quoted(const std::string& name) { return "'" + name + "'"; }
 
 /// Where along the plan a check happens: a waypoint, or a point interpolated `along` metres past
 /// it towards the next waypoint.
@@ -93,7 +93,7 @@ class PlanReplay {
     if (distance <= tol_.goal) return std::nullopt;
     const std::string object = scene_.goal_object;
     return violation(at, violation_kind::kGoalMissed, object + ", goal", distance,
-                     "goal object " + quoted(object) + " ends at " +
+                     "goal object " + quote(object) + " ends at " +
                          point(config_.bodies[scene_.goal_object_index()]) + ", " +
                          metres(distance) + " from the goal centre " + point(scene_.goal.center) +
                          " (tolerance " + metres(tol_.goal) + ")");
@@ -142,10 +142,10 @@ class PlanReplay {
   std::optional<Violation> check_grasp(const Location& at, const Segment& segment, int body) {
     if (body < 0)
       return violation(at, violation_kind::kUnknownObject, segment.object, 0.0,
-                       "transfer of unknown object " + quoted(segment.object));
+                       "transfer of unknown object " + quote(segment.object));
     if (!may_move(body))
       return violation(at, violation_kind::kNotMovable, segment.object, 0.0,
-                       "transfer of " + quoted(segment.object) +
+                       "transfer of " + quote(segment.object) +
                            ", which is neither the goal object nor a listed movable obstacle");
 
     const Vec2& agent = segment.agent_path.front();
@@ -153,20 +153,20 @@ class PlanReplay {
     const double mismatch = (claimed - config_.bodies[body]).norm();
     if (mismatch > tol_.offset)
       return violation(at, violation_kind::kObjectMoved, segment.object, mismatch,
-                       "transfer picks " + quoted(segment.object) + " up at " + point(claimed) +
+                       "transfer picks " + quote(segment.object) + " up at " + point(claimed) +
                            " (agent + offset) but it lies at " + point(config_.bodies[body]) +
                            ": a body that is not carried cannot move");
 
     // touch: the agent disc is in contact with the object (SPEC.md, grasp model).
     const double distance = world_.disc_body_distance(agent, scene_.agent.radius, body).distance;
-    const std::string bodies = "agent, body " + quoted(segment.object);
+    const std::string bodies = "agent, body " + quote(segment.object);
     if (distance > tol_.touch)
       return violation(at, violation_kind::kNoTouch, bodies, distance,
-                       "agent does not touch " + quoted(segment.object) + " at the grasp: gap " +
+                       "agent does not touch " + quote(segment.object) + " at the grasp: gap " +
                            metres(distance));
     if (distance < -tol_.penetration)
       return violation(at, violation_kind::kPenetration, bodies, -distance,
-                       "agent penetrates body " + quoted(segment.object) + " at the grasp by " +
+                       "agent penetrates body " + quote(segment.object) + " at the grasp by " +
                            metres(-distance));
     return std::nullopt;
   }
@@ -220,7 +220,7 @@ class PlanReplay {
       const double out = arena_overshoot(scene_, box.center - half, box.center + half);
       if (out > tol_.penetration)
         return violation(at, violation_kind::kOutOfArena, body.name, out,
-                         "carried body " + quoted(body.name) + " leaves the arena by " +
+                         "carried body " + quote(body.name) + " leaves the arena by " +
                              metres(out) + " at " + point(position));
     }
     proximities_.clear();
@@ -229,7 +229,7 @@ class PlanReplay {
       const std::string other = shape_name(deepest->other);
       return violation(at, violation_kind::kPenetration, body.name + ", " + other,
                        -deepest->distance,
-                       "carried body " + quoted(body.name) + " penetrates " + other + " by " +
+                       "carried body " + quote(body.name) + " penetrates " + other + " by " +
                            metres(-deepest->distance) + " at " + point(position));
     }
     return std::nullopt;
@@ -243,7 +243,7 @@ class PlanReplay {
     config_.agent = agent;
     if (world_.is_stable(config_, tol_.stability_max_motion)) return std::nullopt;
     return violation(at, violation_kind::kUnstable, segment.object, 0.0,
-                     "release of " + quoted(segment.object) + " at " + point(config_.bodies[body]) +
+                     "release of " + quote(segment.object) + " at " + point(config_.bodies[body]) +
                          " is not stable: a physics step moves a body more than " +
                          metres(tol_.stability_max_motion));
   }
@@ -263,10 +263,10 @@ class PlanReplay {
   }
 
   std::string shape_name(const ShapeRef& shape) const {
-    if (shape.kind == ShapeRef::Kind::Wall) return "wall " + quoted(scene_.walls[shape.index].name);
+    if (shape.kind == ShapeRef::Kind::Wall) return "wall " + quote(scene_.walls[shape.index].name);
     const Body& body = scene_.bodies[shape.index];
-    std::string name = "body " + quoted(body.name);
-    if (body.parts.size() > 1) name += " (part " + quoted(body.parts[shape.part].name) + ")";
+    std::string name = "body " + quote(body.name);
+    if (body.parts.size() > 1) name += " (part " + quote(body.parts[shape.part].name) + ")";
     return name;
   }
 

@@ -11,7 +11,7 @@
 namespace segman::rai {
 namespace {
 
-std::string frame_field(const std::string& name) { return "frame '" + name + "'"; }
+std::string frame_field(const std::string& name) { return "frame " + quote(name); }
 
 /// One frame as written, after merging repeated definitions.
 struct Definition {
@@ -40,7 +40,7 @@ std::vector<Definition> merge_definitions(const Graph& top_level) {
   for (const auto& node : top_level) {
     if (!node.is_graph())
       throw InputError(node.file, frame_field(node.key),
-                       "expected a frame '" + node.key + " (parent) { ... }' at line " +
+                       "expected a frame 'NAME (parent) { ... }' at line " +
                            std::to_string(node.line) + ", got a " + value_type_name(node.value));
     if (node.parents.size() > 1)
       throw InputError(node.file, frame_field(node.key),
@@ -80,7 +80,7 @@ std::vector<double> read_numbers(std::string_view text, const std::string& file,
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size() || token.empty())
       throw InputError(file, field,
-                       "malformed number '" + std::string(text.substr(i, j - i)) + "'");
+                       "malformed number " + quote(text.substr(i, j - i)));
     numbers.push_back(value);
     i = j;
   }
@@ -158,7 +158,7 @@ Frame read_frame(const Definition& def, const std::map<std::string, int>& index_
   if (!def.parent.empty()) {
     const auto it = index_of.find(def.parent);
     if (it == index_of.end())
-      throw InputError(def.file, field, "unknown parent '" + def.parent + "'");
+      throw InputError(def.file, field, "unknown parent " + quote(def.parent));
     frame.parent = it->second;
   }
   const Node* shape = find_node(a, "shape");
@@ -193,16 +193,16 @@ Pose parse_transformation(const std::string& text, const std::string& file,
     const std::size_t open = text.find_first_not_of(" \t", i + 1);
     if (open == std::string::npos || text[open] != '(')
       throw InputError(file, field,
-                       "malformed transformation \"" + text + "\" (expected tag(...))");
+                       "malformed transformation " + quote(text) + " (expected tag(...))");
     const std::size_t close = text.find(')', open);
     if (close == std::string::npos)
-      throw InputError(file, field, "unterminated '(' in transformation \"" + text + "\"");
+      throw InputError(file, field, "unterminated '(' in transformation " + quote(text));
     const std::vector<double> x =
         read_numbers(std::string_view(text).substr(open + 1, close - open - 1), file, field);
     auto need = [&](std::size_t n) {
       if (x.size() != n)
         throw InputError(file, field,
-                         std::string(1, tag) + "(...) takes " + std::to_string(n) +
+                         printable(std::string_view(&tag, 1)) + "(...) takes " + std::to_string(n) +
                              " numbers, got " + std::to_string(x.size()));
     };
     switch (tag) {
@@ -224,8 +224,8 @@ Pose parse_transformation(const std::string& text, const std::string& file,
         break;
       default:
         throw InputError(file, field,
-                         std::string("unsupported transformation tag '") + tag +
-                             "' (supported: t, d, r, q)");
+                         "unsupported transformation tag " + quote(std::string_view(&tag, 1)) +
+                             " (supported: t, d, r, q)");
     }
     i = close + 1;
   }
@@ -267,7 +267,7 @@ std::vector<int> FrameTree::children(int index) const {
 Pose FrameTree::world_pose(int index) const {
   const Frame& frame = frames_.at(static_cast<std::size_t>(index));
   if (!frame.unsupported_key.empty())
-    fail(frame, "pose key '" + frame.unsupported_key + "' is not supported (use Q or X)");
+    fail(frame, "pose key " + quote(frame.unsupported_key) + " is not supported (use Q or X)");
   if (!frame.relative && frame.absolute) return *frame.absolute;
   const Pose parent = frame.parent >= 0 ? world_pose(frame.parent) : Pose::Identity();
   return frame.relative ? parent * *frame.relative : parent;

@@ -21,7 +21,7 @@ bool is_one_of(char c, std::string_view set) { return set.find(c) != std::string
 
 std::string show(char c) {
   if (c == '\n') return "end of line";
-  return std::string("'") + c + "'";
+  return quote(std::string_view(&c, 1));
 }
 
 /// Recursive-descent parser over one file's text. Include nodes are expanded by the caller of
@@ -102,7 +102,7 @@ class Parser {
       take();
       skip_space();
       if (at_end() || is_one_of(peek(), ",;}"))
-        fail("missing value after '" + std::string(1, c) + "' of '" + node.key + "'");
+        fail("missing value after '" + std::string(1, c) + "' of " + quote(node.key));
       node.value = parse_value(depth);
     } else if (is_one_of(c, "{[<\"'!")) {
       node.value = parse_value(depth);
@@ -180,9 +180,9 @@ class Parser {
     if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
     double value = 0.0;
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (ec == std::errc::result_out_of_range) fail("number '" + token + "' is out of range");
+    if (ec == std::errc::result_out_of_range) fail("number " + quote(token) + " is out of range");
     if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty())
-      fail("malformed number '" + token + "'");
+      fail("malformed number " + quote(token));
     return value;
   }
 
@@ -256,14 +256,15 @@ Graph parse_with_includes(std::string_view text, const fs::path& file, const Sce
     if (std::find(include_stack.begin(), include_stack.end(), ec ? included : included_canonical) !=
         include_stack.end())
       throw InputError(file.string(), "line " + std::to_string(node.line),
-                       "Include of '" + path->text + "' is cyclic");
+                       "Include of " + quote(path->text) + " is cyclic");
     if (static_cast<int>(include_stack.size()) >= limits.max_include_depth)
       throw InputError(file.string(), "line " + std::to_string(node.line),
                        "Include nested deeper than " + std::to_string(limits.max_include_depth));
     std::error_code exists_ec;
     if (!fs::is_regular_file(included, exists_ec))
       throw InputError(file.string(), "line " + std::to_string(node.line),
-                       "included file '" + included.string() + "' does not exist");
+                       "included file " + quote(included.string(), 4 * kEchoedChars) +
+                           " does not exist");
     Graph sub = read_with_includes(included, limits, include_stack);
     for (auto& n : sub) out.push_back(std::move(n));
   }

@@ -64,14 +64,14 @@ class SceneBuilder {
  private:
   [[noreturn]] void fail(int frame, const std::string& problem) const {
     const Frame& f = tree_.frames()[frame];
-    throw InputError(f.file, "frame '" + f.name + "'", problem);
+    throw InputError(f.file, "frame " + quote(f.name), problem);
   }
 
   int required_frame(const std::string& name, const char* role, const char* flag) const {
     const int index = tree_.find(name);
     if (index < 0)
       throw InputError(file_, std::string(role),
-                       "no frame named '" + name + "' (choose it with " + flag + ")");
+                       "no frame named " + quote(name) + " (choose it with " + flag + ")");
     return index;
   }
 
@@ -89,7 +89,7 @@ class SceneBuilder {
     if (!f.contact) return false;
     const ShapeKind kind = shape_kind(f.shape);
     if (kind == ShapeKind::kUnsupported)
-      fail(index, "shape '" + f.shape + "' is not supported (ssBox, box, ssCylinder, cylinder)");
+      fail(index, "shape " + quote(f.shape) + " is not supported (ssBox, box, ssCylinder, cylinder)");
     return kind != ShapeKind::kNone;
   }
 
@@ -154,8 +154,8 @@ class SceneBuilder {
   void require_box(int index, const char* role) const {
     const Frame& f = tree_.frames()[index];
     if (shape_kind(f.shape) != ShapeKind::kBox)
-      fail(index, std::string("the ") + role + " must be an ssBox or box, has shape '" + f.shape +
-                      "'");
+      fail(index, std::string("the ") + role + " must be an ssBox or box, has shape " +
+                      quote(f.shape));
   }
 
   void read_arena(Scene& scene) const {
@@ -169,7 +169,7 @@ class SceneBuilder {
   void read_agent(Scene& scene) const {
     const Frame& f = tree_.frames()[agent_];
     if (shape_kind(f.shape) != ShapeKind::kDisc)
-      fail(agent_, "the agent must be an ssCylinder or cylinder, has shape '" + f.shape + "'");
+      fail(agent_, "the agent must be an ssCylinder or cylinder, has shape " + quote(f.shape));
     planar_angle(agent_, tree_.world_pose(agent_).linear());
     scene.agent.name = f.name;
     scene.agent.position = world_xy(agent_);
@@ -218,7 +218,7 @@ class SceneBuilder {
       }
       if (root.joint != "rigid") {
         if (!parts.empty())
-          fail(b, "joint '" + root.joint + "' is not supported: only rigid bodies (joint: rigid) "
+          fail(b, "joint " + quote(root.joint) + " is not supported: only rigid bodies (joint: rigid) "
                   "and the agent can move in the 2D world");
         continue;
       }
@@ -248,7 +248,7 @@ class SceneBuilder {
       if (scene.body_index(name) >= 0) return;
       const int frame = tree_.find(name);
       if (frame < 0)
-        throw InputError(file_, role, "no frame named '" + name + "' (" + flag + ")");
+        throw InputError(file_, role, "no frame named " + quote(name) + " (" + flag + ")");
       fail(frame, "is not a movable body (" + std::string(flag) +
                       " needs a frame with joint: rigid and a contact shape)");
     };

@@ -16,8 +16,9 @@ using nlohmann::ordered_json;
 /// The value `units` must have: every length in the file is in metres.
 constexpr const char* kUnits = "m";
 
+/// The JSON path of `key` in the object at `path`; the key may be the user's (an unknown field).
 std::string join(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
+  return path.empty() ? printable(key) : path + "." + printable(key);
 }
 
 std::string indexed(const std::string& path, std::size_t i) {

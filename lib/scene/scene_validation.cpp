@@ -16,8 +16,6 @@ std::string format_number(double x) {
   return os.str();
 }
 
-std::string quoted(const std::string& name) { return "'" + name + "'"; }
-
 /// Applies the rules to one scene; `file` and `limits` are shared by every check.
 class SceneValidator {
  public:
@@ -98,8 +96,8 @@ class SceneValidator {
   void check_metadata(const Scene& scene) const {
     if (scene.task.empty()) fail("task", "empty task name");
     if (scene.category != "no-obstacle" && scene.category != "with-obstacle")
-      fail("category", "must be \"no-obstacle\" or \"with-obstacle\", got \"" + scene.category +
-                           "\"");
+      fail("category", "must be \"no-obstacle\" or \"with-obstacle\", got " +
+                           quote(scene.category));
   }
 
   void check_arena(const Scene& scene) {
@@ -114,12 +112,12 @@ class SceneValidator {
   void check_wall(const NamedBox& wall, std::size_t i) const {
     const std::string path = "walls[" + std::to_string(i) + "]";
     check_name(wall.name, path + ".name");
-    check_world_box(wall.box, path, "wall " + quoted(wall.name));
+    check_world_box(wall.box, path, "wall " + quote(wall.name));
   }
 
   void check_agent(const Agent& agent) const {
     check_name(agent.name, "agent.name");
-    const std::string what = "agent " + quoted(agent.name);
+    const std::string what = "agent " + quote(agent.name);
     check_point(agent.position, "agent.position", what + " position");
     check_number(agent.radius, "agent.radius", what + " radius");
     if (agent.radius <= 0.0)
@@ -131,13 +129,13 @@ class SceneValidator {
   void check_body(const Body& body, std::size_t i) const {
     const std::string path = "bodies[" + std::to_string(i) + "]";
     check_name(body.name, path + ".name");
-    const std::string what = "body " + quoted(body.name);
+    const std::string what = "body " + quote(body.name);
     check_point(body.position, path + ".position", what + " position");
     if (body.parts.empty()) fail(path + ".parts", what + " has no parts");
     for (std::size_t k = 0; k < body.parts.size(); ++k) {
       const NamedBox& part = body.parts[k];
       const std::string part_path = path + ".parts[" + std::to_string(k) + "]";
-      const std::string part_what = "part " + quoted(part.name) + " of " + what;
+      const std::string part_what = "part " + quote(part.name) + " of " + what;
       check_name(part.name, part_path + ".name");
       check_point(part.box.center, part_path + ".center", part_what + " center offset");
       // The world footprint at the initial position, which is what must lie in the arena.
@@ -147,7 +145,7 @@ class SceneValidator {
 
   void check_goal(const Goal& goal) const {
     check_name(goal.name, "goal.name");
-    const std::string what = "goal " + quoted(goal.name);
+    const std::string what = "goal " + quote(goal.name);
     check_point(goal.center, "goal.center", what + " center");
     check_extent(goal.size, "goal.size", what + " size");
     check_inside_arena(goal.center - goal.size / 2, goal.center + goal.size / 2, "goal", what);
@@ -160,7 +158,7 @@ class SceneValidator {
     auto claim = [&](const std::string& name, const std::string& path) {
       const auto [it, inserted] = owner.emplace(name, path);
       if (!inserted)
-        fail(path, "duplicate name " + quoted(name) + " (already used by " + it->second + ")");
+        fail(path, "duplicate name " + quote(name) + " (already used by " + it->second + ")");
     };
     for (std::size_t i = 0; i < scene.walls.size(); ++i)
       claim(scene.walls[i].name, "walls[" + std::to_string(i) + "].name");
@@ -178,17 +176,17 @@ class SceneValidator {
 
   void check_references(const Scene& scene) const {
     if (scene.body_index(scene.goal_object) < 0)
-      fail("goal_object", "unknown body " + quoted(scene.goal_object));
+      fail("goal_object", "unknown body " + quote(scene.goal_object));
     for (std::size_t i = 0; i < scene.movable_obstacles.size(); ++i) {
       const std::string& name = scene.movable_obstacles[i];
       const std::string field = "movable_obstacles[" + std::to_string(i) + "]";
-      if (scene.body_index(name) < 0) fail(field, "unknown body " + quoted(name));
+      if (scene.body_index(name) < 0) fail(field, "unknown body " + quote(name));
       if (name == scene.goal_object)
-        fail(field, quoted(name) + " is the goal object, not an obstacle");
+        fail(field, quote(name) + " is the goal object, not an obstacle");
       const auto& listed = scene.movable_obstacles;
       if (std::find(listed.begin(), listed.end(), name) !=
           listed.begin() + static_cast<std::ptrdiff_t>(i))
-        fail(field, "obstacle " + quoted(name) + " listed twice");
+        fail(field, "obstacle " + quote(name) + " listed twice");
     }
   }
 

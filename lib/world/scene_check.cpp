@@ -14,10 +14,10 @@ namespace {
 
 /// "wall 'w3'", "body 'obj2'", or "body 'obj1' (part 'obj1_s1')" for a part of a compound body.
 std::string describe(const Scene& scene, const ShapeRef& ref) {
-  if (ref.kind == ShapeRef::Kind::Wall) return "wall '" + scene.walls[ref.index].name + "'";
+  if (ref.kind == ShapeRef::Kind::Wall) return "wall " + quote(scene.walls[ref.index].name);
   const Body& body = scene.bodies[ref.index];
-  std::string text = "body '" + body.name + "'";
-  if (body.parts.size() > 1) text += " (part '" + body.parts[ref.part].name + "')";
+  std::string text = "body " + quote(body.name);
+  if (body.parts.size() > 1) text += " (part " + quote(body.parts[ref.part].name) + ")";
   return text;
 }
 
@@ -49,14 +49,14 @@ void check_initial_state(const Scene& scene, const std::string& file, const Worl
 
   world.disc_proximities(scene.agent.position, scene.agent.radius, 0, 0.0, found);
   if (const auto overlap = deepest_overlap(found, tolerance)) {
-    throw InputError(file, "agent", overlap_problem("agent '" + scene.agent.name + "'", scene, *overlap));
+    throw InputError(file, "agent", overlap_problem("agent " + quote(scene.agent.name), scene, *overlap));
   }
   for (int i = 0; i < world.body_count(); ++i) {
     found.clear();
     world.body_proximities(i, scene.bodies[i].position, 0, 0.0, found);
     if (const auto overlap = deepest_overlap(found, tolerance)) {
       throw InputError(file, "bodies[" + std::to_string(i) + "]",
-                       overlap_problem("body '" + scene.bodies[i].name + "'", scene, *overlap));
+                       overlap_problem("body " + quote(scene.bodies[i].name), scene, *overlap));
     }
   }
 }

@@ -147,7 +147,7 @@ TEST_CASE("malformed plan documents are InputErrors naming file and field", "[pl
   check_rejected(with([](json& j) { j["segments"][2].erase("agent_path"); }),
                  "plan.json: segments[2].agent_path: missing");
   check_rejected(with([](json& j) { j["segments"][0]["kind"] = "teleport"; }),
-                 "plan.json: segments[0].kind: unknown segment kind \"teleport\" (expected "
+                 "plan.json: segments[0].kind: unknown segment kind 'teleport' (expected "
                  "\"transit\" or \"transfer\")");
   check_rejected(with([](json& j) { j["segments"][0]["kind"] = 1; }),
                  "plan.json: segments[0].kind: expected a string, got number");

@@ -12,7 +12,7 @@ int carried_index(const Scene& scene, const Segment& segment, std::size_t segmen
   const int index = scene.body_index(segment.object);
   if (index < 0)
     throw InputError("plan", "segments[" + std::to_string(segment_index) + "].object",
-                     "unknown body '" + segment.object + "' in task '" + scene.task + "'");
+                     "unknown body " + quote(segment.object) + " in task " + quote(scene.task));
   return index;
 }
 

@@ -55,7 +55,7 @@ class CellReader {
     const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
     if (error != std::errc() || end != cell.data() + cell.size())
       throw InputError(table_.file, "line " + std::to_string(row_ + 2) + ": " + std::string(column),
-                       "not a number: '" + cell + "'");
+                       "not a number: " + quote(cell));
     return value;
   }
 

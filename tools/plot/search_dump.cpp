@@ -295,14 +295,14 @@ class DumpReader {
                      tree.object_set.begin();
       if (k == static_cast<std::ptrdiff_t>(tree.object_set.size()))
         fail(at(nodes_path, i) + ".moved_object",
-             "'" + moved + "' is not in its tree's subset " + object_set_label(tree.object_set));
+             quote(moved) + " is not in its tree's subset " + object_set_label(tree.object_set));
       Vec2 from = raw[i].positions[k];
       if (node.parent >= 0) {
         const auto& parent_set = search.trees[search.nodes[node.parent].tree].object_set;
         const auto pk = std::find(parent_set.begin(), parent_set.end(), moved) - parent_set.begin();
         if (pk == static_cast<std::ptrdiff_t>(parent_set.size()))
           fail(at(nodes_path, i) + ".moved_object",
-               "'" + moved + "' is not in its parent's subset " + object_set_label(parent_set));
+               quote(moved) + " is not in its parent's subset " + object_set_label(parent_set));
         from = raw[node.parent].positions[pk];
       } else if (!tree.initial_positions.empty()) {
         from = tree.initial_positions[k];
@@ -338,7 +338,7 @@ SearchDump read_search_dump(const std::filesystem::path& path) {
     reader.fail("format", std::string("missing (expected \"") + kFormat +
                               "\", the search trace of segman_bench --dump-search)");
   if (reader.string(*format, "format") != kFormat)
-    reader.fail("format", "'" + format->get<std::string>() + "' is not \"" + kFormat + "\"");
+    reader.fail("format", quote(format->get<std::string>()) + " is not \"" + kFormat + "\"");
   if (reader.integer(reader.member(j, "format_version", ""), "format_version") != kFormatVersion)
     reader.fail("format_version", "unsupported format_version " + j["format_version"].dump() +
                                       " (expected " + std::to_string(kFormatVersion) + ")");

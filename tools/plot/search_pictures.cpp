@@ -88,8 +88,8 @@ Configuration node_configuration(const Scene& scene, const DumpSearch& search,
       const int index = scene.body_index(name);
       if (index < 0)
         throw InputError("--scene", "",
-                         "task '" + scene.task + "' has no body '" + name +
-                             "' (named by the search dump)");
+                         "task " + quote(scene.task) + " has no body " + quote(name) +
+                             " (named by the search dump)");
       x.bodies[index] = position;
     }
   };

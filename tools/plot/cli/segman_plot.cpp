@@ -30,7 +30,7 @@ Scene load_scene_argument(const std::string& name_or_file, const PlotPaths& path
   const fs::path in_catalogue = paths.scenes_dir / (name_or_file + ".json");
   if (!fs::is_regular_file(in_catalogue))
     throw InputError("--scene", "",
-                     "unknown task '" + name_or_file + "' (no " + in_catalogue.string() + ")");
+                     "unknown task " + quote(name_or_file) + " (no " + in_catalogue.string() + ")");
   return load_scene(in_catalogue);
 }
 
@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::Error& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "segman_plot: " << e.what() << " (see --help)\n";
+    std::cerr << "segman_plot: " << one_line(e.what()) << " (see --help)\n";
     return kExitBadInput;
   }
   if (a.pixels_per_metre > 0.0) options.parameters.scene.pixels_per_metre = a.pixels_per_metre;

@@ -1,0 +1,2 @@
+Include: 'no
+such.g'
