@@ -28,9 +28,14 @@ std::unique_ptr<Planner> make_planner(const std::string& name) {
 }
 
 PlanVerdict judge_claimed_plan(const Scene& scene, const Plan& plan) {
-  const ValidationResult validation = validate_plan(scene, plan);
   PlanVerdict verdict;
   verdict.pnp = plan.pnp_count();
+  if (const auto mismatch = task_mismatch(scene, plan)) {
+    verdict.status = RunStatus::Invalid;
+    verdict.reason = "plan rejected: " + *mismatch;
+    return verdict;
+  }
+  const ValidationResult validation = validate_plan(scene, plan);
   if (validation.valid) {
     verdict.status = RunStatus::Solved;
   } else {

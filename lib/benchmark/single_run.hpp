@@ -30,6 +30,8 @@ struct PlanVerdict {
   std::string reason;                     ///< the validator's first violation when Invalid
   int pnp = 0;
 };
+/// Invalid when the plan is for another task (plan/validator.hpp's task_mismatch) or the
+/// validator rejects it.
 PlanVerdict judge_claimed_plan(const Scene& scene, const Plan& plan);
 
 /// How one planning run ended.

@@ -320,6 +320,11 @@ ValidationResult validate_plan(const Scene& scene, const Plan& plan,
   return validate_segments(scene, scene.initial_configuration(), plan.segments, true, tolerances);
 }
 
+std::optional<std::string> task_mismatch(const Scene& scene, const Plan& plan) {
+  if (plan.task == scene.task) return std::nullopt;
+  return "the plan is for task " + quote(plan.task) + ", the scene is " + quote(scene.task);
+}
+
 ValidationResult validate_continuation(const Scene& scene, const Configuration& start,
                                        const std::vector<Segment>& segments,
                                        const ValidatorTolerances& tolerances) {

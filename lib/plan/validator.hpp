@@ -90,6 +90,12 @@ struct ValidationResult {
 ValidationResult validate_plan(const Scene& scene, const Plan& plan,
                                const ValidatorTolerances& tolerances = {});
 
+/// Whether `plan` was made for `scene`: nothing when its task is the scene's task name, else the
+/// reason ("the plan is for task 'wall', the scene is 'wall-easy'"). The geometry never says it:
+/// a plan for one task can pass on another that happens to share its free space, so callers
+/// refuse such a pair unless the user asks for it.
+std::optional<std::string> task_mismatch(const Scene& scene, const Plan& plan);
+
 /// The same checks for a piece of plan that continues from `start` (agent and body positions,
 /// e.g. a planner's current state), without the final goal check: a planner can vet a motion
 /// with the validator's own rules before appending it. Segment indices in violations count from

@@ -67,6 +67,13 @@ TEST_CASE("single run: a claimed plan is only solved once validated", "[benchmar
   CHECK(claimed.plan->seed == 3);
   CHECK(claimed.pnp == 0);
 
+  // The runner's re-validation of a plan file: one for another task is refused before any check.
+  Plan other = *claimed.plan;
+  other.task = "wall";
+  const auto verdict = benchmark::judge_claimed_plan(scene, other);
+  CHECK(verdict.status == benchmark::RunStatus::Invalid);
+  CHECK(verdict.reason == "plan rejected: the plan is for task 'wall', the scene is 'corner'");
+
   FailingPlanner failing;
   const auto failed = benchmark::plan_once(scene, failing, "diag-fail", 3, 10.0);
   CHECK(failed.status == benchmark::RunStatus::Failed);
