@@ -8,6 +8,7 @@
 
 #include "scene/scene.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,6 +29,11 @@ struct Plan {
   /// or garbage. The JSON reader rejects it and the validator reports it, which also keeps every
   /// interpolation step count finite.
   static constexpr double kMaxCoordinate = 1e6;
+  /// Most segments, and longest agent path (metres, all segments together), that the JSON reader
+  /// accepts: the validator's work grows with both (a release per transfer, a check per
+  /// centimetre), and the committed plans have at most 534 segments and 62 m.
+  static constexpr std::size_t kMaxSegments = 100'000;
+  static constexpr double kMaxPathLength = 1e4;
   std::string task;
   std::string planner;
   std::uint64_t seed = 0;

@@ -4,6 +4,7 @@
 #include "scene/input_error.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <stdexcept>
 #include <utility>
@@ -30,6 +31,12 @@ constexpr const char* kAgentPath = "agent_path";
 
 constexpr const char* kTransit = "transit";
 constexpr const char* kTransfer = "transfer";
+
+std::string format_metres(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g m", x);
+  return buffer;
+}
 
 std::string indexed(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
@@ -64,9 +71,22 @@ class PlanReader {
 
     const json& segments = member(root, "", key::kSegments);
     expect_array(segments, key::kSegments);
+    if (segments.size() > Plan::kMaxSegments)
+      fail(key::kSegments, std::to_string(segments.size()) + " segments, more than the " +
+                               std::to_string(Plan::kMaxSegments) +
+                               " a plan may have (Plan::kMaxSegments)");
     plan.segments.reserve(segments.size());
-    for (std::size_t i = 0; i < segments.size(); ++i)
-      plan.segments.push_back(segment_of(segments[i], indexed(key::kSegments, i)));
+    double path_length = 0.0;
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      const std::string path = indexed(key::kSegments, i);
+      plan.segments.push_back(segment_of(segments[i], path));
+      const std::vector<Vec2>& points = plan.segments.back().agent_path;
+      for (std::size_t k = 1; k < points.size(); ++k) path_length += (points[k] - points[k - 1]).norm();
+      if (path_length > Plan::kMaxPathLength)
+        fail(member_path(path, key::kAgentPath),
+             "the agent path is longer than the " + format_metres(Plan::kMaxPathLength) +
+                 " a plan may have (Plan::kMaxPathLength)");
+    }
 
     // pnp_count is derived data written for human readers; a mismatch means the file was edited
     // inconsistently, which must not pass silently.

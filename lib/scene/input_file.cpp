@@ -18,12 +18,18 @@ std::string strip_exception_id(const std::string& what) {
 
 }  // namespace
 
-std::string read_text_file(const std::filesystem::path& path) {
+std::string read_text_file(const std::filesystem::path& path, const SceneLimits& limits) {
   const std::string file = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(file, "", std::filesystem::exists(path, ec) ? "not a regular file"
                                                                  : "no such file");
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > limits.max_input_bytes)
+    throw InputError(file, "",
+                     std::to_string(bytes) + " bytes, more than the " +
+                         std::to_string(limits.max_input_bytes) +
+                         " an input file may have (SceneLimits::max_input_bytes)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(file, "", "cannot open file");
   std::ostringstream text;
@@ -56,7 +62,7 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& file,
 }
 
 nlohmann::json read_json_file(const std::filesystem::path& path, const SceneLimits& limits) {
-  return parse_json_text(read_text_file(path), path.string(), limits);
+  return parse_json_text(read_text_file(path, limits), path.string(), limits);
 }
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {

@@ -13,8 +13,9 @@
 namespace segman {
 
 /// The whole content of a regular file. InputError(file, "", problem) when it does not exist, is
-/// not a regular file (a directory, ...) or cannot be opened.
-std::string read_text_file(const std::filesystem::path& path);
+/// not a regular file (a directory, ...), is larger than limits.max_input_bytes or cannot be
+/// opened.
+std::string read_text_file(const std::filesystem::path& path, const SceneLimits& limits = {});
 
 /// `text` parsed as JSON, `file` naming it in errors (the rules of read_json_file).
 nlohmann::json parse_json_text(std::string_view text, const std::string& file,

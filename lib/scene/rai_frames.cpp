@@ -20,19 +20,27 @@ struct Definition {
   Graph attributes;
   std::string file;
   int line = 0;
-};
+  /// Where each key stands in `attributes` (a key may be written more than once): merging a
+  /// later definition costs its own length, however often the frame is defined again.
+  std::map<std::string, std::vector<std::size_t>> positions;
 
-void merge_attributes(Graph& into, const Graph& later) {
-  for (const auto& attribute : later) {
-    bool replaced = false;
-    for (auto& existing : into)
-      if (existing.key == attribute.key) {
-        existing = attribute;
-        replaced = true;
-      }
-    if (!replaced) into.push_back(attribute);
+  void index_attributes() {
+    for (std::size_t i = 0; i < attributes.size(); ++i) positions[attributes[i].key].push_back(i);
   }
-}
+
+  /// A later definition's attribute replaces every earlier one of its key, or is appended.
+  void merge(const Graph& later) {
+    for (const auto& attribute : later) {
+      auto& at = positions[attribute.key];
+      if (at.empty()) {
+        at.push_back(attributes.size());
+        attributes.push_back(attribute);
+      } else {
+        for (const std::size_t i : at) attributes[i] = attribute;
+      }
+    }
+  }
+};
 
 std::vector<Definition> merge_definitions(const Graph& top_level) {
   std::vector<Definition> definitions;
@@ -49,11 +57,12 @@ std::vector<Definition> merge_definitions(const Graph& top_level) {
     const std::string parent = node.parents.empty() ? "" : node.parents.front();
     const auto [it, inserted] = index_of.emplace(node.key, definitions.size());
     if (inserted) {
-      definitions.push_back({node.key, parent, std::get<Graph>(node.value), node.file, node.line});
+      definitions.push_back({node.key, parent, std::get<Graph>(node.value), node.file, node.line, {}});
+      definitions.back().index_attributes();
       continue;
     }
     Definition& earlier = definitions[it->second];
-    merge_attributes(earlier.attributes, std::get<Graph>(node.value));
+    earlier.merge(std::get<Graph>(node.value));
     if (!parent.empty()) earlier.parent = parent;
     earlier.file = node.file;
     earlier.line = node.line;
@@ -234,17 +243,27 @@ Pose parse_transformation(const std::string& text, const std::string& file,
 
 FrameTree::FrameTree(const Graph& top_level) {
   const std::vector<Definition> definitions = merge_definitions(top_level);
-  std::map<std::string, int> index_of;
   for (std::size_t i = 0; i < definitions.size(); ++i)
-    index_of[definitions[i].name] = static_cast<int>(i);
-  for (const auto& def : definitions) frames_.push_back(read_frame(def, index_of));
+    index_of_[definitions[i].name] = static_cast<int>(i);
+  for (const auto& def : definitions) frames_.push_back(read_frame(def, index_of_));
 
-  // A parent chain longer than the number of frames loops.
-  for (const auto& frame : frames_) {
-    int f = frame.parent;
-    for (std::size_t steps = 0; f >= 0; ++steps, f = frames_[f].parent)
-      if (steps > frames_.size()) fail(frame, "its parent chain is a cycle");
+  // Parent cycles, in one pass: each chain is walked once up to a frame already known to reach a
+  // root; meeting a frame of the walk in progress again closes a cycle.
+  enum class Mark : unsigned char { kUnseen, kOnWalk, kReachesRoot };
+  std::vector<Mark> mark(frames_.size(), Mark::kUnseen);
+  std::vector<int> walk;
+  for (std::size_t start = 0; start < frames_.size(); ++start) {
+    walk.clear();
+    for (int f = static_cast<int>(start); f >= 0 && mark[f] != Mark::kReachesRoot;
+         f = frames_[f].parent) {
+      if (mark[f] == Mark::kOnWalk) fail(frames_[start], "its parent chain is a cycle");
+      mark[f] = Mark::kOnWalk;
+      walk.push_back(f);
+    }
+    for (const int f : walk) mark[f] = Mark::kReachesRoot;
   }
+  world_poses_.resize(frames_.size());
+  pose_in_cache_.resize(frames_.size());
 }
 
 void FrameTree::fail(const Frame& frame, const std::string& problem) const {
@@ -252,9 +271,8 @@ void FrameTree::fail(const Frame& frame, const std::string& problem) const {
 }
 
 int FrameTree::find(std::string_view name) const {
-  for (std::size_t i = 0; i < frames_.size(); ++i)
-    if (frames_[i].name == name) return static_cast<int>(i);
-  return -1;
+  const auto it = index_of_.find(std::string(name));
+  return it == index_of_.end() ? -1 : it->second;
 }
 
 std::vector<int> FrameTree::children(int index) const {
@@ -265,27 +283,58 @@ std::vector<int> FrameTree::children(int index) const {
 }
 
 Pose FrameTree::world_pose(int index) const {
-  const Frame& frame = frames_.at(static_cast<std::size_t>(index));
-  if (!frame.unsupported_key.empty())
-    fail(frame, "pose key " + quote(frame.unsupported_key) + " is not supported (use Q or X)");
-  if (!frame.relative && frame.absolute) return *frame.absolute;
-  const Pose parent = frame.parent >= 0 ? world_pose(frame.parent) : Pose::Identity();
-  return frame.relative ? parent * *frame.relative : parent;
+  // Up the chain to the first frame whose world pose is known (or a root, or an absolute X),
+  // then down, composing parent * Q: iterative, so a chain of any length costs no stack, and each
+  // pose is computed once. An unsupported key is reported for the lowest frame that has one.
+  std::vector<int> chain;
+  for (int f = index; f >= 0 && !world_poses_.at(static_cast<std::size_t>(f)); f = frames_[f].parent) {
+    const Frame& frame = frames_[f];
+    if (!frame.unsupported_key.empty())
+      fail(frame, "pose key " + quote(frame.unsupported_key) + " is not supported (use Q or X)");
+    chain.push_back(f);
+    if (!frame.relative && frame.absolute) break;
+  }
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const Frame& frame = frames_[*it];
+    if (!frame.relative && frame.absolute) {
+      world_poses_[*it] = *frame.absolute;
+      continue;
+    }
+    const Pose parent = frame.parent >= 0 ? *world_poses_[frame.parent] : Pose::Identity();
+    world_poses_[*it] = frame.relative ? parent * *frame.relative : parent;
+  }
+  return *world_poses_[index];
 }
 
 Pose FrameTree::pose_in(int index, int ancestor) const {
   world_pose(index);  // reports unsupported keys on the chain
-  Pose below = Pose::Identity();
-  for (int f = index; f != ancestor; f = frames_[f].parent) {
+  // Like world_pose: up to `ancestor` (or a frame whose pose in it is known, or an absolute X),
+  // then down composing parent * Q, each frame once. Chains of one or two frames below the
+  // ancestor, as rai's compound bodies have, come out exactly as written.
+  const auto known = [&](int f) {
+    return f == ancestor || (pose_in_cache_[f] && pose_in_cache_[f]->first == ancestor);
+  };
+  const auto pose_of = [&](int f) {
+    return f == ancestor ? Pose::Identity() : pose_in_cache_[f]->second;
+  };
+  std::vector<int> chain;
+  for (int f = index; !known(f); f = frames_[f].parent) {
     if (f < 0) throw std::logic_error("FrameTree::pose_in: not an ancestor");
-    const Frame& frame = frames_[f];
-    if (frame.relative) {
-      below = *frame.relative * below;
-    } else if (frame.absolute) {
-      return world_pose(ancestor).inverse() * *frame.absolute * below;
-    }
+    chain.push_back(f);
+    if (!frames_[f].relative && frames_[f].absolute) break;
   }
-  return below;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const Frame& frame = frames_[*it];
+    Pose pose;
+    if (frame.relative)
+      pose = pose_of(frame.parent) * *frame.relative;
+    else if (frame.absolute)
+      pose = world_pose(ancestor).inverse() * *frame.absolute;
+    else
+      pose = pose_of(frame.parent);
+    pose_in_cache_[*it] = std::make_pair(ancestor, pose);
+  }
+  return pose_of(index);
 }
 
 }  // namespace segman::rai

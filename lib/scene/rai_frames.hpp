@@ -25,9 +25,11 @@
 
 #include <Eigen/Geometry>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace segman::rai {
@@ -69,6 +71,10 @@ class FrameTree {
   [[noreturn]] void fail(const Frame& frame, const std::string& problem) const;
 
   std::vector<Frame> frames_;
+  std::map<std::string, int> index_of_;
+  mutable std::vector<std::optional<Pose>> world_poses_;  ///< computed on first use
+  /// The last pose_in() of each frame: (ancestor, pose in it); a body's parts share their chain.
+  mutable std::vector<std::optional<std::pair<int, Pose>>> pose_in_cache_;
 };
 
 /// Parses a rai transformation string ("t(1 0 0) d(90 0 0 1)", optionally in '<' '>').

@@ -226,62 +226,75 @@ class Parser {
   int line_ = 1;
 };
 
-Graph parse_with_includes(std::string_view text, const fs::path& file, const SceneLimits& limits,
-                          std::vector<fs::path>& include_stack);
+/// What the expansion of one import has seen so far: the files being included (for cycles and
+/// depth) and how many Include lines it has expanded.
+struct Includes {
+  std::vector<fs::path> stack;
+  std::size_t expanded = 0;
+};
 
-Graph read_with_includes(const fs::path& file, const SceneLimits& limits,
-                         std::vector<fs::path>& include_stack) {
-  return parse_with_includes(read_text_file(file), file, limits, include_stack);
+Graph parse_with_includes(std::string_view text, const fs::path& file, const SceneLimits& limits,
+                          Includes& includes);
+
+Graph read_with_includes(const fs::path& file, const SceneLimits& limits, Includes& includes) {
+  return parse_with_includes(read_text_file(file, limits), file, limits, includes);
 }
 
 /// Replaces each top-level `Include: <path>` node by the nodes of that file.
 Graph parse_with_includes(std::string_view text, const fs::path& file, const SceneLimits& limits,
-                          std::vector<fs::path>& include_stack) {
+                          Includes& includes) {
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(file, ec);
-  include_stack.push_back(ec ? file : canonical);
+  includes.stack.push_back(ec ? file : canonical);
   Graph parsed = Parser(text, file.string(), limits).parse();
   Graph out;
+  const auto fail_at = [&file](const Node& node, const std::string& problem) {
+    throw InputError(file.string(), "line " + std::to_string(node.line), problem);
+  };
+  const auto check_frame_count = [&](const Node& node) {
+    if (out.size() > limits.max_rai_frames)
+      fail_at(node, "more than " + std::to_string(limits.max_rai_frames) +
+                        " frames (SceneLimits::max_rai_frames)");
+  };
   for (auto& node : parsed) {
     if (node.key != "Include") {
       out.push_back(std::move(node));
+      check_frame_count(out.back());
       continue;
     }
     const auto* path = std::get_if<Text>(&node.value);
-    if (!path || path->text.empty())
-      throw InputError(file.string(), "line " + std::to_string(node.line),
-                       "Include needs a file name, e.g. Include: <base.g>");
+    if (!path || path->text.empty()) fail_at(node, "Include needs a file name, e.g. Include: <base.g>");
     const fs::path included = file.parent_path() / path->text;
     const fs::path included_canonical = fs::weakly_canonical(included, ec);
-    if (std::find(include_stack.begin(), include_stack.end(), ec ? included : included_canonical) !=
-        include_stack.end())
-      throw InputError(file.string(), "line " + std::to_string(node.line),
-                       "Include of " + quote(path->text) + " is cyclic");
-    if (static_cast<int>(include_stack.size()) >= limits.max_include_depth)
-      throw InputError(file.string(), "line " + std::to_string(node.line),
-                       "Include nested deeper than " + std::to_string(limits.max_include_depth));
+    if (std::find(includes.stack.begin(), includes.stack.end(),
+                  ec ? included : included_canonical) != includes.stack.end())
+      fail_at(node, "Include of " + quote(path->text) + " is cyclic");
+    if (static_cast<int>(includes.stack.size()) >= limits.max_include_depth)
+      fail_at(node, "Include nested deeper than " + std::to_string(limits.max_include_depth));
+    if (++includes.expanded > limits.max_includes)
+      fail_at(node, "more than " + std::to_string(limits.max_includes) +
+                        " Include lines expanded in all (SceneLimits::max_includes)");
     std::error_code exists_ec;
     if (!fs::is_regular_file(included, exists_ec))
-      throw InputError(file.string(), "line " + std::to_string(node.line),
-                       "included file " + quote(included.string(), 4 * kEchoedChars) +
-                           " does not exist");
-    Graph sub = read_with_includes(included, limits, include_stack);
+      fail_at(node, "included file " + quote(included.string(), 4 * kEchoedChars) + " does not exist");
+    Graph sub = read_with_includes(included, limits, includes);
     for (auto& n : sub) out.push_back(std::move(n));
+    check_frame_count(node);
   }
-  include_stack.pop_back();
+  includes.stack.pop_back();
   return out;
 }
 
 }  // namespace
 
 Graph parse_graph(std::string_view text, const fs::path& file, const SceneLimits& limits) {
-  std::vector<fs::path> include_stack;
-  return parse_with_includes(text, file, limits, include_stack);
+  Includes includes;
+  return parse_with_includes(text, file, limits, includes);
 }
 
 Graph read_graph_file(const fs::path& file, const SceneLimits& limits) {
-  std::vector<fs::path> include_stack;
-  return read_with_includes(file, limits, include_stack);
+  Includes includes;
+  return read_with_includes(file, limits, includes);
 }
 
 const Node* find_node(const Graph& graph, std::string_view key) {

@@ -51,6 +51,7 @@ class SceneBuilder {
     floor_ = required_frame(options_.floor, "floor", "--floor");
     agent_ = required_frame(options_.agent, "agent", "--agent");
     goal_ = required_frame(options_.goal, "goal", "--goal");
+    find_joint_roots();
     read_arena(scene);
     read_agent(scene);
     read_goal(scene);
@@ -77,10 +78,31 @@ class SceneBuilder {
 
   /// The nearest frame on the path from `index` to the root (itself included) that moves: has a
   /// joint, or is the agent. -1 for static frames.
-  int joint_root(int index) const {
-    for (int f = index; f >= 0; f = tree_.frames()[f].parent)
-      if (!tree_.frames()[f].joint.empty() || f == agent_) return f;
-    return -1;
+  int joint_root(int index) const { return joint_roots_[index]; }
+
+  /// joint_root() of every frame, each chain walked once (the tree has no cycles).
+  void find_joint_roots() {
+    const auto& frames = tree_.frames();
+    constexpr int kUnknown = -2;
+    joint_roots_.assign(frames.size(), kUnknown);
+    std::vector<int> walk;
+    for (int start = 0; start < static_cast<int>(frames.size()); ++start) {
+      walk.clear();
+      int root = -1;
+      for (int f = start; f >= 0; f = frames[f].parent) {
+        if (joint_roots_[f] != kUnknown) {
+          root = joint_roots_[f];
+          break;
+        }
+        if (!frames[f].joint.empty() || f == agent_) {
+          root = f;
+          break;
+        }
+        walk.push_back(f);
+      }
+      for (const int f : walk) joint_roots_[f] = root;
+      if (root >= 0 && joint_roots_[root] == kUnknown) joint_roots_[root] = root;
+    }
   }
 
   /// Is frame `index` a contact shape that must appear in the 2D world?
@@ -204,12 +226,13 @@ class SceneBuilder {
   /// shape (the agent is handled by read_agent, and may not carry extra shapes either).
   void read_bodies(Scene& scene) const {
     const int n = static_cast<int>(tree_.frames().size());
+    std::vector<std::vector<int>> parts_of(tree_.frames().size());  // by joint root, file order
+    for (int i = 0; i < n; ++i)
+      if (joint_root(i) >= 0 && i != agent_ && is_collision_shape(i)) parts_of[joint_root(i)].push_back(i);
     for (int b = 0; b < n; ++b) {
       const Frame& root = tree_.frames()[b];
       if (root.joint.empty() && b != agent_) continue;
-      std::vector<int> parts;
-      for (int i = 0; i < n; ++i)
-        if (joint_root(i) == b && is_collision_shape(i) && i != agent_) parts.push_back(i);
+      const std::vector<int>& parts = parts_of[b];
       if (b == agent_) {
         if (!parts.empty())
           fail(parts.front(),
@@ -264,6 +287,7 @@ class SceneBuilder {
   const SceneLimits& limits_;
   FrameTree tree_;
   int floor_ = -1, agent_ = -1, goal_ = -1;
+  std::vector<int> joint_roots_;
 };
 
 }  // namespace

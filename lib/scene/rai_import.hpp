@@ -23,7 +23,9 @@
 // rotation about z. Anything else the importer cannot represent (unsupported shape, a joint other
 // than rigid on a contact shape, unknown agent/object/goal/obstacle frame) is an InputError naming
 // the file and the frame. The result then passes validate_scene() (scene_validation.hpp); initial
-// overlaps are left to world/scene_check.hpp.
+// overlaps are left to world/scene_check.hpp. Size caps (SceneLimits): at most max_rai_frames
+// frames after Include, max_includes Include lines expanded, then the scene caps of
+// validate_scene; every step is linear (or n log n) in the frames, however long the parent chains.
 #pragma once
 
 #include "scene/scene.hpp"

@@ -1,7 +1,11 @@
 // The numeric thresholds of the scene concern, in one place: what the JSON loader, the scene
 // checks and the rai importer accept. None of them comes from the paper; they are sanity bounds
-// on user input chosen so that every one of the 15 reference tasks passes with a wide margin.
+// on user input chosen so that every one of the 15 reference tasks passes with a wide margin,
+// and the size caps keep a hostile file from costing more than a fraction of a second to load
+// (measured in docs/design.md, "Input limits"). Each cap is named in the error that enforces it.
 #pragma once
+
+#include <cstddef>
 
 namespace segman {
 
@@ -30,6 +34,24 @@ struct SceneLimits {
   /// deeper document is rejected while it is parsed, before any code walks it recursively (a value
   /// nested 100,000 levels deep exhausts the stack of a recursive dump()).
   int max_json_depth = 32;
+
+  /// Largest input file (bytes) any reader accepts: a scene at the wall and part caps below is
+  /// about 2 MB, the largest plan of the committed results 0.3 MB.
+  std::size_t max_input_bytes = std::size_t{16} << 20;
+
+  /// Most walls, and most body parts (all bodies together), a scene may have: the reference
+  /// tasks have at most 15 walls and 6 parts. Loading a scene at both caps takes about 0.2 s.
+  std::size_t max_walls = 10'000;
+  std::size_t max_parts = 10'000;
+  /// Most movable bodies: a body is one bit of the collision world's BodyMask (world.hpp's
+  /// kMaxBodies, which asserts that the two agree).
+  std::size_t max_bodies = 64;
+
+  /// Most frames (top-level nodes, after Include) of a rai .g file, and most Include lines it may
+  /// expand in all (the reference scenes: under 100 frames, one Include each). The caps bound the
+  /// importer's work even for files that include each other many times over.
+  std::size_t max_rai_frames = 50'000;
+  std::size_t max_includes = 256;
 };
 
 }  // namespace segman

@@ -23,6 +23,7 @@ class SceneValidator {
       : file_(file), limits_(limits) {}
 
   void run(const Scene& scene) {
+    check_counts(scene);
     check_metadata(scene);
     check_arena(scene);
     for (std::size_t i = 0; i < scene.walls.size(); ++i) check_wall(scene.walls[i], i);
@@ -91,6 +92,21 @@ class SceneValidator {
                       "], outside the arena [" + format_number(arena_min_.x()) + ", " +
                       format_number(arena_max_.x()) + "] x [" + format_number(arena_min_.y()) +
                       ", " + format_number(arena_max_.y()) + "]");
+  }
+
+  /// The size caps first: every later check is at least linear in them.
+  void check_counts(const Scene& scene) const {
+    const auto cap = [this](const char* field, std::size_t n, std::size_t max, const char* what,
+                            const char* limit) {
+      if (n > max)
+        fail(field, std::to_string(n) + " " + what + ", more than the " + std::to_string(max) +
+                        " a scene may have (SceneLimits::" + limit + ")");
+    };
+    cap("walls", scene.walls.size(), limits_.max_walls, "walls", "max_walls");
+    cap("bodies", scene.bodies.size(), limits_.max_bodies, "bodies", "max_bodies");
+    std::size_t parts = 0;
+    for (const Body& body : scene.bodies) parts += body.parts.size();
+    cap("bodies", parts, limits_.max_parts, "body parts", "max_parts");
   }
 
   void check_metadata(const Scene& scene) const {

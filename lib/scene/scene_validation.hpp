@@ -4,6 +4,7 @@
 //
 // Checked here (each failure is an InputError "FILE: FIELD: problem", FIELD being the JSON path of
 // the offending value, e.g. `bodies[2].parts[0].size`, and the problem naming the body):
+//   - at most SceneLimits::max_walls walls, max_bodies bodies and max_parts parts in all;
 //   - metadata: non-empty task, category "no-obstacle" or "with-obstacle";
 //   - every number finite and of magnitude <= SceneLimits::max_magnitude;
 //   - arena_min < arena_max on both axes;

@@ -51,7 +51,12 @@ void add_box(b2Body& body, const RoundedBox& box, const WorldParameters& paramet
 
 }  // namespace
 
-double largest_release_motion(const Scene& scene, const Configuration& config, const WorldParameters& parameters) {
+double stability_wall_margin(const WorldParameters& parameters) {
+  return 2.0 * b2_aabbExtension / parameters.stability_length_scale;
+}
+
+double largest_release_motion(const Scene& scene, const Configuration& config, const WorldParameters& parameters,
+                              const std::vector<int>& walls) {
   if (config.bodies.size() != scene.bodies.size()) {
     throw std::invalid_argument("largest_release_motion: configuration has " + std::to_string(config.bodies.size()) +
                                 " body positions, scene has " + std::to_string(scene.bodies.size()));
@@ -62,7 +67,8 @@ double largest_release_motion(const Scene& scene, const Configuration& config, c
   b2World& world = *owned_world;
   world.SetContinuousPhysics(false);  // nothing moves fast: no time-of-impact sub-steps
 
-  for (const NamedBox& wall : scene.walls) {
+  for (const int w : walls) {
+    const NamedBox& wall = scene.walls.at(static_cast<std::size_t>(w));
     RoundedBox local = scaled.box(wall.box);
     local.center = Vec2::Zero();
     add_box(*add_body(world, b2_staticBody, scaled.point(wall.box.center)), local, parameters);

@@ -4,9 +4,7 @@
 #include "world/narrow_phase.hpp"
 #include "world/stability_step.hpp"
 
-#include <box2d/b2_body.h>
-#include <box2d/b2_fixture.h>
-#include <box2d/b2_world.h>
+#include <box2d/b2_dynamic_tree.h>
 
 #include <algorithm>
 #include <limits>
@@ -15,30 +13,62 @@
 
 namespace segman {
 
-/// One fixture of the world. The fixture's user data points here.
+/// One shape of the world.
 struct World::ShapeEntry {
   ShapeRef ref;
-  const b2PolygonShape* polygon = nullptr;  ///< the fixture's shape, in its owner's frame
-  Vec2 lower = Vec2::Zero();                ///< bounds of the rounded box in its owner's frame
+  b2PolygonShape polygon;     ///< in its owner's frame (a wall's centre, a body's origin)
+  Vec2 lower = Vec2::Zero();  ///< bounds of the rounded box in its owner's frame
   Vec2 upper = Vec2::Zero();
+};
+
+/// The parts of one movable body: shapes_[first, first + count), their joint bounds and a tree of
+/// them, all in the body's frame.
+struct World::BodyShapes {
+  std::size_t first = 0;
+  std::size_t count = 0;
+  Vec2 lower = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 upper = Vec2::Constant(-std::numeric_limits<double>::infinity());
+  std::unique_ptr<b2DynamicTree> tree;
 };
 
 namespace {
 
-/// Float rounding of the bounds handed to Box2D's broad phase (metres): the double-precision
-/// bounds test in for_each_shape_near is the real filter.
+/// Float rounding of the bounds handed to Box2D's trees (metres): the double-precision bounds
+/// test in for_each_shape_near is the real filter (the trees also fatten every proxy by
+/// b2_aabbExtension, 10 cm).
 constexpr double kBroadPhaseSlack = 1e-5;
 
-/// Adapts a callable to Box2D's query callback interface.
+b2AABB tree_bounds(const Vec2& lower, const Vec2& upper) {
+  b2AABB bounds;
+  bounds.lowerBound = to_b2(lower.array() - kBroadPhaseSlack);
+  bounds.upperBound = to_b2(upper.array() + kBroadPhaseSlack);
+  return bounds;
+}
+
+/// Adapts a callable taking a shape index to b2DynamicTree::Query's callback interface.
 template <class Report>
-class QueryAdapter final : public b2QueryCallback {
+class TreeQuery {
  public:
-  explicit QueryAdapter(Report& report) : report_(report) {}
-  bool ReportFixture(b2Fixture* fixture) override { return report_(*fixture); }
+  TreeQuery(const b2DynamicTree& tree, Report& report) : tree_(tree), report_(report) {}
+  bool QueryCallback(int proxy) {
+    return report_(reinterpret_cast<std::uintptr_t>(tree_.GetUserData(proxy)));
+  }
 
  private:
+  const b2DynamicTree& tree_;
   Report& report_;
 };
+
+/// Calls report(shape index) for each proxy of `tree` overlapping [lower, upper] until it
+/// returns false; returns false if it was stopped.
+template <class Report>
+bool query_tree(const b2DynamicTree& tree, const Vec2& lower, const Vec2& upper, Report&& report) {
+  bool go_on = true;
+  auto until_stopped = [&](std::size_t shape) { return go_on = report(shape); };
+  TreeQuery<decltype(until_stopped)> query(tree, until_stopped);
+  tree.Query(&query, tree_bounds(lower, upper));
+  return go_on;
+}
 
 bool boxes_overlap(const Vec2& lower_a, const Vec2& upper_a, const Vec2& lower_b, const Vec2& upper_b) {
   return (lower_a.array() <= upper_b.array()).all() && (lower_b.array() <= upper_a.array()).all();
@@ -49,62 +79,56 @@ bool boxes_overlap(const Vec2& lower_a, const Vec2& upper_a, const Vec2& lower_b
 World::World(const Scene& scene) : World(scene, WorldParameters{}) {}
 
 World::World(const Scene& scene, const WorldParameters& parameters)
-    : scene_(scene), parameters_(parameters), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+    : scene_(scene), parameters_(parameters), wall_tree_(std::make_unique<b2DynamicTree>()) {
   if (body_count() > kMaxBodies) {
     throw std::invalid_argument("World: " + std::to_string(body_count()) + " bodies, at most " +
                                 std::to_string(kMaxBodies) + " fit a BodyMask");
   }
   std::size_t shape_count = scene_.walls.size();
   for (const Body& body : scene_.bodies) shape_count += body.parts.size();
-  shapes_.reserve(shape_count);  // fixtures keep pointers into shapes_: it must never reallocate
+  shapes_.reserve(shape_count);
 
-  auto add_fixture = [this](b2Body& owner, const RoundedBox& local_box, ShapeRef ref) {
-    const b2PolygonShape polygon = rounded_box_polygon(local_box, parameters_);
+  // A shape in its owner's frame; the tree proxy's user data is its index in shapes_.
+  auto add_shape = [this](b2DynamicTree& tree, const RoundedBox& local_box, const Vec2& tree_offset,
+                          ShapeRef ref) -> const ShapeEntry& {
     ShapeEntry& entry = shapes_.emplace_back();
     entry.ref = ref;
+    entry.polygon = rounded_box_polygon(local_box, parameters_);
     entry.lower = local_box.center - 0.5 * local_box.size;
     entry.upper = local_box.center + 0.5 * local_box.size;
-    b2FixtureDef def;
-    def.shape = &polygon;  // Box2D copies it
-    def.density = 0.0f;
-    def.userData.pointer = reinterpret_cast<std::uintptr_t>(&entry);
-    entry.polygon = static_cast<const b2PolygonShape*>(owner.CreateFixture(&def)->GetShape());
+    const auto index = static_cast<std::uintptr_t>(shapes_.size() - 1);
+    tree.CreateProxy(tree_bounds(tree_offset + entry.lower, tree_offset + entry.upper),
+                     reinterpret_cast<void*>(index));
+    return entry;
   };
 
   for (int i = 0; i < static_cast<int>(scene_.walls.size()); ++i) {
     const RoundedBox& box = scene_.walls[i].box;
-    b2BodyDef def;
-    def.type = b2_staticBody;
-    def.position = to_b2(box.center);
-    b2Body* wall = world_->CreateBody(&def);
-    add_fixture(*wall, RoundedBox{Vec2::Zero(), box.size, box.corner_radius}, ShapeRef{ShapeRef::Kind::Wall, i, 0});
-    wall_bodies_.push_back(wall);
+    add_shape(*wall_tree_, RoundedBox{Vec2::Zero(), box.size, box.corner_radius}, box.center,
+              ShapeRef{ShapeRef::Kind::Wall, i, 0});
   }
+  bodies_.resize(scene_.bodies.size());
   for (int i = 0; i < body_count(); ++i) {
     const Body& body = scene_.bodies[i];
-    b2BodyDef def;
-    def.type = b2_kinematicBody;
-    def.position = to_b2(body.position);
-    b2Body* movable = world_->CreateBody(&def);
-    body_first_shape_.push_back(shapes_.size());
+    BodyShapes& shapes = bodies_[i];
+    shapes.tree = std::make_unique<b2DynamicTree>();
+    shapes.first = shapes_.size();
+    shapes.count = body.parts.size();
     for (int k = 0; k < static_cast<int>(body.parts.size()); ++k) {
-      add_fixture(*movable, body.parts[k].box, ShapeRef{ShapeRef::Kind::Body, i, k});
+      const ShapeEntry& part =
+          add_shape(*shapes.tree, body.parts[k].box, Vec2::Zero(), ShapeRef{ShapeRef::Kind::Body, i, k});
+      shapes.lower = shapes.lower.cwiseMin(part.lower);
+      shapes.upper = shapes.upper.cwiseMax(part.upper);
     }
-    movable_bodies_.push_back(movable);
     body_positions_.push_back(body.position);
   }
-  commit_moves();
 }
 
 World::~World() = default;
 
 // ---- Configuration ----
 
-void World::set_body_position(int body, const Vec2& position) {
-  body_positions_.at(body) = position;
-  movable_bodies_[body]->SetTransform(to_b2(position), 0.0f);
-  commit_moves();
-}
+void World::set_body_position(int body, const Vec2& position) { body_positions_.at(body) = position; }
 
 Vec2 World::body_position(int body) const { return body_positions_.at(body); }
 
@@ -113,21 +137,10 @@ void World::set_configuration(const Configuration& config) {
     throw std::invalid_argument("World::set_configuration: " + std::to_string(config.bodies.size()) +
                                 " body positions for " + std::to_string(body_count()) + " bodies");
   }
-  for (int i = 0; i < body_count(); ++i) {
-    body_positions_[i] = config.bodies[i];
-    movable_bodies_[i]->SetTransform(to_b2(config.bodies[i]), 0.0f);
-  }
-  commit_moves();
+  body_positions_ = config.bodies;
 }
 
 Configuration World::configuration(const Vec2& agent) const { return Configuration{agent, body_positions_}; }
-
-void World::commit_moves() {
-  // SetTransform re-inserts a fixture into the dynamic tree at once (queries see it), but also
-  // appends it to the broad phase's move buffer, which only b2World::Step drains. A zero-length
-  // step drains it without simulating; no contacts arise since no body is dynamic.
-  world_->Step(0.0f, 0, 0);
-}
 
 Vec2 World::owner_position(const ShapeRef& ref) const {
   return ref.kind == ShapeRef::Kind::Wall ? scene_.walls[ref.index].box.center : body_positions_[ref.index];
@@ -139,19 +152,25 @@ Vec2 World::owner_position(const ShapeRef& ref) const {
 /// (walls always, bodies unless in `ignore`), until visit returns false.
 template <class Visit>
 void World::for_each_shape_near(const Vec2& lower, const Vec2& upper, BodyMask ignore, Visit&& visit) const {
-  auto report = [&](b2Fixture& fixture) {
-    const ShapeEntry& entry = *reinterpret_cast<const ShapeEntry*>(fixture.GetUserData().pointer);
-    if (entry.ref.kind == ShapeRef::Kind::Body && (ignore & body_bit(entry.ref.index)) != 0) return true;
+  // Box2D's trees hold float bounds fattened by 10 cm: filter exactly here.
+  const auto report = [&](std::size_t shape) {
+    const ShapeEntry& entry = shapes_[shape];
     const Vec2 origin = owner_position(entry.ref);
-    // Box2D's tree holds float bounds fattened by b2_aabbExtension (10 cm): filter exactly here.
     if (!boxes_overlap(lower, upper, origin + entry.lower, origin + entry.upper)) return true;
     return visit(entry, origin);
   };
-  QueryAdapter<decltype(report)> adapter(report);
-  b2AABB bounds;
-  bounds.lowerBound = to_b2(lower.array() - kBroadPhaseSlack);
-  bounds.upperBound = to_b2(upper.array() + kBroadPhaseSlack);
-  world_->QueryAABB(&adapter, bounds);
+  if (!query_tree(*wall_tree_, lower, upper, report)) return;
+  for (int b = 0; b < body_count(); ++b) {
+    if ((ignore & body_bit(b)) != 0) continue;
+    const BodyShapes& body = bodies_[b];
+    const Vec2& origin = body_positions_[b];
+    if (!boxes_overlap(lower, upper, origin + body.lower, origin + body.upper)) continue;
+    if (body.count == 1) {  // most bodies: no tree walk
+      if (!report(body.first)) return;
+    } else if (!query_tree(*body.tree, lower - origin, upper - origin, report)) {
+      return;
+    }
+  }
 }
 
 /// Calls on(proximity) (world frame) for every world shape within `margin` of `polygon` placed
@@ -162,7 +181,7 @@ void World::for_each_polygon_proximity(const b2PolygonShape& polygon, const Vec2
                                        const Vec2& origin, BodyMask ignore, double margin, OnProximity&& on) const {
   const Vec2 extent = Vec2::Constant(std::max(margin, 0.0));
   for_each_shape_near(lower - extent, upper + extent, ignore, [&](const ShapeEntry& entry, const Vec2& other_origin) {
-    const auto proximity = narrow_phase::polygon_polygon(polygon, *entry.polygon, other_origin - origin, margin,
+    const auto proximity = narrow_phase::polygon_polygon(polygon, entry.polygon, other_origin - origin, margin,
                                                          parameters_.core_contact_gap);
     return !proximity || on(in_world_frame(*proximity, entry.ref, origin));
   });
@@ -175,8 +194,8 @@ void World::for_each_part_proximity(int body, const Vec2& position, BodyMask ign
   bool go_on = true;
   auto until_stopped = [&](const Proximity& proximity) { return go_on = on(proximity); };
   for (std::size_t k = 0; go_on && k < scene_.bodies.at(body).parts.size(); ++k) {
-    const ShapeEntry& part = shapes_[body_first_shape_[body] + k];
-    for_each_polygon_proximity(*part.polygon, position + part.lower, position + part.upper, position, ignore, margin,
+    const ShapeEntry& part = shapes_[bodies_[body].first + k];
+    for_each_polygon_proximity(part.polygon, position + part.lower, position + part.upper, position, ignore, margin,
                                until_stopped);
   }
 }
@@ -194,7 +213,7 @@ bool World::disc_collides(const Vec2& center, double radius, BodyMask ignore, do
   bool collides = false;
   const Vec2 extent = Vec2::Constant(radius);
   for_each_shape_near(center - extent, center + extent, ignore, [&](const ShapeEntry& entry, const Vec2& origin) {
-    collides = narrow_phase::disc_penetrates(radius, *entry.polygon, origin - center, tolerance);
+    collides = narrow_phase::disc_penetrates(radius, entry.polygon, origin - center, tolerance);
     return !collides;
   });
   return collides;
@@ -227,7 +246,7 @@ void World::disc_proximities(const Vec2& center, double radius, BodyMask ignore,
                              std::vector<Proximity>& out) const {
   const Vec2 extent = Vec2::Constant(radius + margin);
   for_each_shape_near(center - extent, center + extent, ignore, [&](const ShapeEntry& entry, const Vec2& origin) {
-    if (auto proximity = narrow_phase::disc_polygon(radius, *entry.polygon, origin - center, margin)) {
+    if (auto proximity = narrow_phase::disc_polygon(radius, entry.polygon, origin - center, margin)) {
       out.push_back(in_world_frame(*proximity, entry.ref, center));
     }
     return true;
@@ -248,8 +267,8 @@ Proximity World::disc_body_distance(const Vec2& center, double radius, int body)
   closest.distance = std::numeric_limits<double>::infinity();
   const Vec2 origin = body_positions_.at(body);
   for (std::size_t k = 0; k < scene_.bodies[body].parts.size(); ++k) {
-    const ShapeEntry& part = shapes_[body_first_shape_[body] + k];
-    const auto proximity = narrow_phase::disc_polygon(radius, *part.polygon, origin - center,
+    const ShapeEntry& part = shapes_[bodies_[body].first + k];
+    const auto proximity = narrow_phase::disc_polygon(radius, part.polygon, origin - center,
                                                       std::numeric_limits<double>::infinity());
     if (proximity && proximity->distance < closest.distance) closest = in_world_frame(*proximity, part.ref, center);
   }
@@ -263,7 +282,23 @@ bool World::is_stable(const Configuration& config, double max_motion) const {
 }
 
 double World::release_motion(const Configuration& config) const {
-  return largest_release_motion(scene_, config, parameters_);
+  if (static_cast<int>(config.bodies.size()) != body_count())
+    throw std::invalid_argument("World::release_motion: the configuration does not match the scene");
+  // The walls near some body at `config`, in scene order (see stability_wall_margin).
+  const Vec2 margin = Vec2::Constant(stability_wall_margin(parameters_));
+  const BodyMask no_bodies = ~BodyMask{0};
+  std::vector<int> walls;
+  for (int b = 0; b < body_count(); ++b) {
+    const Vec2& at = config.bodies[b];
+    for_each_shape_near(at + bodies_[b].lower - margin, at + bodies_[b].upper + margin, no_bodies,
+                        [&](const ShapeEntry& entry, const Vec2&) {
+                          walls.push_back(entry.ref.index);
+                          return true;
+                        });
+  }
+  std::sort(walls.begin(), walls.end());
+  walls.erase(std::unique(walls.begin(), walls.end()), walls.end());
+  return largest_release_motion(scene_, config, parameters_, walls);
 }
 
 }  // namespace segman

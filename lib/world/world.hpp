@@ -1,20 +1,22 @@
 // The collision world: a Box2D world built from a Scene, and the geometric queries that the
 // planners and the validator call in tight loops.
 //
-// Bodies:  walls -> one static b2Body each; every movable Scene body -> one kinematic b2Body with
-//          one polygon fixture per part (compound bodies are one body; kinematic because only
-//          set_body_position moves them, and Box2D makes no contacts between non-dynamic bodies).
-//          The agent is not a b2Body: it is a disc passed to each query, because every query asks
-//          "what if it were here". Each fixture's user data points at its ShapeRef.
+// Shapes:  every wall and every part of a movable body is one Box2D polygon. The walls sit in one
+//          Box2D dynamic tree (b2DynamicTree, the broad phase of a b2World) in world coordinates;
+//          each movable body has a tree of its own parts in the body's frame, so moving a body
+//          moves no proxy, and a query skips a whole body (its bounds, or the `ignore` mask)
+//          without visiting its parts. Building is O(n log n) in the shapes: no b2World, whose
+//          first step would pair every two overlapping walls. The agent is not a shape: it is a
+//          disc passed to each query, because every query asks "what if it were here".
 // Corners: a rounded box is represented exactly: a b2PolygonShape of the core rectangle
 //          (size - 2r) whose skin radius m_radius is the corner radius r (never Box2D's default
 //          1 cm skin; r = 0 gives a sharp box). Box2D's distance and manifold routines include that
 //          radius, so distances are to the true rounded shape: near a corner, the distance from a
 //          disc of radius R at p is |p - core corner| - r - R. (A core thinner than
 //          WorldParameters::min_core_half_extent is widened to it, the radius shrinking as much.)
-// Queries: the broad phase is Box2D's (b2World::QueryAABB over its dynamic tree), the narrow phase
-//          Box2D's GJK and contact manifolds (narrow_phase.hpp), evaluated in a frame centred on
-//          the query shape so that float arithmetic stays accurate.
+// Queries: the broad phase is Box2D's dynamic trees, the narrow phase Box2D's GJK and contact
+//          manifolds (narrow_phase.hpp), evaluated in a frame centred on the query shape so that
+//          float arithmetic stays accurate.
 // Signs:   a signed distance is positive for a gap and negative for a penetration (its depth);
 //          it is continuous across 0 and its gradient with respect to the query's position is
 //          Proximity::normal, so the optimizer can use it as a constraint with its derivative.
@@ -25,14 +27,14 @@
 #pragma once
 
 #include "scene/scene.hpp"
+#include "scene/scene_limits.hpp"
 #include "world/world_parameters.hpp"
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
-class b2World;
-class b2Body;
+class b2DynamicTree;
 class b2PolygonShape;
 
 namespace segman {
@@ -41,6 +43,8 @@ namespace segman {
 using BodyMask = std::uint64_t;
 /// The most bodies a World (and so a scene) can hold: one bit each in a BodyMask.
 inline constexpr int kMaxBodies = 64;
+static_assert(SceneLimits{}.max_bodies <= static_cast<std::size_t>(kMaxBodies),
+              "a scene the loader accepts must fit a World");
 inline constexpr BodyMask body_bit(int body) { return BodyMask{1} << body; }
 
 /// What a shape in the world is: a wall (index into Scene::walls) or a part of a movable body.
@@ -127,7 +131,8 @@ class World {
   double release_motion(const Configuration& config) const;
 
  private:
-  struct ShapeEntry;  // one fixture: its ShapeRef, Box2D polygon and local bounds (world.cpp)
+  struct ShapeEntry;  // one shape: its ShapeRef, Box2D polygon and bounds in its owner's frame
+  struct BodyShapes;  // a body's parts: where they are in shapes_, their bounds and tree
   template <class Visit>
   void for_each_shape_near(const Vec2& lower, const Vec2& upper, BodyMask ignore, Visit&& visit) const;
   template <class OnProximity>
@@ -140,17 +145,13 @@ class World {
   static Proximity in_world_frame(Proximity proximity, const ShapeRef& other, const Vec2& origin);
   /// Where the owner (wall or body) of a shape is: the origin of the shape's polygon.
   Vec2 owner_position(const ShapeRef& ref) const;
-  /// Flushes the broad phase's move buffer after bodies were moved (see world.cpp).
-  void commit_moves();
 
   Scene scene_;
   WorldParameters parameters_;
-  std::unique_ptr<b2World> world_;
-  std::vector<b2Body*> wall_bodies_;
-  std::vector<b2Body*> movable_bodies_;
-  std::vector<Vec2> body_positions_;  ///< in double; the b2Bodies hold them in float
-  std::vector<ShapeEntry> shapes_;    ///< walls, then body parts; fixtures point into it: never resized
-  std::vector<std::size_t> body_first_shape_;  ///< index in shapes_ of each body's first part
+  std::vector<ShapeEntry> shapes_;  ///< walls, then the parts of body 0, body 1, ...
+  std::unique_ptr<b2DynamicTree> wall_tree_;  ///< proxies of the walls, world coordinates
+  std::vector<BodyShapes> bodies_;            ///< one per Scene body
+  std::vector<Vec2> body_positions_;
 };
 
 }  // namespace segman

@@ -180,6 +180,26 @@ TEST_CASE("malformed plan documents are InputErrors naming file and field", "[pl
                  "plan.json: segments[1].offset[0]: must be finite");
 }
 
+TEST_CASE("the segment and path length caps of a plan", "[plan][json][limits]") {
+  json plan = plan_to_json(test::valid_corner_plan());
+  plan.erase("pnp_count");
+  const json stay = {{"kind", "transit"}, {"agent_path", {{0.0, 0.0}}}};
+  plan["segments"] = json::array();
+  for (std::size_t i = 0; i < Plan::kMaxSegments; ++i) plan["segments"].push_back(stay);
+  CHECK(parse_plan(plan, "plan.json").segments.size() == Plan::kMaxSegments);
+  plan["segments"].push_back(stay);
+  check_rejected(plan, "plan.json: segments: 100001 segments, more than the 100000 a plan may "
+                       "have (Plan::kMaxSegments)");
+
+  // 10 km exactly passes; a millimetre more, in the second segment, is named there.
+  plan["segments"] = {{{"kind", "transit"}, {"agent_path", {{0.0, 0.0}, {0.0, 6000.0}}}},
+                      {{"kind", "transit"}, {"agent_path", {{0.0, 6000.0}, {0.0, 2000.0}}}}};
+  CHECK_NOTHROW(parse_plan(plan, "plan.json"));
+  plan["segments"][1]["agent_path"][1][1] = 1999.999;
+  check_rejected(plan, "plan.json: segments[1].agent_path: the agent path is longer than the "
+                       "10000 m a plan may have (Plan::kMaxPathLength)");
+}
+
 TEST_CASE("unreadable or non-JSON plan files are InputErrors naming the file", "[plan][json]") {
   const TempFile file("malformed.json");
   const std::string name = file.path.string();

@@ -1,6 +1,7 @@
 // World::is_stable / release_motion: one Box2D step of a dynamic copy (issue 2: "after a release,
 // nothing overlaps, so a Box2D step with the objects dynamic moves nothing by more than 1 mm").
 #include "world_test_support.hpp"
+#include "world/stability_step.hpp"
 #include "world/world.hpp"
 
 #include <catch2/catch.hpp>
@@ -70,4 +71,22 @@ TEST_CASE("detection threshold of the one-step test", "[world][stability]") {
   CHECK(pair_motion < 1e-3);
   pair.bodies[1].x() -= 0.002;
   CHECK(world.release_motion(pair) > 1e-3);
+}
+
+TEST_CASE("the step builds only the walls near a body, with the same result", "[world][stability]") {
+  // Far walls cannot touch a body in one step (stability_wall_margin): 500 of them, 1 m away, do
+  // not change the push of a box 3 mm into the shelf, nor are they needed for it.
+  Scene scene = resting_scene();
+  for (int i = 0; i < 500; ++i)
+    scene.walls.push_back(test::named_box("far" + std::to_string(i), Vec2(1.5, -1.5), Vec2(0.1, 0.1), 0.0));
+  const World world(scene);
+  Configuration config = world.scene().initial_configuration();
+  config.agent = Vec2(1.5, 1.5);
+  config.bodies[0].y() -= 0.003;
+  std::vector<int> every_wall(scene.walls.size());
+  for (std::size_t i = 0; i < every_wall.size(); ++i) every_wall[i] = static_cast<int>(i);
+  const double with_all = largest_release_motion(scene, config, world.parameters(), every_wall);
+  CHECK(with_all > 1e-3);
+  CHECK(world.release_motion(config) == with_all);
+  CHECK(largest_release_motion(scene, config, world.parameters(), {0}) == with_all);  // the shelf
 }
