@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <deque>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -64,6 +66,38 @@ double polyline_length(const std::vector<Vec2>& path) {
   return length;
 }
 
+/// A pair of shapes the motion of a segment can press together: a moving shape (the agent,
+/// moving = -1, or part `moving` of the carried body) and a world shape.
+struct PairKey {
+  int moving = -1;
+  int kind = 0;  ///< ShapeRef::Kind of the world shape
+  int index = -1;
+  int part = 0;
+  auto operator<=>(const PairKey&) const = default;
+};
+
+struct PairDistance {
+  PairKey key;
+  double distance = 0.0;
+};
+
+/// What the replay learnt at one point of a segment: the first rule broken there, if any, and the
+/// signed distance of every pair closer than the margin, sorted by key.
+struct Probe {
+  Location at;
+  double s = 0.0;  ///< arc length from the edge's first vertex
+  Vec2 agent = Vec2::Zero();
+  std::optional<Violation> violation;
+  std::vector<PairDistance> pairs;
+
+  std::optional<double> distance(const PairKey& key) const {
+    const auto it = std::lower_bound(pairs.begin(), pairs.end(), key,
+                                     [](const PairDistance& p, const PairKey& k) { return p.key < k; });
+    if (it == pairs.end() || it->key != key) return std::nullopt;
+    return it->distance;
+  }
+};
+
 /// Replays a plan on its own World, tracking where every body is. Bodies change position only at
 /// the release of a transfer that carries them, which is what makes "objects not carried never
 /// move" checkable: a transfer must pick its object up from the tracked position.
@@ -71,7 +105,8 @@ class PlanReplay {
  public:
   /// Replays from `start` (agent and body positions), e.g. the scene's initial configuration.
   PlanReplay(const Scene& scene, const ValidatorTolerances& tolerances, const Configuration& start)
-      : scene_(scene), tol_(tolerances), world_(scene), config_(start) {
+      : scene_(scene), tol_(tolerances), margin_(0.5 * tolerances.interpolation_step), world_(scene),
+        config_(start) {
     world_.set_configuration(config_);
   }
 
@@ -157,7 +192,7 @@ class PlanReplay {
                            " (agent + offset) but it lies at " + point(config_.bodies[body]) +
                            ": a body that is not carried cannot move");
 
-    // touch: the agent disc is in contact with the object (SPEC.md, grasp model).
+    // touch: the agent disc is in contact with the object (the paper's grasp model).
     const double distance = world_.disc_body_distance(agent, scene_.agent.radius, body).distance;
     const std::string bodies = "agent, body " + quote(segment.object);
     if (distance > tol_.touch)
@@ -171,40 +206,167 @@ class PlanReplay {
     return std::nullopt;
   }
 
-  /// Every point at most interpolation_step apart along the polyline, vertices included.
+  /// The motion of a segment, edge by edge: the points at most interpolation_step apart
+  /// (vertices included) are checked as they always were, and every stretch between two of them
+  /// where a penetration beyond the tolerance cannot be ruled out is checked again at its middle,
+  /// recursively (refine), so that no point in between penetrates deeper either.
   std::optional<Violation> check_motion(int s, const Segment& segment, int carried) {
     const std::vector<Vec2>& path = segment.agent_path;
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const int last = static_cast<int>(path.size()) - 1;
+    // Four probes reused along the path: the stretch (a, b) is refined knowing its neighbours l
+    // and r on the same edge, and b's own violation counts after any found before it.
+    Probe* l = &window_[0];
+    Probe* a = &window_[1];
+    Probe* b = &window_[2];
+    Probe* r = &window_[3];
+    probe(*a, Location{s, 0}, path.front(), segment, carried, 0.0);
+    if (a->violation) return a->violation;
+    for (int i = 0; i < last; ++i) {
       const Vec2 delta = path[i + 1] - path[i];
       const double length = delta.norm();
       // Coordinates are plausible (checked above) but may lie far outside the arena: the loop
       // still ends early, the points leaving the arena within (arena diagonal / step) steps.
-      const double steps = std::max(1.0, std::ceil(length / tol_.interpolation_step));
-      for (std::int64_t k = 0; k < steps; ++k) {
-        const double t = static_cast<double>(k) / steps;
-        const Location at{s, static_cast<int>(i), t * length};
-        if (auto v = check_point(at, path[i] + t * delta, segment, carried)) return v;
+      const auto steps = static_cast<std::int64_t>(std::max(1.0, std::ceil(length / tol_.interpolation_step)));
+      // Sample k of the edge; the next vertex is described as that vertex, as it always was.
+      const auto sample = [&](Probe& into, std::int64_t k) {
+        if (k == steps) return probe(into, Location{s, i + 1}, path[i + 1], segment, carried, length);
+        const double t = static_cast<double>(k) / static_cast<double>(steps);
+        probe(into, Location{s, i, t * length}, path[i] + t * delta, segment, carried, t * length);
+      };
+      a->s = 0.0;
+      bool have_l = false;
+      sample(*b, 1);
+      bool have_r = steps >= 2;
+      if (have_r) sample(*r, 2);
+      for (std::int64_t k = 1;; ++k) {
+        if (auto v = refine(segment, carried, have_l ? l : nullptr, *a, *b, have_r ? r : nullptr, 0)) return v;
+        if (b->violation) return b->violation;
+        if (k == steps) break;
+        Probe* free = l;
+        l = a;
+        a = b;
+        b = r;
+        r = free;
+        have_l = true;
+        have_r = k + 2 <= steps;
+        if (have_r) sample(*r, k + 2);
       }
+      std::swap(a, b);  // the edge's last probe, its end vertex, starts the next edge
     }
-    return check_point(Location{s, static_cast<int>(path.size()) - 1}, path.back(), segment,
-                       carried);
+    return std::nullopt;
+  }
+
+  /// The first violation strictly between probes a and b (same edge, a before b), looked for
+  /// where pair_bound() cannot rule one out: the middle is probed and both halves refined, the
+  /// left one first. Stops at tol_.between_samples: a stretch that short can hide a penetration
+  /// at most half as much deeper than the tolerance.
+  std::optional<Violation> refine(const Segment& segment, int carried, const Probe* l, const Probe& a,
+                                  const Probe& b, const Probe* r, std::size_t depth) {
+    const double h = b.s - a.s;
+    if (h <= tol_.between_samples || safe(l, a, b, r)) return std::nullopt;
+    if (depth == middles_.size()) middles_.emplace_back();  // a deque: the others stay put
+    Probe& m = middles_[depth];
+    const Location at{a.at.segment, a.at.waypoint, a.at.along + 0.5 * h};
+    ++points_refined_;
+    probe(m, at, 0.5 * (a.agent + b.agent), segment, carried, 0.5 * (a.s + b.s));
+    if (auto v = refine(segment, carried, l, a, m, &b, depth + 1)) return v;
+    if (m.violation) return m.violation;
+    return refine(segment, carried, &a, m, b, r, depth + 1);
+  }
+
+  /// Whether no pair can come closer than -penetration between a and b. Every pair distance is a
+  /// convex function of the translation along the edge (the signed distance between two convex
+  /// shapes, one of them translating) and changes at most as fast as the shapes move.
+  bool safe(const Probe* l, const Probe& a, const Probe& b, const Probe* r) const {
+    std::size_t i = 0, j = 0;
+    while (i < a.pairs.size() || j < b.pairs.size()) {
+      const bool from_a = j == b.pairs.size() || (i < a.pairs.size() && a.pairs[i].key <= b.pairs[j].key);
+      const bool from_b = i == a.pairs.size() || (j < b.pairs.size() && b.pairs[j].key <= a.pairs[i].key);
+      const PairKey& key = from_a ? a.pairs[i].key : b.pairs[j].key;
+      const std::optional<double> fa = from_a ? std::optional(a.pairs[i].distance) : std::nullopt;
+      const std::optional<double> fb = from_b ? std::optional(b.pairs[j].distance) : std::nullopt;
+      if (pair_bound(key, l, a, fa, b, fb, r) < -tol_.penetration) return false;
+      i += from_a;
+      j += from_b;
+    }
+    return true;
+  }
+
+  /// The lowest pair `key` can be between a and b: the largest of the lines below its convex,
+  /// 1-Lipschitz distance there (cones from both ends, and the secants through l, a and through
+  /// b, r extended), minimised over the stretch. A pair absent from a probe is beyond margin_.
+  double pair_bound(const PairKey& key, const Probe* l, const Probe& a, std::optional<double> fa, const Probe& b,
+                    std::optional<double> fb, const Probe* r) const {
+    const double h = b.s - a.s;
+    const double ya = fa.value_or(margin_), yb = fb.value_or(margin_);
+    struct Line {
+      double y0, slope;  // value at a, and per metre towards b
+    };
+    Line lines[4] = {{ya, -1.0}, {yb - h, 1.0}};
+    int n = 2;
+    if (l && fa)
+      if (const auto fl = l->distance(key)) lines[n++] = {ya, (ya - *fl) / (a.s - l->s)};
+    if (r && fb)
+      if (const auto fr = r->distance(key)) {
+        const double slope = (*fr - yb) / (r->s - b.s);
+        lines[n++] = {yb - slope * h, slope};
+      }
+    const auto envelope = [&](double x) {
+      double y = -std::numeric_limits<double>::infinity();
+      for (int k = 0; k < n; ++k) y = std::max(y, lines[k].y0 + lines[k].slope * x);
+      return y;
+    };
+    double lowest = std::min(envelope(0.0), envelope(h));
+    for (int p = 0; p < n; ++p)
+      for (int q = p + 1; q < n; ++q) {
+        const double ds = lines[p].slope - lines[q].slope;
+        if (ds == 0.0) continue;
+        const double x = (lines[q].y0 - lines[p].y0) / ds;
+        if (x > 0.0 && x < h) lowest = std::min(lowest, envelope(x));
+      }
+    return lowest;
   }
 
   /// collisions/stableOn at one point: agent (held object exempt) and carried body at
   /// agent + offset against walls and the other bodies at their tracked positions, and both
-  /// inside the arena.
-  std::optional<Violation> check_point(const Location& at, const Vec2& agent,
-                                       const Segment& segment, int carried) {
+  /// inside the arena; with every pair's signed distance up to margin_, for refine().
+  void probe(Probe& result, const Location& at, const Vec2& agent, const Segment& segment, int carried, double s) {
+    ++points_checked_;
+    result.pairs.clear();
+    result.at = at;
+    result.s = s;
+    result.agent = agent;
+    const double r = scene_.agent.radius;
+    proximities_.clear();
+    world_.disc_proximities(agent, r, carried >= 0 ? body_bit(carried) : BodyMask{0}, margin_, proximities_);
+    const std::size_t agent_pairs = proximities_.size();
+    Vec2 position = Vec2::Zero();
+    if (carried >= 0) {
+      position = agent + segment.offset;
+      world_.body_proximities(carried, position, BodyMask{0}, margin_, proximities_);
+    }
+    for (std::size_t k = 0; k < proximities_.size(); ++k) {
+      const Proximity& p = proximities_[k];
+      const int moving = k < agent_pairs ? -1 : p.query_part;
+      result.pairs.push_back({PairKey{moving, static_cast<int>(p.other.kind), p.other.index, p.other.part}, p.distance});
+    }
+    std::sort(result.pairs.begin(), result.pairs.end(),
+              [](const PairDistance& x, const PairDistance& y) { return x.key < y.key; });
+    result.violation = point_violation(at, agent, position, carried, agent_pairs);
+  }
+
+  /// The first rule broken at a probed point, in the order agent in the arena, agent
+  /// penetration, carried body in the arena, carried body penetration (proximities_ holds the
+  /// agent's first `agent_pairs` entries, then the body's).
+  std::optional<Violation> point_violation(const Location& at, const Vec2& agent, const Vec2& position, int carried,
+                                           std::size_t agent_pairs) const {
     const double r = scene_.agent.radius;
     const double agent_out = arena_overshoot(scene_, agent - Vec2(r, r), agent + Vec2(r, r));
     if (agent_out > tol_.penetration)
       return violation(at, violation_kind::kOutOfArena, "agent", agent_out,
                        "agent leaves the arena by " + metres(agent_out) + " at " + point(agent));
-
-    proximities_.clear();
-    world_.disc_proximities(agent, r, carried >= 0 ? body_bit(carried) : BodyMask{0}, 0.0,
-                            proximities_);
-    if (const Proximity* deepest = deepest_penetration()) {
+    const auto agent_end = proximities_.begin() + static_cast<std::ptrdiff_t>(agent_pairs);
+    if (const Proximity* deepest = deepest_penetration(proximities_.begin(), agent_end)) {
       const std::string other = shape_name(deepest->other);
       return violation(at, violation_kind::kPenetration, "agent, " + other, -deepest->distance,
                        "agent penetrates " + other + " by " + metres(-deepest->distance) + " at " +
@@ -213,7 +375,6 @@ class PlanReplay {
     if (carried < 0) return std::nullopt;
 
     const Body& body = scene_.bodies[carried];
-    const Vec2 position = agent + segment.offset;
     for (const NamedBox& part : body.parts) {
       const RoundedBox box = part_at(part, position);
       const Vec2 half = box.size / 2;
@@ -223,9 +384,7 @@ class PlanReplay {
                          "carried body " + quote(body.name) + " leaves the arena by " +
                              metres(out) + " at " + point(position));
     }
-    proximities_.clear();
-    world_.body_proximities(carried, position, BodyMask{0}, 0.0, proximities_);
-    if (const Proximity* deepest = deepest_penetration()) {
+    if (const Proximity* deepest = deepest_penetration(agent_end, proximities_.end())) {
       const std::string other = shape_name(deepest->other);
       return violation(at, violation_kind::kPenetration, body.name + ", " + other,
                        -deepest->distance,
@@ -254,12 +413,13 @@ class PlanReplay {
     return std::find(movable.begin(), movable.end(), body) != movable.end();
   }
 
-  /// The deepest entry of proximities_ if it penetrates beyond the tolerance, else null.
-  const Proximity* deepest_penetration() const {
-    const auto it = std::min_element(
-        proximities_.begin(), proximities_.end(),
-        [](const Proximity& a, const Proximity& b) { return a.distance < b.distance; });
-    return it != proximities_.end() && it->distance < -tol_.penetration ? &*it : nullptr;
+  /// The deepest entry of [begin, end) if it penetrates beyond the tolerance, else null.
+  const Proximity* deepest_penetration(std::vector<Proximity>::const_iterator begin,
+                                       std::vector<Proximity>::const_iterator end) const {
+    const auto it = std::min_element(begin, end, [](const Proximity& a, const Proximity& b) {
+      return a.distance < b.distance;
+    });
+    return it != end && it->distance < -tol_.penetration ? &*it : nullptr;
   }
 
   std::string shape_name(const ShapeRef& shape) const {
@@ -272,14 +432,25 @@ class PlanReplay {
 
   const Scene& scene_;
   const ValidatorTolerances& tol_;
+  /// How far from each other probe() measures pairs: between two samples at most
+  /// interpolation_step apart, a pair farther than half of it at both cannot touch.
+  double margin_;
   World world_;
   Configuration config_;  ///< tracked positions; config_.agent is set at releases only
   std::vector<Proximity> proximities_;  ///< reused query buffer
+  Probe window_[4];          ///< check_motion's probes, reused
+  std::deque<Probe> middles_;  ///< refine()'s, one per depth
+  std::int64_t points_checked_ = 0;  ///< every probe()
+  std::int64_t points_refined_ = 0;  ///< the probes of refine()
+
+ public:
+  std::int64_t points_checked() const { return points_checked_; }
+  std::int64_t points_refined() const { return points_refined_; }
 };
 
 void check_tolerances(const ValidatorTolerances& t) {
   for (double x : {t.interpolation_step, t.penetration, t.touch, t.continuity, t.offset, t.goal,
-                   t.stability_max_motion})
+                   t.stability_max_motion, t.between_samples})
     if (!(x > 0.0) || !std::isfinite(x))
       throw std::invalid_argument("validate: every tolerance must be positive and finite");
 }
@@ -301,6 +472,8 @@ ValidationResult validate_segments(const Scene& scene, const Configuration& star
   result.first_violation = replay.replay(segments);
   if (!result.first_violation && check_goal) result.first_violation = replay.check_goal(segments);
   result.valid = !result.first_violation.has_value();
+  result.points_checked = replay.points_checked();
+  result.points_refined = replay.points_refined();
   if (!result.valid) {
     result.summary = result.first_violation->message;
     return result;

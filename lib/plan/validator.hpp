@@ -1,11 +1,11 @@
-// The independent plan validator: the source of truth for "solved" (issue 2, SPEC.md section 1).
+// The independent plan validator: the source of truth for "solved" (docs/design.md, "The validator").
 //
 // It shares no code with any planner: it replays the plan against the scene using only the World
 // queries (signed distances, stability) and decides by the paper's logical constraints:
 //   - continuity: the plan starts where the agent is and consecutive segments meet;
-//   - collisions (stableOn/collisions): at every point interpolated along each segment the agent
-//     disc and the carried body penetrate no wall and no other body (agent vs the held object is
-//     exempt), and both stay inside the arena;
+//   - collisions (stableOn/collisions): at every point of each segment, between the interpolated
+//     points too, the agent disc and the carried body penetrate no wall and no other body deeper
+//     than the tolerance (agent vs the held object is exempt), and both stay inside the arena;
 //   - touch: a transfer starts with the agent touching the object it carries;
 //   - stable (grasp): the carried body keeps its offset to the agent; bodies not carried never
 //     move, so a transfer must pick its object up where the previous transfers left it;
@@ -17,6 +17,7 @@
 #include "plan/plan.hpp"
 #include "scene/scene.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,13 +26,17 @@
 namespace segman {
 
 /// Every tolerance of the validator, in metres. The defaults are the benchmark's stated
-/// tolerances (issue 2): a plan is "solved" only if it passes with these.
+/// tolerances (docs/design.md): a plan is "solved" only if it passes with these.
 struct ValidatorTolerances {
   /// Segments are checked at points at most this far apart along the agent polyline (the carried
-  /// body moves rigidly with it): crossing anything that the disc or the body would penetrate by
-  /// more than step + penetration tolerance (1.1 cm) is caught even between two free vertices.
-  /// 1 cm.
+  /// body moves rigidly with it), and again between two of them wherever the distances measured
+  /// there cannot rule out a penetration beyond `penetration` in between (docs/design.md,
+  /// "The validator"). 1 cm.
   double interpolation_step = 0.01;
+  /// The refinement between two checked points stops at stretches this short, which can hide a
+  /// penetration at most half of this deeper than `penetration`: the tolerance holds along the
+  /// whole motion to 0.5 um, the order of Box2D's float accuracy. 1 um.
+  double between_samples = 1e-6;
   /// Largest accepted penetration between the agent or the carried body and a wall or another
   /// body. Covers Box2D's float geometry (~1e-6 m) and optimizer constraint residuals. 1 mm.
   double penetration = 1e-3;
@@ -83,6 +88,8 @@ struct ValidationResult {
   std::string summary;
   int pnp_count = 0;    ///< number of transfers
   double path_length = 0.0;  ///< length of the agent's polyline over all segments, metres
+  std::int64_t points_checked = 0;  ///< points of the motion checked, the refined ones included
+  std::int64_t points_refined = 0;  ///< points checked between two interpolation steps
 };
 
 /// Replays `plan` on `scene` and checks every constraint above. Never throws on a bad plan (that

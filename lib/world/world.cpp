@@ -34,8 +34,7 @@ struct World::BodyShapes {
 namespace {
 
 /// Float rounding of the bounds handed to Box2D's trees (metres): the double-precision bounds
-/// test in for_each_shape_near is the real filter (the trees also fatten every proxy by
-/// b2_aabbExtension, 10 cm).
+/// test in for_each_shape_near is the real filter.
 constexpr double kBroadPhaseSlack = 1e-5;
 
 b2AABB tree_bounds(const Vec2& lower, const Vec2& upper) {
@@ -97,8 +96,13 @@ World::World(const Scene& scene, const WorldParameters& parameters)
     entry.lower = local_box.center - 0.5 * local_box.size;
     entry.upper = local_box.center + 0.5 * local_box.size;
     const auto index = static_cast<std::uintptr_t>(shapes_.size() - 1);
-    tree.CreateProxy(tree_bounds(tree_offset + entry.lower, tree_offset + entry.upper),
-                     reinterpret_cast<void*>(index));
+    // CreateProxy fattens the bounds it is given by b2_aabbExtension (10 cm) for proxies that
+    // move; ours never do, so it is handed bounds shrunk by as much and stores tight ones.
+    b2AABB bounds = tree_bounds(tree_offset + entry.lower, tree_offset + entry.upper);
+    const b2Vec2 extension(b2_aabbExtension, b2_aabbExtension);
+    bounds.lowerBound += extension;
+    bounds.upperBound -= extension;
+    tree.CreateProxy(bounds, reinterpret_cast<void*>(index));
     return entry;
   };
 
@@ -152,7 +156,7 @@ Vec2 World::owner_position(const ShapeRef& ref) const {
 /// (walls always, bodies unless in `ignore`), until visit returns false.
 template <class Visit>
 void World::for_each_shape_near(const Vec2& lower, const Vec2& upper, BodyMask ignore, Visit&& visit) const {
-  // Box2D's trees hold float bounds fattened by 10 cm: filter exactly here.
+  // Box2D's trees hold float bounds: filter exactly here.
   const auto report = [&](std::size_t shape) {
     const ShapeEntry& entry = shapes_[shape];
     const Vec2 origin = owner_position(entry.ref);
@@ -192,8 +196,13 @@ void World::for_each_part_proximity(int body, const Vec2& position, BodyMask ign
                                     OnProximity&& on) const {
   ignore |= body_bit(body);  // a body never collides with itself
   bool go_on = true;
-  auto until_stopped = [&](const Proximity& proximity) { return go_on = on(proximity); };
+  int query_part = 0;
+  auto until_stopped = [&](Proximity proximity) {
+    proximity.query_part = query_part;
+    return go_on = on(proximity);
+  };
   for (std::size_t k = 0; go_on && k < scene_.bodies.at(body).parts.size(); ++k) {
+    query_part = static_cast<int>(k);
     const ShapeEntry& part = shapes_[bodies_[body].first + k];
     for_each_polygon_proximity(part.polygon, position + part.lower, position + part.upper, position, ignore, margin,
                                until_stopped);

@@ -63,6 +63,7 @@ struct Proximity {
   Vec2 point_on_query = Vec2::Zero();  ///< witness point on A
   Vec2 point_on_other = Vec2::Zero();  ///< witness point on B
   Vec2 normal = Vec2::UnitX();
+  int query_part = 0;  ///< which part of a queried body is A (0 for a disc or a box)
 };
 
 class World {
@@ -110,7 +111,8 @@ class World {
                         std::vector<Proximity>& out) const;
   /// Every shape within `margin` of any part of `body` placed at `position`, appended to `out`
   /// (the body itself and bodies in `ignore` excluded). point_on_query lies on that body. One entry
-  /// per (part, shape) pair, so a compound body may report the same wall once per part.
+  /// per (part, shape) pair, so a compound body may report the same wall once per part
+  /// (Proximity::query_part says which).
   void body_proximities(int body, const Vec2& position, BodyMask ignore, double margin,
                         std::vector<Proximity>& out) const;
   /// Signed distance from the disc to body `body` at its current position (closest part):

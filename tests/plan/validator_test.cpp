@@ -356,3 +356,90 @@ TEST_CASE("validate_continuation vets a piece of plan from a given state", "[pla
   Configuration malformed;
   CHECK_THROWS_AS(validate_continuation(scene, malformed, second_half), std::invalid_argument);
 }
+
+namespace {
+
+/// A plan whose only collision, `deepest` deep, lies between two samples of the edge from
+/// waypoint 1 of `segment`: passed when only the samples are checked (it then only misses the
+/// goal), rejected by the exact check as a penetration of `bodies` beyond the tolerance but not
+/// beyond `deepest`.
+Violation caught_between_samples(const Scene& scene, const Plan& plan, int segment, const std::string& bodies,
+                                 double deepest) {
+  ValidatorTolerances samples_only;
+  samples_only.between_samples = 1.0;  // no refinement: what the validator checked before
+  CHECK(first_violation(scene, plan, samples_only).kind == kind::kGoalMissed);
+  const Violation v = first_violation(scene, plan);
+  CHECK(v.kind == kind::kPenetration);
+  CHECK(v.segment == segment);
+  CHECK(v.waypoint == 1);
+  CHECK(v.bodies == bodies);
+  CHECK(v.depth > ValidatorTolerances{}.penetration);
+  CHECK(v.depth <= deepest + 1e-6);
+  return v;
+}
+
+/// Corner with a post: a disc wall of radius 0.01 m whose centre is q = 28.6 mm from the
+/// upper-right core corner of the carried obj (core half extent 0.15 - 0.02) when the agent is at
+/// M = (1.25, -1.5), along the diagonal (1, 1). Obj's rounded corner and the post are then
+/// 28.6 - 30 = -1.40 mm apart; 4.99 mm either way along (1, -1) they are
+/// sqrt(28.6^2 + 4.99^2) - 30 = -0.968 mm apart.
+struct CornerClip {
+  Scene scene = test::corner_scene();
+  Plan plan;
+  CornerClip() {
+    const double q = 0.0286, half_edge = 0.00499;
+    const Vec2 m(1.25, -1.5);
+    const Vec2 corner = m + Vec2(0.35, 0.0) + Vec2(0.13, 0.13);
+    const Vec2 diagonal = Vec2(1.0, 1.0).normalized(), along = Vec2(1.0, -1.0).normalized();
+    scene.walls.push_back(NamedBox{"post", RoundedBox{corner + q * diagonal, Vec2(0.02, 0.02), 0.01}});
+    // Grasp obj from the left, lift it 0.1 m to S, a 9.98 mm edge S -> E past the post, back.
+    const Vec2 s = m - half_edge * along, e = m + half_edge * along;
+    plan.task = "corner";
+    plan.segments = {transit({{0.0, 0.0}, {1.25, -1.6}}),
+                     transfer("obj", {0.35, 0.0}, {{1.25, -1.6}, s, e, {1.25, -1.6}})};
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a carried object clipping a corner between two samples is caught", "[plan][validator]") {
+  // The 9.98 mm edge S -> E has no point inside but its two ends (both 0.968 mm deep, within the
+  // tolerance); its middle is 1.40 mm deep. The penetration exceeds 1 mm where the core corner is
+  // less than 29 mm from the post: sqrt(29^2 - 28.6^2) = 4.80 mm either side of the middle.
+  const CornerClip clip;
+  const Violation v = caught_between_samples(clip.scene, clip.plan, 1, "obj, wall 'post'", 1.40e-3);
+  CHECK_THAT(v.message, Catch::StartsWith("segment 1 waypoint 1 +"));
+  CHECK_THAT(v.message, Catch::Contains("carried body 'obj' penetrates wall 'post' by 0.001"));
+  // Found where the penetration first exceeds 1 mm: 0.19 mm past S for a point post, 0.17 mm
+  // for this one (a rounded box of side 0.02 and radius 0.01 keeps a core of 10 um half side,
+  // world_parameters.hpp, which reaches 4 um farther along the diagonal).
+  const double along = std::stod(v.message.substr(std::string("segment 1 waypoint 1 +").size()));
+  CHECK(along > 0.00016);
+  CHECK(along < 0.00019);
+}
+
+TEST_CASE("the same clip 0.41 mm shallower passes: 1 mm means 1 mm", "[plan][validator]") {
+  // The post 0.41 mm farther along the diagonal: the deepest point, the middle of the edge, is
+  // 30 - (28.6 + 0.41) = 0.99 mm deep, within the tolerance; the refinement had to look there.
+  CornerClip clip;
+  clip.scene.walls.back().box.center += 0.00041 * Vec2(1.0, 1.0).normalized();
+  const Violation v = first_violation(clip.scene, clip.plan);
+  CHECK(v.kind == kind::kGoalMissed);  // nothing but the goal: the clip itself is allowed
+  const ValidationResult result = validate_plan(clip.scene, clip.plan);
+  CHECK(result.points_refined > 0);
+}
+
+TEST_CASE("the agent disc grazing a post between two samples is caught", "[plan][validator]") {
+  // A 9.98 mm transit edge S -> E past a disc wall of radius 0.01 m whose centre is
+  // q = 0.21 - 1.02 mm from the edge's middle M: 1.02 mm deep there, and
+  // 0.21 - sqrt(q^2 + 4.99 mm^2) = 0.960 mm deep at both samples.
+  Scene scene = test::corner_scene();
+  const Vec2 m(0.3, 0.3);
+  const double q = 0.21 - 0.00102, half_edge = 0.00499;
+  scene.walls.push_back(NamedBox{"post", RoundedBox{m + Vec2(0.0, q), Vec2(0.02, 0.02), 0.01}});
+  Plan plan;
+  plan.task = "corner";
+  plan.segments = {transit({{0.0, 0.0}, m - Vec2(half_edge, 0.0), m + Vec2(half_edge, 0.0), {0.0, 0.0}})};
+  const Violation v = caught_between_samples(scene, plan, 0, "agent, wall 'post'", 1.02e-3);
+  CHECK_THAT(v.message, Catch::Contains("agent penetrates wall 'post' by 0.001"));
+}
