@@ -40,7 +40,7 @@ constexpr const char* kTable =
 TEST_CASE("value axis: log range spans the decades around every value, error ends included") {
   const BarChart chart = one_series(
       AxisScale::Logarithmic,
-      {Bar{0.62, 0.08, {}}, Bar{4.0, 3.53, {}}, Bar{378.93, 326.51, {}}, std::nullopt});
+      {Bar{0.62, 0.08, {}, {}}, Bar{4.0, 3.53, {}, {}}, Bar{378.93, 326.51, {}, {}}, std::nullopt});
   const ValueAxis axis = value_axis(chart);
   // lowest positive end 0.54 -> 0.1; highest 378.93 + 326.51 = 705.44 -> 1000
   CHECK(axis.min == Approx(0.1));
@@ -59,7 +59,7 @@ TEST_CASE("value axis: log range spans the decades around every value, error end
 
 TEST_CASE("value axis: linear range from 0 to the nice number above the largest value") {
   const ValueAxis axis =
-      value_axis(one_series(AxisScale::Linear, {Bar{18.2, {}, {}}, Bar{4.7, {}, {}}}));
+      value_axis(one_series(AxisScale::Linear, {Bar{18.2, {}, {}, {}}, Bar{4.7, {}, {}, {}}}));
   CHECK(axis.min == 0.0);
   CHECK(axis.max == Approx(20.0));
   // step: the nice number above 20 / 5 = 4, i.e. 5
@@ -67,8 +67,8 @@ TEST_CASE("value axis: linear range from 0 to the nice number above the largest 
   const auto ticks = axis.major_ticks();
   REQUIRE(ticks.size() == expected.size());
   for (std::size_t i = 0; i < ticks.size(); ++i) CHECK(ticks[i] == Approx(expected[i]));
-  CHECK(value_axis(one_series(AxisScale::Linear, {Bar{51.0, {}, {}}})).max == Approx(100.0));
-  CHECK(value_axis(one_series(AxisScale::Linear, {Bar{2.1, {}, {}}})).max == Approx(2.5));
+  CHECK(value_axis(one_series(AxisScale::Linear, {Bar{51.0, {}, {}, {}}})).max == Approx(100.0));
+  CHECK(value_axis(one_series(AxisScale::Linear, {Bar{2.1, {}, {}, {}}})).max == Approx(2.5));
 }
 
 TEST_CASE("number formats of titles and axes") {
@@ -184,4 +184,56 @@ TEST_CASE("result charts: the paper's figures of the same planner are a second, 
   CHECK(solved_chart(data, style).series[1].bars[0]->value == 100.0);
   CHECK(pnp_chart(data, style).series[1].bars[0]->value == 3.7);
   CHECK(pnp_chart(data, style).series[0].bars[0]->samples == std::vector<double>{3.0, 3.0});
+}
+
+TEST_CASE("time chart: where std > mean, the median of the runs and their min-max instead") {
+  // Wall Hard's shape: a long tail (1, 2, 3, 40 s: mean 11.5, std 19.3) whose mean - std is
+  // below zero, off a log axis; beside it a task whose std is below its mean keeps mean +- std.
+  segman::plot_test::ScratchDir dir("tail");
+  dir.write("table.csv",
+            "task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count\n"
+            "tail,Tail,with-obstacle,segman,11.5,19.3,100,3\n"
+            "even,Even,with-obstacle,segman,2.0,0.5,100,3\n");
+  std::string runs =
+      "task,paper_name,category,planner,repeat,seed,status,time_s,wall_s,pnp,peak_rss_mib,plan_file,reason\n";
+  int repeat = 0;
+  for (const char* time : {"1", "3", "2", "40"})
+    runs += "tail,Tail,with-obstacle,segman," + std::to_string(repeat++) + ",1,solved," + time + ",1,3,20,p.json,\n";
+  for (const char* time : {"1.5", "2.5"})
+    runs += "even,Even,with-obstacle,segman," + std::to_string(repeat++) + ",1,solved," + time + ",1,3,20,p.json,\n";
+  dir.write("runs.csv", runs);
+  const ResultData data{read_result_table(dir.path / "table.csv"), {}, read_runs(dir.path / "runs.csv")};
+  const ChartStyle style;
+  BarChart chart = time_chart(data, style);
+  REQUIRE(chart.series.size() == 1);
+  const Bar& tail = chart.series[0].bars[0].value();
+  CHECK(tail.value == 2.5);  // the median of 1, 2, 3, 40
+  CHECK_FALSE(tail.error.has_value());
+  CHECK(tail.range == BarRange{1.0, 40.0});
+  const Bar& even = chart.series[0].bars[1].value();
+  CHECK(even.value == 2.0);
+  CHECK(even.error == 0.5);
+  CHECK_FALSE(even.range.has_value());
+  CHECK_THAT(chart.title, Catch::Contains("median and min-max where std > mean"));
+  CHECK(chart.range_label == "median, min-max (std > mean)");
+
+  // Drawn: the whisker in the range colour from 1 s up to 40 s over the tail's bar, none over
+  // the other.
+  chart.y_min = 0.1;
+  chart.y_max = 100.0;
+  const BarChartLayout layout(chart, style);
+  Renderer& renderer = segman::plot_test::shared_renderer();
+  const Image image = renderer.render(bar_chart_picture(chart, style, TextStyle{}, renderer.fonts()));
+  const auto whisker_at = [&](int group, double value) {
+    const auto [x0, x1] = layout.bar_span(group, 0);
+    const int cx = static_cast<int>(0.5 * (x0 + x1));
+    const int y = static_cast<int>(layout.value_y(value));
+    for (int x = cx - 2; x <= cx + 2; ++x)
+      if (near_colour(image.pixel(x, y), style.range_bar, 40)) return true;
+    return false;
+  };
+  CHECK(whisker_at(0, 20.0));  // above the median bar, within the range
+  CHECK(whisker_at(0, 1.5));   // inside the bar, below the median
+  CHECK_FALSE(whisker_at(0, 60.0));
+  CHECK_FALSE(whisker_at(1, 2.2));
 }

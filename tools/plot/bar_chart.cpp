@@ -38,6 +38,10 @@ void visit_values(const BarChart& chart, double& lowest_positive, double& highes
         see(bar->value + *bar->error);
         if (bar->value - *bar->error > 0.0) see(bar->value - *bar->error);
       }
+      if (bar->range) {
+        see(bar->range->low);
+        see(bar->range->high);
+      }
       for (double sample : bar->samples) see(sample);
     }
 }
@@ -267,7 +271,7 @@ Drawing bar_chart_picture(const BarChart& chart, const ChartStyle& style, const 
   }
 
   // Bars, then error bars and samples on top of them.
-  bool any_missing = false, any_error = false, any_samples = false;
+  bool any_missing = false, any_error = false, any_range = false, any_samples = false;
   for (std::size_t s = 0; s < chart.series.size(); ++s) {
     const BarSeries& series = chart.series[s];
     for (int g = 0; g < groups && g < static_cast<int>(series.bars.size()); ++g) {
@@ -285,18 +289,24 @@ Drawing bar_chart_picture(const BarChart& chart, const ChartStyle& style, const 
       if (chart.value_label_decimals)
         d.text(format_number(bar->value, *chart.value_label_decimals), Vec2(cx, y - 2.0),
                style.value_font_px, text.colour, HAlign::Centre, VAlign::Bottom);
+      // A whisker from low to high; its lower cap only where it ends inside the plot (a low end
+      // at or below the axis, e.g. mean - std <= 0 on a log axis, runs off the bottom).
+      const auto whisker = [&](double low, double high, const Rgba& colour) {
+        const double y_low = layout.value_y(low);
+        const double y_high = layout.value_y(high);
+        const double cap = 0.5 * std::min(style.error_cap_px, x1 - x0);
+        d.stroke({Vec2(cx, y_low), Vec2(cx, y_high)}, style.error_width_px, colour);
+        d.stroke({Vec2(cx - cap, y_high), Vec2(cx + cap, y_high)}, style.error_width_px, colour);
+        if (y_low < bottom)
+          d.stroke({Vec2(cx - cap, y_low), Vec2(cx + cap, y_low)}, style.error_width_px, colour);
+      };
       if (bar->error && *bar->error > 0.0) {
         any_error = true;
-        const double low = bar->value - *bar->error;
-        const double y_low = layout.value_y(low);
-        const double y_high = layout.value_y(bar->value + *bar->error);
-        const double cap = 0.5 * std::min(style.error_cap_px, x1 - x0);
-        d.stroke({Vec2(cx, y_low), Vec2(cx, y_high)}, style.error_width_px, style.error_bar);
-        d.stroke({Vec2(cx - cap, y_high), Vec2(cx + cap, y_high)}, style.error_width_px,
-                 style.error_bar);
-        if (y_low < bottom)
-          d.stroke({Vec2(cx - cap, y_low), Vec2(cx + cap, y_low)}, style.error_width_px,
-                   style.error_bar);
+        whisker(bar->value - *bar->error, bar->value + *bar->error, style.error_bar);
+      }
+      if (bar->range) {
+        any_range = true;
+        whisker(bar->range->low, bar->range->high, style.range_bar);
       }
       const std::size_t n = bar->samples.size();
       any_samples = any_samples || n > 0;
@@ -335,7 +345,8 @@ Drawing bar_chart_picture(const BarChart& chart, const ChartStyle& style, const 
   std::vector<LegendEntry> legend;
   for (const BarSeries& s : chart.series)
     legend.push_back({LegendEntry::Kind::Swatch, s.colour, s.label});
-  if (any_error) legend.push_back({LegendEntry::Kind::ErrorBar, style.error_bar, "\u00B1 std"});
+  if (any_error) legend.push_back({LegendEntry::Kind::ErrorBar, style.error_bar, chart.error_label});
+  if (any_range) legend.push_back({LegendEntry::Kind::ErrorBar, style.range_bar, chart.range_label});
   if (any_samples) legend.push_back({LegendEntry::Kind::Dot, style.sample_dot, "single runs"});
   if (any_missing)
     legend.push_back({LegendEntry::Kind::Cross, style.missing_mark, chart.missing_label});

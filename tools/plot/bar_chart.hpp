@@ -1,6 +1,6 @@
 // Grouped bar charts: one group per task, one bar per series (a planner of this run, the paper's
-// figures of the same planner), optional error bars (standard deviation) and sample dots (the
-// single runs), on a linear or logarithmic value axis.
+// figures of the same planner), optional error bars (standard deviation) or range whiskers (e.g.
+// min to max) and sample dots (the single runs), on a linear or logarithmic value axis.
 //
 // Layout (BarChartLayout, pixels): the plot area spans [plot_left, plot_right] x [plot_top,
 // plot_bottom] with the margins of ChartStyle; each group is (plot width / groups) wide, its bars
@@ -23,10 +23,17 @@ namespace segman::plot {
 
 enum class AxisScale { Linear, Logarithmic };
 
+/// A whisker from `low` to `high`, drawn instead of an error bar (in ChartStyle::range_bar).
+struct BarRange {
+  double low = 0.0, high = 0.0;
+  bool operator==(const BarRange&) const = default;
+};
+
 struct Bar {
   double value = 0.0;
   std::optional<double> error;  ///< drawn as value +- error
   std::vector<double> samples;  ///< drawn as dots over the bar
+  std::optional<BarRange> range;  ///< drawn as a whisker (a bar has an error or a range)
 };
 
 struct BarSeries {
@@ -44,6 +51,8 @@ struct BarChart {
   AxisScale scale = AxisScale::Linear;
   std::optional<double> y_min, y_max;  ///< the axis range; automatic when not given
   std::string missing_label = "no data";  ///< legend entry of the crosses (if any is drawn)
+  std::string error_label = "\u00B1 std";  ///< legend entry of the error bars (if any is drawn)
+  std::string range_label = "range";  ///< legend entry of the range whiskers (if any is drawn)
   /// Print each bar's value above it with at most this many decimals (nullopt: no labels).
   std::optional<int> value_label_decimals;
 };

@@ -120,6 +120,8 @@ struct ChartStyle {
   Rgba grid = Rgba::hex(0xDADADA);
   Rgba minor_grid = Rgba::hex(0xEFEFEF);
   Rgba error_bar = Rgba::hex(0x1A1A1A);
+  /// Range whiskers (Bar::range), told apart from the error bars by colour.
+  Rgba range_bar = Rgba::hex(0xB2182B);
   Rgba sample_dot = Rgba::hex(0x111111, 150);
   Rgba missing_mark = Rgba::hex(0x8A8A8A);
   Rgba category_separator = Rgba::hex(0x9A9A9A);

@@ -74,20 +74,39 @@ BarChart time_chart(const ResultData& data, const ChartStyle& style) {
       data, style,
       {[](const ResultRow& row) -> std::optional<Bar> {
          if (!row.mean_s) return std::nullopt;
-         return Bar{*row.mean_s, row.std_s, {}};
+         return Bar{*row.mean_s, row.std_s, {}, {}};
        },
        [](const RunRow& run) { return run.time_s; }});
-  chart.title = "Planning time per task (mean \u00B1 std over solved runs, log scale)";
+  // On a log axis mean - std <= 0 has no place: such a bar's error bar would run off the bottom
+  // and say nothing of the spread. Where the single runs are known, it shows their median and
+  // min-max instead (paper rows have no runs and keep mean +- std).
+  bool any_range = false;
+  for (BarSeries& series : chart.series)
+    for (std::optional<Bar>& bar : series.bars) {
+      if (!bar || !bar->error || *bar->error <= bar->value || bar->samples.empty()) continue;
+      std::vector<double> sorted = bar->samples;
+      std::sort(sorted.begin(), sorted.end());
+      const std::size_t n = sorted.size();
+      bar->value = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+      bar->error.reset();
+      bar->range = BarRange{sorted.front(), sorted.back()};
+      any_range = true;
+    }
+  chart.title = any_range ? "Planning time per task (mean \u00B1 std over solved runs; median and "
+                            "min-max where std > mean; log scale)"
+                          : "Planning time per task (mean \u00B1 std over solved runs, log scale)";
   chart.y_label = "planning time (s)";
   chart.scale = AxisScale::Logarithmic;
   chart.missing_label = "not solved";
+  chart.error_label = "mean \u00B1 std";
+  chart.range_label = "median, min-max (std > mean)";
   return chart;
 }
 
 BarChart solved_chart(const ResultData& data, const ChartStyle& style) {
   BarChart chart = results_chart(
       data, style,
-      {[](const ResultRow& row) -> std::optional<Bar> { return Bar{row.solved_pct, {}, {}}; },
+      {[](const ResultRow& row) -> std::optional<Bar> { return Bar{row.solved_pct, {}, {}, {}}; },
        [](const RunRow&) { return std::optional<double>(); }});
   chart.title = "Solved runs per task";
   chart.y_label = "solved (%)";
@@ -102,7 +121,7 @@ BarChart pnp_chart(const ResultData& data, const ChartStyle& style) {
       data, style,
       {[](const ResultRow& row) -> std::optional<Bar> {
          if (!row.pnp_count) return std::nullopt;
-         return Bar{*row.pnp_count, {}, {}};
+         return Bar{*row.pnp_count, {}, {}, {}};
        },
        [](const RunRow& run) { return run.pnp; }});
   chart.title = "Pick-and-place count per task (mean over solved runs; fewer is better)";

@@ -1,5 +1,6 @@
 // The three charts of a run's results (paper Table I): planning time (mean +- standard deviation
-// over solved runs, log scale, the single runs as dots), solved percentage, and mean PnP count,
+// over solved runs, log scale, the single runs as dots; median and min-max of the runs where the
+// standard deviation exceeds the mean), solved percentage, and mean PnP count,
 // per task, per planner of the run, each beside the paper's figures of the same planner
 // (planner names compared by same_planner: our "segman" and "hmap" are the paper's "SeGMan" and
 // "H-MaP").
