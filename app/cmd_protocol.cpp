@@ -1,4 +1,4 @@
-// The benchmark protocol (issue 5): `--all | --tasks a,b | --filter REGEX | --resume DIR` with
+// The benchmark protocol (docs/design.md): `--all | --tasks a,b | --filter REGEX | --resume DIR` with
 // --repeats, --jobs, --out, --shard (and the shared --seed, --timeout, --planner), and the
 // `table DIR...` subcommand. Parsing and selection only; the protocol lives in lib/benchmark.
 #include "benchmark/child_process.hpp"
@@ -184,7 +184,7 @@ void add_protocol_options(CLI::App& app, Action& action,
   const auto select = [&action, o, planning] {
     action = [o, planning] { return run_protocol(*o, *planning); };
   };
-  const std::string group = "Protocol (issue 5)";
+  const std::string group = "Protocol";
   CLI::Option* all = app.add_flag_callback(
       "--all", [o, select] { o->all = true; select(); },
       "run the protocol on every task (scenes/index.json)");

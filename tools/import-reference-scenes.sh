@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates scenes/*.json from the reference implementation's rai
-# scenes with `segman_bench import-rai`. The task table is SPEC.md section 2 (Table I of the
-# paper): file, paper name, category, and the movable obstacles the reference test scripts give
+# scenes with `segman_bench import-rai`. The task table below follows Table I of the
+# paper: file, paper name, category, and the movable obstacles the reference test scripts give
 # the planner.
 #
 # usage: tools/import-reference-scenes.sh [RAI_DIR]

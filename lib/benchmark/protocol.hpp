@@ -1,4 +1,4 @@
-// The protocol of issue 5 as three operations on a run folder:
+// The benchmark protocol (docs/design.md) as three operations on a run folder:
 //   start_protocol   a new folder: manifest.json, then every run of the list (runner), tables;
 //   resume_protocol  an interrupted folder: the runs not yet in runs.csv, then tables;
 //   build_tables     table.csv and table.md from the runs.csv of one or several (shard) folders.

@@ -1,4 +1,4 @@
-// The constants of the benchmark protocol (issue 5, SPEC.md section 2: "each task run 10 times; a
+// The constants of the benchmark protocol (paper section V, docs/design.md: "each task run 10 times; a
 // run that passes 1000 s is aborted and counts as a failure"). Every default of the command line
 // that shapes the protocol comes from here.
 #pragma once
@@ -13,7 +13,7 @@ struct ProtocolParameters {
   /// The paper's cutoff: a run still going after 1000 s is stopped and counts as a failure.
   double timeout_s = 1000.0;
   /// Seeds are seed = base_seed + repeat, repeat = 0 .. repeats-1 (run_list.hpp). With 1, the
-  /// protocol's repeats use seeds 1..10, the seeds of issue 4's single-scene benchmark loop.
+  /// protocol's repeats use seeds 1..10, the seeds of bench_segman_tasks' default loop.
   std::uint64_t base_seed = 1;
   /// After the cutoff the run gets SIGTERM, then SIGKILL this much later if it is still alive.
   double kill_grace_s = 2.0;

@@ -1,5 +1,5 @@
 // Bi-RRT (OMPL 1.5 RRTConnect, paper ref. [26]): collision-free waypoint paths in the agent space
-// and in the object-as-agent space (SPEC.md section 3). The pick plan connects the agent to a
+// and in the object-as-agent space (docs/design.md). The pick plan connects the agent to a
 // grasp with plan_agent_path; the object path (subgoals of the goal object) is plan_object_path.
 //
 // Validity: interior states are checked with the moving shape grown by motion_resolution / 2 at
@@ -12,7 +12,7 @@
 // RrtParameters::seed and ends a try on a sample cap, so the waypoints are a function of the
 // inputs and the seed (the wall-clock budget is only a safety net, see RrtParameters).
 //
-// Smoothing the waypoints by a short k-order optimization (SPEC.md section 3) is the caller's
+// Smoothing the waypoints by a short k-order optimization (*ref*) is the caller's
 // step; motion does not depend on optimization. A planner re-checks a modified path with
 // path_is_free (free_space.hpp) on the same FreeSpace.
 #pragma once

@@ -1,11 +1,11 @@
-// The configuration spaces that Bi-RRT searches (SPEC.md section 3): which positions of the
+// The configuration spaces that Bi-RRT searches (docs/design.md): which positions of the
 // moving shape are collision-free. Both are R^2 (every task is axis-aligned, nothing rotates).
 //
 //  - Agent space: the agent disc against the walls and every body at its current World position,
 //    except the bodies of a `passable` mask (obstacles the obstacle-subset search removes).
 //  - Object-as-agent space (*ref* make_agent): the agent removed, one body (the goal object)
 //    translating freely with an inflated footprint, against the walls and the other bodies except
-//    the passable ones, plus extra blocking boxes (where a subgoal got stuck, SPEC.md section 4
+//    the passable ones, plus extra blocking boxes (where a subgoal got stuck, paper IV-A
 //    step 4) that are not part of the World.
 //
 // The spaces only read the World; they hold a reference to it, so it must outlive them.

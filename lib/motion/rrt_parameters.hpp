@@ -1,4 +1,4 @@
-// Every constant of the Bi-RRT primitive (SPEC.md section 3, paper ref. [26]) in one place.
+// Every constant of the Bi-RRT primitive (paper ref. [26]; docs/design.md) in one place.
 #pragma once
 
 #include <cstdint>
@@ -8,7 +8,7 @@ namespace segman {
 /// Parameters of one Bi-RRT (OMPL RRTConnect) query. Defaults are the reference values for a pick
 /// path; `object_path(level)` gives the reference values for the object-as-agent path.
 struct RrtParameters {
-  // ---- Reference constants (SPEC.md section 3, *ref*). ----
+  // ---- Reference constants (*ref*, docs/design.md). ----
   /// RRTConnect range of pick paths (agent space): 0.03 m.
   static constexpr double kPickPathRange = 0.03;
   /// RRTConnect range of object paths on granularity level 0: 0.03 m ...

@@ -1,4 +1,4 @@
-// The no-penetration constraint of the trajectory optimization (SPEC.md: stableOn / collisions):
+// The no-penetration constraint of the trajectory optimization (paper: stableOn / collisions):
 // what moves along a trajectory, its smooth clearance to the world with gradients, and the dense
 // check that decides whether a motion really is collision-free.
 #pragma once

@@ -1,4 +1,4 @@
-// Grasp geometry (SPEC.md grasp model, touch): agent positions that touch a body, used as
+// Grasp geometry (the paper's grasp model, touch): agent positions that touch a body, used as
 // initial guesses of the pick and pick-and-place problems.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Every constant of the k-order trajectory optimization primitive (SPEC.md section 3, paper eq. 1)
+// Every constant of the k-order trajectory optimization primitive (paper eq. 1; docs/design.md)
 // in one place: cost weights, constraint margins, solver settings and the dense verdict.
 #pragma once
 

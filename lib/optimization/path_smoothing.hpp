@@ -1,4 +1,4 @@
-// Smoothing of a Bi-RRT path (SPEC.md section 3: "every RRT path is then smoothed by a short
+// Smoothing of a Bi-RRT path (docs/design.md "Primitives"; *ref*: "every RRT path is then smoothed by a short
 // k-order optimization seeded with the waypoints"): the k-order cost between fixed endpoints with
 // the no-penetration constraint of the moving shape (agent disc, carried box, or a body alone).
 //

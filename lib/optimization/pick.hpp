@@ -1,4 +1,4 @@
-// The pick problem (SPEC.md section 3): a grasp configuration of an object, i.e. one agent
+// The pick problem (docs/design.md, "Primitives"): a grasp configuration of an object, i.e. one agent
 // position that touches the object (touch) and penetrates nothing (collisions). One phase of
 // the k-order program with a single step, restarted from random initial states.
 #pragma once

@@ -1,4 +1,4 @@
-// The pick-and-place problem (SPEC.md section 3, paper eq. 1 and Algorithm 1 line 5): two phases
+// The pick-and-place problem (paper eq. 1 and Algorithm 1 line 5): two phases
 // of `slices` steps in one k-order trajectory x_0..x_{2S}:
 //   phase 1 (t = 1..S):   the agent reaches the object, which stays where it is and is an
 //                         obstacle; touch(agent, object) at the grasp step S;

@@ -1,4 +1,4 @@
-// Diagnostic planners: test doubles for the benchmark runner's isolation (issue 5). Each one
+// Diagnostic planners: test doubles for the benchmark runner's isolation (README, "Isolation"). Each one
 // misbehaves in exactly one documented way so that the runner's statuses (crashed, timeout,
 // failed, invalid) can be exercised end to end. None of them plans: they never return a valid
 // plan. They are registered hidden (planner_registry.cpp): usable by name, never listed and never

@@ -1,4 +1,4 @@
-// Every constant of the SeGMan planner (paper IV-A, IV-B; SPEC.md sections 4 and 5) in one place.
+// Every constant of the SeGMan planner (paper IV-A, IV-B; docs/design.md) in one place.
 // The primitives keep their own parameter structs (RrtParameters, KomoParameters,
 // Phase2Parameters); this struct holds them plus the constants of the planner's own loops.
 #pragma once
@@ -48,7 +48,7 @@ struct SegmanParameters {
   /// limit"; *ref* K = 3-4 grasp tries).
   int pick_plan_trials = 4;
   /// Side of the square blocker put where the goal object got stuck at the last granularity
-  /// level, so that the next object path takes another route (SPEC.md section 4 step 4), metres.
+  /// level, so that the next object path takes another route (paper IV-A, granularity), metres.
   double stuck_blocker_side = 0.2;
   /// A failed pick-and-place is retried from every free grasp side of the goal object reached by
   /// a Bi-RRT transit; grasps closer than this to the agent are the one just tried, metres.

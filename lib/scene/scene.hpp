@@ -1,4 +1,4 @@
-// The task description: a 2D world seen from above (SPEC.md section 1).
+// The task description: a 2D world seen from above (docs/design.md, "The problem").
 //
 // Everything is in metres, world frame, axis-aligned (none of the 15 tasks rotates a body).
 // This is plain data; loading/saving lives in scene_json.hpp, the rai importer in rai_import.hpp.

@@ -37,7 +37,7 @@ b2Body* add_body(b2World& world, b2BodyType type, const b2Vec2& position) {
   b2BodyDef def;
   def.type = type;
   def.position = position;
-  def.fixedRotation = true;  // no task rotates a body (SPEC.md section 1)
+  def.fixedRotation = true;  // no task rotates a body (docs/design.md)
   return world.CreateBody(&def);
 }
 

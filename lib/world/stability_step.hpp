@@ -1,4 +1,4 @@
-// The stability test of a release (issue 2; the paper's stableOn): build a dynamic copy of the
+// The stability test of a release (docs/design.md "The world model"; the paper's stableOn): build a dynamic copy of the
 // scene at a configuration and let Box2D take one step. Bodies that overlap anything are pushed
 // apart by its position solver; bodies that merely touch stay where they are.
 #pragma once

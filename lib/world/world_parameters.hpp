@@ -1,6 +1,6 @@
 // The numerical settings of the collision world, in one place. None of them comes from the paper:
 // they are tolerances of the float geometry of Box2D and the settings of the one-step stability
-// test that issue 2 defines ("a Box2D step with the objects dynamic moves nothing by > 1 mm").
+// test of docs/design.md, "The world model" ("a Box2D step with the objects dynamic moves nothing by > 1 mm").
 #pragma once
 
 namespace segman {

@@ -1,4 +1,4 @@
-// Micro-benchmark of the collision world's hot queries (issue 2: "the median cost of a single
+// Micro-benchmark of the collision world's hot queries (target: "the median cost of a single
 // agent-position collision query on the Maze Hard scene; target <= 2 us").
 //
 //   build/bench_collision_query [repetitions=25] [scene=scenes/maze.json] [queries=100000]

@@ -1,4 +1,4 @@
-// Micro-benchmark of the pick-and-place primitive (issue 3): wall time of one k-order
+// Micro-benchmark of the pick-and-place primitive: wall time of one k-order
 // pick-and-place (NLopt SLSQP) on Corner, the process's peak memory, and how reliably it follows
 // Bi-RRT object paths subgoal by subgoal as Phase I (Algorithm 1) does.
 //
@@ -11,7 +11,7 @@
 //                   the free subgoal (1.1, -1.6), 0.5 m along the bottom wall: the target case.
 //      holding    : the agent already touches the object's left side (1.25, -1.6), as after a
 //                   previous pick-and-place, and carries it 0.5 m diagonally to (1.25, -1.25).
-//    Target (issue 3): median <= 20 ms for from-start.
+//    Target: median <= 20 ms for from-start.
 // 2. Path following on Corner and Maze Hard: the object-as-agent Bi-RRT path of the goal object
 //    to the goal (RrtParameters::object_path(0), seeds 1..path-seeds, waypoints ~3 cm apart) is
 //    followed with subgoals `stride` waypoints apart (stride 3, 8 and the whole path), each

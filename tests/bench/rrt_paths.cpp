@@ -1,4 +1,4 @@
-// Micro-benchmark of the Bi-RRT primitive (issue 3): wall time of one query over many seeds in
+// Micro-benchmark of the Bi-RRT primitive: wall time of one query over many seeds in
 // Maze Hard, and the peak memory of the process running it.
 //
 //   build/bench_rrt_paths [runs=25] [scene=scenes/maze.json]
@@ -10,7 +10,7 @@
 //                       the connection a pick plan makes.
 //   object-to-goal    : object-as-agent path of the goal object from (1.5, -0.5) to the goal.
 // Each query runs in a forked child so that its peak RSS (getrusage ru_maxrss) is its own.
-// Targets (issue 3): median <= 10 ms for agent-across-maze and object-to-goal.
+// Targets: median <= 10 ms for agent-across-maze and object-to-goal.
 #include "motion/bi_rrt.hpp"
 #include "plan/polyline.hpp"
 #include "scene/scene_json.hpp"

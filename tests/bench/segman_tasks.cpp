@@ -6,7 +6,7 @@
 //                            [--no-merge]   (the plans as Phase I/II made them, see
 //                                            SegmanParameters::merge_pick_and_places)
 //
-// Default: the 7 with-obstacle tasks (issue 6), seeds 1-10, 120 s per run. Wall time, one run
+// Default: the 7 with-obstacle tasks, seeds 1-10, 120 s per run. Wall time, one run
 // at a time; the shared 2-core machine makes the absolute figures noisy.
 #include "plan/validator.hpp"
 #include "planner/segman_planner.hpp"

@@ -1,4 +1,4 @@
-// Isolation (issue 5): a crash, a hang and a failure are each recorded with their status while the
+// Isolation: a crash, a hang and a failure are each recorded with their status while the
 // other runs complete; the hang is cut at its timeout, as measured by the runner's own clock.
 // End to end through the built segman_bench, on the small Corner scene.
 #include "bench_process.hpp"

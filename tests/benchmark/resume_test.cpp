@@ -1,4 +1,4 @@
-// Resume after an interruption yields exactly the expected rows, none duplicated (issue 5).
+// Resume after an interruption yields exactly the expected rows, none duplicated .
 #include "bench_process.hpp"
 
 #include "benchmark/run_record.hpp"

@@ -1,4 +1,4 @@
-// The baselines of Table I (issue 8) end to end: each solves Corner for a fixed seed with a plan
+// The baselines of Table I end to end: each solves Corner for a fixed seed with a plan
 // the independent validator accepts; H-MaP uses every waypoint of its object paths.
 #include "plan/plan_json.hpp"
 #include "planner/baselines/hmap_planner.hpp"

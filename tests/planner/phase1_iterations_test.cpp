@@ -1,4 +1,4 @@
-// Phase I's outer iterations (HybridManipulation::run, SPEC.md section 4 step 4) on a goal the
+// Phase I's outer iterations (HybridManipulation::run, paper IV-A) on a goal the
 // object can reach but the agent cannot carry it to: how many object paths each iteration plans.
 #include "planner/manipulation_state.hpp"
 #include "planner/phase1/hybrid_manipulation.hpp"

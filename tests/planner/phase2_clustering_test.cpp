@@ -1,4 +1,4 @@
-// Path-segment clustering and subset scores S_o (paper IV-B.2, SPEC.md section 5).
+// Path-segment clustering and subset scores S_o (paper IV-B.2).
 #include "planner/phase2/object_set_clustering.hpp"
 #include "planner/phase2/subset_scores.hpp"
 

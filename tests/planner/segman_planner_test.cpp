@@ -1,4 +1,4 @@
-// SeGMan end to end (issue 4): Phase I on no-obstacle tasks, every plan replayed by the
+// SeGMan end to end: Phase I on no-obstacle tasks, every plan replayed by the
 // independent validator; the same seed gives the same plan; a task that cannot be solved fails
 // cleanly before its deadline.
 #include "plan/plan_json.hpp"

@@ -103,7 +103,7 @@ TEST_CASE("every committed scene is collision-free in its initial state", "[worl
     if (entry.path().extension() != ".json" || entry.path().filename() == "index.json") continue;
     CAPTURE(entry.path().string());
     CHECK_NOTHROW(load_task_scene(entry.path()));
-    // And at rest: a Box2D step pushes nothing (issue 2's stability test).
+    // And at rest: a Box2D step pushes nothing (the release stability test).
     const Scene scene = load_scene(entry.path());
     CHECK(World(scene).release_motion(scene.initial_configuration()) < 1e-6);
     ++scenes;

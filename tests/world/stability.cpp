@@ -1,4 +1,4 @@
-// World::is_stable / release_motion: one Box2D step of a dynamic copy (issue 2: "after a release,
+// World::is_stable / release_motion: one Box2D step of a dynamic copy (docs/design.md: "after a release,
 // nothing overlaps, so a Box2D step with the objects dynamic moves nothing by more than 1 mm").
 #include "world_test_support.hpp"
 #include "world/stability_step.hpp"

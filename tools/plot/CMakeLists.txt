@@ -1,4 +1,4 @@
-# The off-screen renderer (issue 7): segman_plot_lib holds every picture (scenes and plans like
+# The off-screen renderer: segman_plot_lib holds every picture (scenes and plans like
 # the paper's Fig. 6, the montage, LOG and forest pictures, result charts) so that segman_bench
 # can call it; build/segman_plot is its command line; build/bench_plot times it.
 # OSMesa (Mesa's software OpenGL) draws without a display; libpng writes the files; FreeType

@@ -1,4 +1,4 @@
-// The H-MaP baseline of Table I (Cicek et al. 2024, paper ref. [2]; SPEC.md section 6): the same
+// The H-MaP baseline of Table I (Cicek et al. 2024, paper ref. [2]; docs/design.md): the same
 // sampling-based waypoint generation as SeGMan's Phase I, but every waypoint of the goal
 // object's path is a subgoal, in order (no adaptive selection, no step doubling), and a simple
 // obstacle-relocation strategy instead of Phase II.

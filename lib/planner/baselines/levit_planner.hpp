@@ -1,5 +1,5 @@
 // The two variants of Levit, Ortiz-Haro and Toussaint, "Solving sequential manipulation puzzles
-// by finding easier subproblems" (ICRA 2024, paper ref. [1]; SPEC.md section 6) that Table I
+// by finding easier subproblems" (ICRA 2024, paper ref. [1]; docs/design.md) that Table I
 // compares with: a forward search over sequences of pick-and-place subproblems. No code of [1]
 // is public (the SeGMan paper re-implemented two variations); this is a third re-implementation
 // on this project's primitives, with every choice where the papers are silent stated here and in

@@ -1,5 +1,5 @@
-// SeGMan Phase I: hybrid manipulation with adaptive subgoal selection (paper IV-A, SPEC.md
-// section 4). From a state, bring the goal object to the goal:
+// SeGMan Phase I: hybrid manipulation with adaptive subgoal selection (paper IV-A, docs/design.md
+// "Phase I"). From a state, bring the goal object to the goal:
 //   1. pick plan for the goal object (pick problem + Bi-RRT);                  [IV-A.1]
 //   2. object path X_aux by Bi-RRT in the object-as-agent space;               [IV-A.2]
 //   3. follow it with Algorithm 1, one pick-and-place per selected subgoal;    [Alg. 1]

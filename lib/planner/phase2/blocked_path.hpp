@@ -2,7 +2,7 @@
 // forward search asks about it:
 //   preliminary elimination (IV-B.2): would the path exist if the objects of o_set were deleted?
 //   termination (IV-B.1): does a node's configuration x have the path?
-// The path is the one Phase I found blocked (paper IV-A.1, IV-A.2; SPEC.md sections 4-5):
+// The path is the one Phase I found blocked (paper IV-A.1, IV-A.2):
 //   type 0: the agent cannot reach the goal object (no pick plan);
 //   type 1: the goal object has no path to the goal in the object-as-agent space.
 #pragma once
@@ -69,7 +69,7 @@ PickPlan find_pick_plan_if_approachable(const World& world, const Vec2& agent, i
                                         const SegmanParameters& params, std::mt19937_64& rng,
                                         const Deadline& deadline);
 
-/// The parameters of a reachability pick plan in Phase II (SPEC.md section 5, *ref*
+/// The parameters of a reachability pick plan in Phase II (*ref*
 /// is_reachable): the planner's, with Phase2Parameters::reach_grasp_trials grasps of
 /// reach_rrt_tries Bi-RRT restarts each.
 SegmanParameters reachability_parameters(const SegmanParameters& params);

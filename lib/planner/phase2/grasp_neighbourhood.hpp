@@ -1,6 +1,6 @@
 // The grasp neighbourhood of a body: where the agent's disc overlaps it. A Bi-RRT of the agent
 // into that neighbourhood is the cheap question behind "can the agent reach this object?"
-// (SPEC.md section 5: type-0 preliminary elimination with the goal object passable, and the
+// (docs/design.md "Phase II": type-0 preliminary elimination with the goal object passable, and the
 // necessary condition Phase II checks before paying for a pick plan).
 //
 // A path enters the neighbourhood through its boundary, where the disc touches the body without

@@ -1,4 +1,4 @@
-// Local occupancy grids (LOG, paper IV-B.3, Fig. 5; SPEC.md section 5): the picture of the
+// Local occupancy grids (LOG, paper IV-B.3, Fig. 5; docs/design.md): the picture of the
 // neighbourhood of an obstacle that scores configurations (S_x) and proposes subgoals.
 //
 // The reference renders the LOG with a 30 x 30 px top-down camera and counts coloured pixels.
@@ -132,7 +132,7 @@ LocalOccupancyGrid make_local_occupancy_grid(const Scene& scene, const Configura
                                              const Vec2& centre, const LogBlueRegion& blue,
                                              const Phase2Parameters& params, BodyMask exclude = 0);
 
-/// S_x of a node (SPEC.md section 5): the configuration scores of the LOGs around the initial
+/// S_x of a node (paper IV-B.3): the configuration scores of the LOGs around the initial
 /// positions of the objects of o_set, summed and divided by |o_set| (= logs.size()).
 double object_set_configuration_score(const std::vector<LocalOccupancyGrid>& logs);
 

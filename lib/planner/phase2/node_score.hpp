@@ -1,4 +1,4 @@
-// Node selection (paper IV-B.4, eq. 2; SPEC.md section 5 "Node selection"): the score that picks
+// Node selection (paper IV-B.4, eq. 2; docs/design.md "Phase II"): the score that picks
 // which node n = (x, o_set) of the whole forest is expanded next.
 //
 // Both scores are pure functions of a few per-node statistics, gathered in NodeStats by the

@@ -1,5 +1,5 @@
 // Clustering of the surviving obstacle subsets by the similarity of their paths (paper IV-B.2,
-// Fig. 4; SPEC.md section 5 "Clustering").
+// Fig. 4; docs/design.md "Phase II").
 //
 // Each subset o_set that survived preliminary elimination comes with the path found with o_set
 // removed. Supersets of the critical subset follow nearly the same path, but Bi-RRT adds noise,

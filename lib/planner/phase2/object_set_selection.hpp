@@ -1,4 +1,4 @@
-// Object set generation (paper IV-B.2, SPEC.md section 5): which obstacle subsets get a tree in
+// Object set generation (paper IV-B.2): which obstacle subsets get a tree in
 // the forest, and their subset scores S_o.
 //
 // Subsets come smallest first from ObjectSubsetGenerator, one at a time; each goes through

@@ -1,4 +1,4 @@
-// Object set generation (paper IV-B.2, SPEC.md section 5 "Subset generation"): the non-empty
+// Object set generation (paper IV-B.2, "Subset generation"): the non-empty
 // subsets o_set of the movable obstacles O, smallest first, produced one at a time.
 //
 // The search only needs the first few subsets that survive preliminary elimination (y per

@@ -1,5 +1,5 @@
-// SeGMan Phase II: guided forward search for obstacle removal (paper IV-B, Fig. 2; SPEC.md
-// section 5). Phase I hands over when it is blocked (type 0: the agent cannot reach the goal
+// SeGMan Phase II: guided forward search for obstacle removal (paper IV-B, Fig. 2; docs/design.md
+// "Phase II"). Phase I hands over when it is blocked (type 0: the agent cannot reach the goal
 // object; type 1: the goal object has no path to the goal) and movable obstacles exist.
 //
 // The search runs over a forest, one tree per obstacle subset o_set (IV-B.1); a node is

@@ -1,5 +1,5 @@
 // Every constant of SeGMan's Phase II, the guided forward search for obstacle removal (paper
-// section IV-B, SPEC.md section 5), in one place.
+// section IV-B, docs/design.md), in one place.
 //
 // Defaults are the values of the public reference implementation (*ref*, the Python code that
 // produced Table I); where the paper names a constant the reference does not have (alpha, gamma of
@@ -25,7 +25,7 @@ enum class DistanceNormalisation {
 /// Which node score the forest search ranks nodes by (paper IV-B.4).
 enum class NodeScoreVariant {
   /// *ref* node_score: (S_x * sqrt(w_o) * m)^2 + c0 * sqrt(1 / V_n), m = 1 + number of the other
-  /// objects of o_set reachable. This produced Table I (SPEC.md: "*ref* ... produced Table I").
+  /// objects of o_set reachable. This produced Table I.
   Reference,
   /// Paper eq. 2: alpha * sqrt(1/V_n) + gamma^V_n * (|C_i| / max_k |C_k|) * ((1/|o_set|) S_r S_x)^2.
   Paper,
@@ -115,7 +115,7 @@ struct Phase2Parameters {
   double log_camera_focal_length = 1.0; ///< rai focalLength, relative to the image height
   /// Score of one green (free) cell of the reference image (*ref* scene_score: +0.0022 per pixel).
   double green_score_per_cell = 0.0022;
-  /// Area of that cell (SPEC.md: "w = 0.0022 per 0.0107 m^2 cell"; (3.1/30)^2 = 0.010678).
+  /// Area of that cell (*ref*: "w = 0.0022 per 0.0107 m^2 cell"; (3.1/30)^2 = 0.010678).
   double log_cell_area = 0.0107;
   /// Blue cells count this many times a green one (paper IV-B.3 "weighted twice as much";
   /// *ref* 0.0044 per blue pixel).

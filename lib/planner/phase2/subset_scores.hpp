@@ -1,4 +1,4 @@
-// Subset scores S_o (SPEC.md section 5 "Subset score", *ref* weight_collision_pairs and
+// Subset scores S_o (docs/design.md "Phase II", *ref* weight_collision_pairs and
 // select_node): the prior of each obstacle subset's tree in the node score.
 //
 // The paper (IV-B.4) wants small subsets in large clusters first: "the score is inversely

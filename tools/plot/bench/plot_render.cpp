@@ -1,4 +1,4 @@
-// bench_plot: how long the pictures take (issue 7: "rendering a picture costs well under a
+// bench_plot: how long the pictures take (target: "rendering a picture costs well under a
 // second"). For each kind of picture: the median and the worst of `repeats` renders, each from
 // data to PNG file (layout, OSMesa rasterisation with supersampling, text, PNG encoding), with
 // one Renderer reused as segman_bench's plots/ does; plus the cost of creating the Renderer.
