@@ -29,6 +29,19 @@ find_package(Freetype REQUIRED)  # plot text (DejaVu Sans)
 
 add_compile_options(-Wall -Wextra)
 
+# libFuzzer harnesses of the input readers (tests/fuzz, docs/testing.md "Fuzzing"): clang only,
+# every library instrumented for coverage, ASan and UBSan, at -O1 like the sanitizer build;
+# build the targets `fuzz` names.
+option(SEGMAN_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
+if(SEGMAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SEGMAN_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The directory the committed scenes live in: the app resolves `--scene corner` against it.
 set(SEGMAN_SCENES_DIR ${CMAKE_SOURCE_DIR}/scenes)
 

@@ -52,3 +52,7 @@ foreach(source ${bench_sources})
   target_include_directories(bench_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(bench_${name} PRIVATE ${bench_links})
 endforeach()
+
+if(SEGMAN_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -14,6 +14,8 @@ packages=(
   libpng-dev libosmesa6-dev
   # Text in the plots: DejaVu Sans through FreeType.
   libfreetype-dev fonts-dejavu-core
+  # The libFuzzer harnesses (docs/testing.md, "Fuzzing"): clang 14 and its sanitizer runtimes.
+  clang libclang-rt-14-dev
 )
 
 if [ "$(id -u)" -eq 0 ]; then
