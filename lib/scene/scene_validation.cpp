@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 namespace segman {
 namespace {
@@ -14,6 +15,38 @@ std::string format_number(double x) {
   std::ostringstream os;
   os << x;
   return os.str();
+}
+
+/// Whether `text` is well-formed UTF-8 (no overlong form, surrogate or code point past U+10FFFF):
+/// the only text a JSON scene can hold. Names from a rai file are raw bytes until checked here.
+bool valid_utf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t n = 0;
+    char32_t code = 0, least = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      n = 1, code = c & 0x1F, least = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      n = 2, code = c & 0x0F, least = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      n = 3, code = c & 0x07, least = 0x10000;
+    } else {
+      return false;
+    }
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (i + k >= text.size()) return false;
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xC0) != 0x80) return false;
+      code = (code << 6) | (next & 0x3F);
+    }
+    if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += n + 1;
+  }
+  return true;
 }
 
 /// Applies the rules to one scene; `file` and `limits` are shared by every check.
@@ -60,6 +93,11 @@ class SceneValidator {
 
   void check_name(const std::string& name, const std::string& field) const {
     if (name.empty()) fail(field, "empty name");
+    check_text(name, field);
+  }
+
+  void check_text(const std::string& text, const std::string& field) const {
+    if (!valid_utf8(text)) fail(field, "not valid UTF-8: " + quote(text));
   }
 
   /// A box given in world coordinates: numbers, extents, corner radius, inside the arena.
@@ -111,6 +149,9 @@ class SceneValidator {
 
   void check_metadata(const Scene& scene) const {
     if (scene.task.empty()) fail("task", "empty task name");
+    check_text(scene.task, "task");
+    check_text(scene.paper_name, "paper_name");
+    check_text(scene.source, "source");
     if (scene.category != "no-obstacle" && scene.category != "with-obstacle")
       fail("category", "must be \"no-obstacle\" or \"with-obstacle\", got " +
                            quote(scene.category));

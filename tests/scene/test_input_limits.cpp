@@ -89,3 +89,21 @@ TEST_CASE("wall, body and part caps: at the cap a scene passes, one more is name
   REQUIRE_THROWS_WITH(validate_scene(scene, "minimal.json", limits),
                       Contains("bodies: 3 body parts, more than the 2 a scene may have"));
 }
+
+TEST_CASE("scene text must be UTF-8: a JSON scene cannot hold anything else", "[scene][limits]") {
+  // A rai frame name is raw bytes; saving such a scene made the JSON writer throw (fuzz_rai).
+  Scene scene = load_scene(test::test_data("scene/minimal.json"));
+  const std::string first_wall = scene.walls.at(0).name;
+  for (const char* good : {"caf\xC3\xA9", "\xE2\x82\xAC", "\xF0\x9F\x98\x80"}) {
+    scene.walls[0].name = good;
+    CHECK_NOTHROW(validate_scene(scene, "s.json"));
+  }
+  // A lone continuation byte, a truncated sequence, an overlong '/', a surrogate, past U+10FFFF.
+  for (const char* bad : {"w\x90", "w\xC3", "\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80"}) {
+    scene.walls[0].name = bad;
+    REQUIRE_THROWS_WITH(validate_scene(scene, "s.json"), Contains("s.json: walls[0].name: not valid UTF-8: '"));
+  }
+  scene.walls[0].name = first_wall;
+  scene.paper_name = "Maze \xFF";
+  REQUIRE_THROWS_WITH(validate_scene(scene, "s.json"), "s.json: paper_name: not valid UTF-8: 'Maze \\xff'");
+}
