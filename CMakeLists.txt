@@ -29,6 +29,20 @@ find_package(Freetype REQUIRED)  # plot text (DejaVu Sans)
 
 add_compile_options(-Wall -Wextra)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer (docs/testing.md, "Sanitizers"): every UB report
+# is fatal (-fno-sanitize-recover), so a test or a protocol run cannot pass over one. -O1 keeps
+# the protocol's planning times within its cutoffs under the sanitizers' slowdown.
+option(SEGMAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The micro-benchmarks (build/bench_*) time things; the sanitizer build has no use for them.
+option(SEGMAN_MICROBENCHMARKS "Build the micro-benchmarks (tests/bench, tools/plot/bench)" ON)
+if(SEGMAN_SANITIZE)
+  set(segman_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_compile_options(${segman_sanitizers} -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(${segman_sanitizers})
+  # Tests whose bounds the sanitizers' overhead moves (memory, not time) read this.
+  add_compile_definitions(SEGMAN_SANITIZE=1)
+endif()
+
 # libFuzzer harnesses of the input readers (tests/fuzz, docs/testing.md "Fuzzing"): clang only,
 # every library instrumented for coverage, ASan and UBSan, at -O1 like the sanitizer build;
 # build the targets `fuzz` names.
@@ -46,8 +60,38 @@ endif()
 set(SEGMAN_SCENES_DIR ${CMAKE_SOURCE_DIR}/scenes)
 
 add_subdirectory(lib)
+if(SEGMAN_SANITIZE)
+  # CGAL's own Arrangement_2 iterators (Arrangement_2_iterators.h, reached through Polygon_set_2)
+  # cast a base-class pointer down to a type that is not the object's dynamic type, a pattern
+  # CGAL relies on: UBSan's vptr check reports it on every Phase II run. Only this file includes
+  # CGAL, so only it goes without that one check; every other UBSan check stays on here too.
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/planner/phase2/local_occupancy_grid.cpp
+                              DIRECTORY ${CMAKE_SOURCE_DIR}/lib/planner
+                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 add_subdirectory(tools/plot)  # before app/: segman_bench draws its own plots
 add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)
+
+if(SEGMAN_SANITIZE)
+  # Every executable carries the sanitizers' default options (tools/sanitize/default_options.cpp):
+  # fatal first report, leak check with the committed suppressions.
+  function(segman_add_sanitizer_defaults dir)
+    get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(target ${targets})
+      get_target_property(type ${target} TYPE)
+      if(type STREQUAL "EXECUTABLE")
+        target_sources(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tools/sanitize/default_options.cpp)
+        target_compile_definitions(${target} PRIVATE
+          SEGMAN_LSAN_SUPPRESSIONS="${CMAKE_SOURCE_DIR}/tools/sanitize/lsan.supp")
+      endif()
+    endforeach()
+    get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+    foreach(subdir ${subdirs})
+      segman_add_sanitizer_defaults(${subdir})
+    endforeach()
+  endfunction()
+  segman_add_sanitizer_defaults(${CMAKE_SOURCE_DIR})
+endif()

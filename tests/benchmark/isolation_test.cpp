@@ -7,10 +7,25 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <map>
+#include <string>
 
 using namespace segman::benchmark;
 using namespace segman::benchmark::testing;
+
+namespace {
+
+/// The peak memory a run that plans nothing stays under. In the sanitizer build every process
+/// also carries ASan's shadow memory and allocator state (docs/testing.md, "Sanitizers"): there
+/// diag-fail peaked at 143.5 MiB where Release needs under 128, and diag-oom at 390 MiB.
+#ifdef SEGMAN_SANITIZE
+constexpr double kIdleRunMiB = 256.0;
+#else
+constexpr double kIdleRunMiB = 128.0;
+#endif
+
+}  // namespace
 
 TEST_CASE("isolation: crash, hang, failure and invalid plan each get their status", "[benchmark]") {
   TempDir tmp;
@@ -59,6 +74,13 @@ TEST_CASE("isolation: crash, hang, failure and invalid plan each get their statu
 }
 
 TEST_CASE("isolation: out of memory is a crash with its peak memory recorded", "[benchmark]") {
+#ifdef SEGMAN_SANITIZE
+  // ASan reports diag-oom's out-of-memory, on purpose here: into the run's own log, not where a
+  // CI collects the reports that must not happen (ASAN_OPTIONS=log_path=..., .ci/run).
+  const char* options = std::getenv("ASAN_OPTIONS");
+  const std::string to_stderr = std::string(options ? options : "") + ":log_path=stderr";
+  setenv("ASAN_OPTIONS", to_stderr.c_str(), 1);
+#endif
   TempDir tmp;
   const fs::path out = tmp / "run";
   const BenchResult result = run_bench({"--tasks", "corner", "--planner", "diag-oom,diag-fail",
@@ -71,10 +93,10 @@ TEST_CASE("isolation: out of memory is a crash with its peak memory recorded", "
   CHECK(records[0].run.planner == "diag-oom");
   CHECK(records[0].status == RunStatus::Crashed);
   // diag-oom caps itself at +256 MiB of address space and touches what it gets.
-  CHECK(records[0].peak_rss_mib > 128.0);
+  CHECK(records[0].peak_rss_mib > kIdleRunMiB);
   CHECK(records[0].peak_rss_mib < 1024.0);
   CHECK(records[1].status == RunStatus::Failed);
-  CHECK(records[1].peak_rss_mib < 128.0);
+  CHECK(records[1].peak_rss_mib < kIdleRunMiB);
 }
 
 TEST_CASE("single run: one line and the exit code of the verdict", "[benchmark]") {

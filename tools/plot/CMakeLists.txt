@@ -20,6 +20,8 @@ add_executable(segman_plot cli/segman_plot.cpp)
 target_link_libraries(segman_plot PRIVATE segman_plot_lib CLI11::CLI11)
 
 # A micro-benchmark like tests/bench/ (which links only lib/): built, never run by ctest.
-add_executable(bench_plot bench/plot_render.cpp)
-target_link_libraries(bench_plot PRIVATE segman_plot_lib)
-target_compile_definitions(bench_plot PRIVATE SEGMAN_BENCH_SCENES_DIR="${SEGMAN_SCENES_DIR}")
+if(SEGMAN_MICROBENCHMARKS)
+  add_executable(bench_plot bench/plot_render.cpp)
+  target_link_libraries(bench_plot PRIVATE segman_plot_lib)
+  target_compile_definitions(bench_plot PRIVATE SEGMAN_BENCH_SCENES_DIR="${SEGMAN_SCENES_DIR}")
+endif()
