@@ -1,6 +1,7 @@
-// The benchmark protocol: `--all | --tasks a,b | --filter REGEX | --resume DIR`, over the 15
-// tasks or a generated suite (`--suite DIR`), with --repeats, --jobs, --out, --shard (and the
-// shared --seed, --timeout, --planner), and the `table DIR...` subcommand. Parsing and selection only; the protocol lives in lib/benchmark.
+// The benchmark protocol (docs/design.md): `--all | --tasks a,b | --filter REGEX | --resume DIR`,
+// over the 15 tasks or a generated suite (`--suite DIR`), with --repeats, --jobs, --out, --shard
+// (and the shared --seed, --timeout, --planner), and the `table DIR...` subcommand. Parsing and
+// selection only; the protocol lives in lib/benchmark.
 #include "benchmark/child_process.hpp"
 #include "benchmark/protocol.hpp"
 #include "benchmark/protocol_parameters.hpp"
@@ -70,14 +71,14 @@ std::vector<benchmark::ProtocolConfig::Task> select_tasks(const ProtocolOptions&
     try {
       pattern = std::regex(o.filter, std::regex::ECMAScript);
     } catch (const std::regex_error& e) {
-      throw InputError("--filter", "", "'" + o.filter + "' is not a valid regular expression");
+      throw InputError("--filter", "", quote(o.filter) + " is not a valid regular expression");
     }
     for (const auto& task : catalogue.tasks)
       if (std::regex_search(task, pattern)) names.push_back(task);
-    if (names.empty()) throw InputError("--filter", "", "'" + o.filter + "' matches no task");
+    if (names.empty()) throw InputError("--filter", "", quote(o.filter) + " matches no task");
   } else {
     names = catalogue.tasks;  // --all, or a --suite alone
-    if (names.empty()) throw InputError(o.suite.empty() ? "--all" : o.suite, "", "the catalogue lists no task");
+    if (names.empty()) throw InputError(o.suite.empty() ? "--all" : quote(o.suite), "", "the catalogue lists no task");
   }
   std::vector<benchmark::ProtocolConfig::Task> tasks;
   for (const auto& name : names) {

@@ -50,7 +50,7 @@ fs::path resolve_scene(const std::string& name_or_file, const std::string& optio
   std::string known;
   for (std::size_t i = 0; i < names.size() && i < 20; ++i) known += (i ? ", " : "") + names[i];
   if (names.size() > 20) known += fmt::format(", ... ({} in all)", names.size());
-  throw InputError(option, "", "unknown task '" + name_or_file + "' (known: " + known + ")");
+  throw InputError(option, "", "unknown task " + quote(name_or_file) + " (known: " + known + ")");
 }
 
 }  // namespace segman::app

@@ -21,16 +21,21 @@ std::unique_ptr<Planner> make_planner(const std::string& name) {
     known += n;
   }
   throw InputError("--planner", "",
-                   "unknown planner '" + name + "' (" +
+                   "unknown planner " + quote(name) + " (" +
                        (known.empty() ? std::string("no planner is registered yet")
                                       : "registered: " + known) +
                        ")");
 }
 
 PlanVerdict judge_claimed_plan(const Scene& scene, const Plan& plan) {
-  const ValidationResult validation = validate_plan(scene, plan);
   PlanVerdict verdict;
   verdict.pnp = plan.pnp_count();
+  if (const auto mismatch = task_mismatch(scene, plan)) {
+    verdict.status = RunStatus::Invalid;
+    verdict.reason = "plan rejected: " + *mismatch;
+    return verdict;
+  }
+  const ValidationResult validation = validate_plan(scene, plan);
   if (validation.valid) {
     verdict.status = RunStatus::Solved;
   } else {

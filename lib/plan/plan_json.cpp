@@ -4,6 +4,7 @@
 #include "scene/input_error.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <stdexcept>
 #include <utility>
@@ -31,11 +32,19 @@ constexpr const char* kAgentPath = "agent_path";
 constexpr const char* kTransit = "transit";
 constexpr const char* kTransfer = "transfer";
 
+std::string format_metres(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g m", x);
+  return buffer;
+}
+
 std::string indexed(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
-std::string member_path(const std::string& path, const char* name) {
-  return path.empty() ? std::string(name) : path + "." + name;
+/// The JSON path of member `name` of the object at `path`; the name may be the user's (an
+/// unknown key).
+std::string member_path(const std::string& path, const std::string& name) {
+  return path.empty() ? printable(name) : path + "." + printable(name);
 }
 
 /// Reads one plan document, naming `file` and the JSON path of the offending field on error.
@@ -49,7 +58,8 @@ class PlanReader {
                 {key::kFormatVersion, key::kTask, key::kPlanner, key::kSeed, key::kPlanningTime,
                  key::kPnpCount, key::kSegments});
     const json& version = member(root, "", key::kFormatVersion);
-    if (!version.is_number_integer() || version.get<std::int64_t>() != Plan::kFormatVersion)
+    expect_type(version.is_number_integer(), version, key::kFormatVersion, "an integer");
+    if (version.get<std::int64_t>() != Plan::kFormatVersion)
       fail(key::kFormatVersion, "unsupported format_version " + version.dump() + " (expected " +
                                     std::to_string(Plan::kFormatVersion) + ")");
     Plan plan;
@@ -61,9 +71,22 @@ class PlanReader {
 
     const json& segments = member(root, "", key::kSegments);
     expect_array(segments, key::kSegments);
+    if (segments.size() > Plan::kMaxSegments)
+      fail(key::kSegments, std::to_string(segments.size()) + " segments, more than the " +
+                               std::to_string(Plan::kMaxSegments) +
+                               " a plan may have (Plan::kMaxSegments)");
     plan.segments.reserve(segments.size());
-    for (std::size_t i = 0; i < segments.size(); ++i)
-      plan.segments.push_back(segment_of(segments[i], indexed(key::kSegments, i)));
+    double path_length = 0.0;
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      const std::string path = indexed(key::kSegments, i);
+      plan.segments.push_back(segment_of(segments[i], path));
+      const std::vector<Vec2>& points = plan.segments.back().agent_path;
+      for (std::size_t k = 1; k < points.size(); ++k) path_length += (points[k] - points[k - 1]).norm();
+      if (path_length > Plan::kMaxPathLength)
+        fail(member_path(path, key::kAgentPath),
+             "the agent path is longer than the " + format_metres(Plan::kMaxPathLength) +
+                 " a plan may have (Plan::kMaxPathLength)");
+    }
 
     // pnp_count is derived data written for human readers; a mismatch means the file was edited
     // inconsistently, which must not pass silently.
@@ -102,7 +125,7 @@ class PlanReader {
     for (const auto& item : object.items()) {
       bool known = false;
       for (const char* name : allowed) known = known || item.key() == name;
-      if (!known) fail(member_path(path, item.key().c_str()), "unknown key");
+      if (!known) fail(member_path(path, item.key()), "unknown key");
     }
   }
 
@@ -156,7 +179,7 @@ class PlanReader {
           point_of(member(value, path, key::kOffset), member_path(path, key::kOffset));
     } else {
       fail(kind_path,
-           "unknown segment kind \"" + kind + "\" (expected \"transit\" or \"transfer\")");
+           "unknown segment kind " + quote(kind) + " (expected \"transit\" or \"transfer\")");
     }
 
     const std::string agent_path = member_path(path, key::kAgentPath);

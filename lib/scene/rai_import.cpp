@@ -59,6 +59,7 @@ class SceneBuilder {
     floor_ = required_frame(options_.floor, "floor", "--floor");
     agent_ = required_frame(agent_name_, "agent", "--agent");
     goal_ = required_frame(goal_name_, "goal", "--goal");
+    find_joint_roots();
     read_arena(scene);
     read_agent(scene);
     read_goal(scene);
@@ -72,7 +73,7 @@ class SceneBuilder {
  private:
   [[noreturn]] void fail(int frame, const std::string& problem) const {
     const Frame& f = tree_.frames()[frame];
-    throw InputError(f.file, "frame '" + f.name + "'", problem);
+    throw InputError(f.file, "frame " + quote(f.name), problem);
   }
 
   static bool marked(const Frame& f, std::initializer_list<const char*> markers) {
@@ -92,7 +93,7 @@ class SceneBuilder {
       if (marked(f, markers)) found.push_back(f.name);
     if (found.size() > 1)
       throw InputError(file_, flag,
-                       "frames '" + found[0] + "' and '" + found[1] + "' both carry the " +
+                       "frames " + quote(found[0]) + " and " + quote(found[1]) + " both carry the " +
                            *markers.begin() + " marker (choose one with " + flag + ")");
     return found.empty() ? fallback : found.front();
   }
@@ -101,16 +102,37 @@ class SceneBuilder {
     const int index = tree_.find(name);
     if (index < 0)
       throw InputError(file_, std::string(role),
-                       "no frame named '" + name + "' (choose it with " + flag + ")");
+                       "no frame named " + quote(name) + " (choose it with " + flag + ")");
     return index;
   }
 
   /// The nearest frame on the path from `index` to the root (itself included) that moves: has a
   /// joint, or is the agent. -1 for static frames.
-  int joint_root(int index) const {
-    for (int f = index; f >= 0; f = tree_.frames()[f].parent)
-      if (!tree_.frames()[f].joint.empty() || f == agent_) return f;
-    return -1;
+  int joint_root(int index) const { return joint_roots_[index]; }
+
+  /// joint_root() of every frame, each chain walked once (the tree has no cycles).
+  void find_joint_roots() {
+    const auto& frames = tree_.frames();
+    constexpr int kUnknown = -2;
+    joint_roots_.assign(frames.size(), kUnknown);
+    std::vector<int> walk;
+    for (int start = 0; start < static_cast<int>(frames.size()); ++start) {
+      walk.clear();
+      int root = -1;
+      for (int f = start; f >= 0; f = frames[f].parent) {
+        if (joint_roots_[f] != kUnknown) {
+          root = joint_roots_[f];
+          break;
+        }
+        if (!frames[f].joint.empty() || f == agent_) {
+          root = f;
+          break;
+        }
+        walk.push_back(f);
+      }
+      for (const int f : walk) joint_roots_[f] = root;
+      if (root >= 0 && joint_roots_[root] == kUnknown) joint_roots_[root] = root;
+    }
   }
 
   /// Is frame `index` a contact shape that must appear in the 2D world?
@@ -119,7 +141,7 @@ class SceneBuilder {
     if (!f.contact) return false;
     const ShapeKind kind = shape_kind(f.shape);
     if (kind == ShapeKind::kUnsupported)
-      fail(index, "shape '" + f.shape + "' is not supported (ssBox, box, ssCylinder, cylinder)");
+      fail(index, "shape " + quote(f.shape) + " is not supported (ssBox, box, ssCylinder, cylinder)");
     return kind != ShapeKind::kNone;
   }
 
@@ -184,8 +206,8 @@ class SceneBuilder {
   void require_box(int index, const char* role) const {
     const Frame& f = tree_.frames()[index];
     if (shape_kind(f.shape) != ShapeKind::kBox)
-      fail(index, std::string("the ") + role + " must be an ssBox or box, has shape '" + f.shape +
-                      "'");
+      fail(index, std::string("the ") + role + " must be an ssBox or box, has shape " +
+                      quote(f.shape));
   }
 
   void read_arena(Scene& scene) const {
@@ -199,7 +221,7 @@ class SceneBuilder {
   void read_agent(Scene& scene) const {
     const Frame& f = tree_.frames()[agent_];
     if (shape_kind(f.shape) != ShapeKind::kDisc)
-      fail(agent_, "the agent must be an ssCylinder or cylinder, has shape '" + f.shape + "'");
+      fail(agent_, "the agent must be an ssCylinder or cylinder, has shape " + quote(f.shape));
     planar_angle(agent_, tree_.world_pose(agent_).linear());
     scene.agent.name = f.name;
     scene.agent.position = world_xy(agent_);
@@ -234,12 +256,13 @@ class SceneBuilder {
   /// shape (the agent is handled by read_agent, and may not carry extra shapes either).
   void read_bodies(Scene& scene) const {
     const int n = static_cast<int>(tree_.frames().size());
+    std::vector<std::vector<int>> parts_of(tree_.frames().size());  // by joint root, file order
+    for (int i = 0; i < n; ++i)
+      if (joint_root(i) >= 0 && i != agent_ && is_collision_shape(i)) parts_of[joint_root(i)].push_back(i);
     for (int b = 0; b < n; ++b) {
       const Frame& root = tree_.frames()[b];
       if (root.joint.empty() && b != agent_) continue;
-      std::vector<int> parts;
-      for (int i = 0; i < n; ++i)
-        if (joint_root(i) == b && is_collision_shape(i) && i != agent_) parts.push_back(i);
+      const std::vector<int>& parts = parts_of[b];
       if (b == agent_) {
         if (!parts.empty())
           fail(parts.front(),
@@ -248,7 +271,7 @@ class SceneBuilder {
       }
       if (root.joint != "rigid") {
         if (!parts.empty())
-          fail(b, "joint '" + root.joint + "' is not supported: only rigid bodies (joint: rigid) "
+          fail(b, "joint " + quote(root.joint) + " is not supported: only rigid bodies (joint: rigid) "
                   "and the agent can move in the 2D world");
         continue;
       }
@@ -278,7 +301,7 @@ class SceneBuilder {
       if (scene.body_index(name) >= 0) return;
       const int frame = tree_.find(name);
       if (frame < 0)
-        throw InputError(file_, role, "no frame named '" + name + "' (" + flag + ")");
+        throw InputError(file_, role, "no frame named " + quote(name) + " (" + flag + ")");
       fail(frame, "is not a movable body (" + std::string(flag) +
                       " needs a frame with joint: rigid and a contact shape)");
     };
@@ -296,6 +319,7 @@ class SceneBuilder {
   const SceneLimits& limits_;
   FrameTree tree_;
   int floor_ = -1, agent_ = -1, goal_ = -1;
+  std::vector<int> joint_roots_;
 };
 
 }  // namespace

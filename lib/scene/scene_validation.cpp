@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 namespace segman {
 namespace {
@@ -16,7 +17,37 @@ std::string format_number(double x) {
   return os.str();
 }
 
-std::string quoted(const std::string& name) { return "'" + name + "'"; }
+/// Whether `text` is well-formed UTF-8 (no overlong form, surrogate or code point past U+10FFFF):
+/// the only text a JSON scene can hold. Names from a rai file are raw bytes until checked here.
+bool valid_utf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t n = 0;
+    char32_t code = 0, least = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      n = 1, code = c & 0x1F, least = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      n = 2, code = c & 0x0F, least = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      n = 3, code = c & 0x07, least = 0x10000;
+    } else {
+      return false;
+    }
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (i + k >= text.size()) return false;
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xC0) != 0x80) return false;
+      code = (code << 6) | (next & 0x3F);
+    }
+    if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += n + 1;
+  }
+  return true;
+}
 
 /// Applies the rules to one scene; `file` and `limits` are shared by every check.
 class SceneValidator {
@@ -25,6 +56,7 @@ class SceneValidator {
       : file_(file), limits_(limits) {}
 
   void run(const Scene& scene) {
+    check_counts(scene);
     check_metadata(scene);
     check_arena(scene);
     for (std::size_t i = 0; i < scene.walls.size(); ++i) check_wall(scene.walls[i], i);
@@ -61,6 +93,11 @@ class SceneValidator {
 
   void check_name(const std::string& name, const std::string& field) const {
     if (name.empty()) fail(field, "empty name");
+    check_text(name, field);
+  }
+
+  void check_text(const std::string& text, const std::string& field) const {
+    if (!valid_utf8(text)) fail(field, "not valid UTF-8: " + quote(text));
   }
 
   /// A box given in world coordinates: numbers, extents, corner radius, inside the arena.
@@ -95,11 +132,29 @@ class SceneValidator {
                       ", " + format_number(arena_max_.y()) + "]");
   }
 
+  /// The size caps first: every later check is at least linear in them.
+  void check_counts(const Scene& scene) const {
+    const auto cap = [this](const char* field, std::size_t n, std::size_t max, const char* what,
+                            const char* limit) {
+      if (n > max)
+        fail(field, std::to_string(n) + " " + what + ", more than the " + std::to_string(max) +
+                        " a scene may have (SceneLimits::" + limit + ")");
+    };
+    cap("walls", scene.walls.size(), limits_.max_walls, "walls", "max_walls");
+    cap("bodies", scene.bodies.size(), limits_.max_bodies, "bodies", "max_bodies");
+    std::size_t parts = 0;
+    for (const Body& body : scene.bodies) parts += body.parts.size();
+    cap("bodies", parts, limits_.max_parts, "body parts", "max_parts");
+  }
+
   void check_metadata(const Scene& scene) const {
     if (scene.task.empty()) fail("task", "empty task name");
+    check_text(scene.task, "task");
+    check_text(scene.paper_name, "paper_name");
+    check_text(scene.source, "source");
     if (scene.category != "no-obstacle" && scene.category != "with-obstacle")
-      fail("category", "must be \"no-obstacle\" or \"with-obstacle\", got \"" + scene.category +
-                           "\"");
+      fail("category", "must be \"no-obstacle\" or \"with-obstacle\", got " +
+                           quote(scene.category));
   }
 
   void check_arena(const Scene& scene) {
@@ -114,12 +169,12 @@ class SceneValidator {
   void check_wall(const NamedBox& wall, std::size_t i) const {
     const std::string path = "walls[" + std::to_string(i) + "]";
     check_name(wall.name, path + ".name");
-    check_world_box(wall.box, path, "wall " + quoted(wall.name));
+    check_world_box(wall.box, path, "wall " + quote(wall.name));
   }
 
   void check_agent(const Agent& agent) const {
     check_name(agent.name, "agent.name");
-    const std::string what = "agent " + quoted(agent.name);
+    const std::string what = "agent " + quote(agent.name);
     check_point(agent.position, "agent.position", what + " position");
     check_number(agent.radius, "agent.radius", what + " radius");
     if (agent.radius <= 0.0)
@@ -131,13 +186,13 @@ class SceneValidator {
   void check_body(const Body& body, std::size_t i) const {
     const std::string path = "bodies[" + std::to_string(i) + "]";
     check_name(body.name, path + ".name");
-    const std::string what = "body " + quoted(body.name);
+    const std::string what = "body " + quote(body.name);
     check_point(body.position, path + ".position", what + " position");
     if (body.parts.empty()) fail(path + ".parts", what + " has no parts");
     for (std::size_t k = 0; k < body.parts.size(); ++k) {
       const NamedBox& part = body.parts[k];
       const std::string part_path = path + ".parts[" + std::to_string(k) + "]";
-      const std::string part_what = "part " + quoted(part.name) + " of " + what;
+      const std::string part_what = "part " + quote(part.name) + " of " + what;
       check_name(part.name, part_path + ".name");
       check_point(part.box.center, part_path + ".center", part_what + " center offset");
       // The world footprint at the initial position, which is what must lie in the arena.
@@ -147,7 +202,7 @@ class SceneValidator {
 
   void check_goal(const Goal& goal) const {
     check_name(goal.name, "goal.name");
-    const std::string what = "goal " + quoted(goal.name);
+    const std::string what = "goal " + quote(goal.name);
     check_point(goal.center, "goal.center", what + " center");
     check_extent(goal.size, "goal.size", what + " size");
     check_inside_arena(goal.center - goal.size / 2, goal.center + goal.size / 2, "goal", what);
@@ -160,7 +215,7 @@ class SceneValidator {
     auto claim = [&](const std::string& name, const std::string& path) {
       const auto [it, inserted] = owner.emplace(name, path);
       if (!inserted)
-        fail(path, "duplicate name " + quoted(name) + " (already used by " + it->second + ")");
+        fail(path, "duplicate name " + quote(name) + " (already used by " + it->second + ")");
     };
     for (std::size_t i = 0; i < scene.walls.size(); ++i)
       claim(scene.walls[i].name, "walls[" + std::to_string(i) + "].name");
@@ -178,17 +233,17 @@ class SceneValidator {
 
   void check_references(const Scene& scene) const {
     if (scene.body_index(scene.goal_object) < 0)
-      fail("goal_object", "unknown body " + quoted(scene.goal_object));
+      fail("goal_object", "unknown body " + quote(scene.goal_object));
     for (std::size_t i = 0; i < scene.movable_obstacles.size(); ++i) {
       const std::string& name = scene.movable_obstacles[i];
       const std::string field = "movable_obstacles[" + std::to_string(i) + "]";
-      if (scene.body_index(name) < 0) fail(field, "unknown body " + quoted(name));
+      if (scene.body_index(name) < 0) fail(field, "unknown body " + quote(name));
       if (name == scene.goal_object)
-        fail(field, quoted(name) + " is the goal object, not an obstacle");
+        fail(field, quote(name) + " is the goal object, not an obstacle");
       const auto& listed = scene.movable_obstacles;
       if (std::find(listed.begin(), listed.end(), name) !=
           listed.begin() + static_cast<std::ptrdiff_t>(i))
-        fail(field, "obstacle " + quoted(name) + " listed twice");
+        fail(field, "obstacle " + quote(name) + " listed twice");
     }
   }
 

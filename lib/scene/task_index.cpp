@@ -28,7 +28,7 @@ TaskIndex load_task_index(const std::filesystem::path& path) {
     if (name.empty() || name.size() > 200 || name == "." || name == ".." ||
         name.find_first_of("/\\\n\r\t") != std::string::npos || name.front() == '-')
       throw InputError(file, field, "not a plain scene name");
-    if (!seen.insert(name).second) throw InputError(file, field, "'" + name + "' is listed twice");
+    if (!seen.insert(name).second) throw InputError(file, field, quote(name) + " is listed twice");
     index.tasks.push_back(name);
   }
   return index;

@@ -1,4 +1,4 @@
-# The off-screen renderer (issue 7): segman_plot_lib holds every picture (scenes and plans like
+# The off-screen renderer: segman_plot_lib holds every picture (scenes and plans like
 # the paper's Fig. 6, the montage, LOG and forest pictures, result charts) so that segman_bench
 # can call it; build/segman_plot is its command line; build/bench_plot times it.
 # OSMesa (Mesa's software OpenGL) draws without a display; libpng writes the files; FreeType
@@ -20,6 +20,8 @@ add_executable(segman_plot cli/segman_plot.cpp)
 target_link_libraries(segman_plot PRIVATE segman_plot_lib CLI11::CLI11)
 
 # A micro-benchmark like tests/bench/ (which links only lib/): built, never run by ctest.
-add_executable(bench_plot bench/plot_render.cpp)
-target_link_libraries(bench_plot PRIVATE segman_plot_lib)
-target_compile_definitions(bench_plot PRIVATE SEGMAN_BENCH_SCENES_DIR="${SEGMAN_SCENES_DIR}")
+if(SEGMAN_MICROBENCHMARKS)
+  add_executable(bench_plot bench/plot_render.cpp)
+  target_link_libraries(bench_plot PRIVATE segman_plot_lib)
+  target_compile_definitions(bench_plot PRIVATE SEGMAN_BENCH_SCENES_DIR="${SEGMAN_SCENES_DIR}")
+endif()
