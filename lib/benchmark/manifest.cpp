@@ -1,5 +1,7 @@
 #include "benchmark/manifest.hpp"
 
+#include "scene/input_file.hpp"
+
 #include "benchmark/csv.hpp"
 #include "scene/input_error.hpp"
 
@@ -131,14 +133,25 @@ Manifest::Manifest(const ProtocolConfig& protocol, const Session& session) : pro
 Manifest Manifest::load(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path.string(), "", "cannot open (is this a run folder?)");
-  Manifest m;
+  nlohmann::ordered_json json;
   try {
-    m.json_ = nlohmann::ordered_json::parse(in);
+    json = nlohmann::ordered_json::parse(in);
+  } catch (const nlohmann::ordered_json::exception& e) {
+    throw InputError(path.string(), "", std::string("malformed manifest: ") + e.what());
+  }
+  return from_json(std::move(json), path);
+}
+
+Manifest Manifest::from_json(nlohmann::ordered_json json, const std::filesystem::path& path) {
+  Manifest m;
+  m.json_ = std::move(json);
+  try {
     if (m.json_.at("format_version").get<int>() != kManifestVersion)
       throw InputError(path.string(), "format_version", "unsupported");
     ProtocolConfig& p = m.protocol_;
     for (const auto& t : m.json_.at("tasks"))
-      p.tasks.push_back({t.at("task").get<std::string>(), t.at("scene_file").get<std::string>()});
+      p.tasks.push_back({t.at("task").get<std::string>(),
+                         locate_moved_file(t.at("scene_file").get<std::string>(), path.parent_path())});
     p.planners = m.json_.at("planners").get<std::vector<std::string>>();
     p.repeats = m.json_.at("repeats").get<int>();
     p.base_seed = m.json_.at("seed").get<std::uint64_t>();

@@ -66,8 +66,12 @@ class Manifest {
  public:
   /// A new manifest for `protocol`, first session `session`.
   Manifest(const ProtocolConfig& protocol, const Session& session);
-  /// Reads `path`; InputError when missing or malformed.
+  /// Reads `path`; InputError when missing or malformed. A task's scene file that is not where
+  /// the manifest says (a run folder in another clone or moved) is looked up by the end of its
+  /// path under the folders above the manifest (locate_moved_file).
   static Manifest load(const std::filesystem::path& path);
+  /// The same from `json`, already read from `path` (named in errors).
+  static Manifest from_json(nlohmann::ordered_json json, const std::filesystem::path& path);
 
   const ProtocolConfig& protocol() const { return protocol_; }
   /// Appends a resume session.

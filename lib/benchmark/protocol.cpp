@@ -27,41 +27,49 @@ namespace {
 constexpr const char* kManifest = "manifest.json";
 constexpr const char* kRuns = "runs.csv";
 
-/// The task and planner orders recorded in a folder's manifest.json: the protocol's for a run
-/// folder, "task_order"/"planner_order" for a merged one; empty without a manifest.
-std::pair<std::vector<std::string>, std::vector<std::string>> manifest_orders(const fs::path& dir) {
+/// What the protocol reads from a folder's manifest.json (read once): the task and planner
+/// orders, the protocol's for a run folder, "task_order"/"planner_order" for a merged one, and
+/// the scene file of every task (a merged folder's from the folders it was merged from, where
+/// they are still there). Empty without a manifest.
+struct FolderManifest {
+  std::vector<std::string> tasks;
+  std::vector<std::string> planners;
+  std::map<std::string, fs::path> scene_files;
+};
+
+FolderManifest read_folder_manifest(const fs::path& dir, int depth = 0) {
   const fs::path path = dir / kManifest;
-  if (!fs::is_regular_file(path)) return {};
+  FolderManifest folder;
+  if (!fs::is_regular_file(path)) return folder;
   std::ifstream in(path);
-  const auto json = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (json.is_object() && json.contains("merged_from")) {
+  auto json = nlohmann::ordered_json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!json.is_object() || !json.contains("merged_from")) {
+    const Manifest manifest = Manifest::from_json(std::move(json), path);
+    folder.tasks = manifest.protocol().task_names();
+    folder.planners = manifest.protocol().planners;
+    for (const auto& task : manifest.protocol().tasks)
+      folder.scene_files.emplace(task.task, task.scene_file);
+    return folder;
+  }
+  try {
+    folder.tasks = json.at("task_order").get<std::vector<std::string>>();
+    folder.planners = json.at("planner_order").get<std::vector<std::string>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string(), "", std::string("malformed merged manifest: ") + e.what());
+  }
+  // The scene files are a convenience (the suite summary): a source folder that is gone or
+  // unreadable leaves them out, and a merge of merges is followed one level only.
+  if (depth > 0 || !json["merged_from"].is_array()) return folder;
+  for (const auto& source : json["merged_from"]) {
+    if (!source.is_object() || !source.contains("folder") || !source["folder"].is_string()) continue;
     try {
-      return {json.at("task_order").get<std::vector<std::string>>(),
-              json.at("planner_order").get<std::vector<std::string>>()};
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(path.string(), "", std::string("malformed merged manifest: ") + e.what());
+      const FolderManifest from = read_folder_manifest(source["folder"].get<std::string>(), depth + 1);
+      folder.scene_files.insert(from.scene_files.begin(), from.scene_files.end());
+    } catch (const InputError& e) {
+      spdlog::warn("suite summary: {}", e.what());
     }
   }
-  const ProtocolConfig protocol = Manifest::load(path).protocol();
-  return {protocol.task_names(), protocol.planners};
-}
-
-/// The scene file of every task of the run folder `dir`, from its manifest (a merged folder's
-/// from the folders it was merged from, where they are still there).
-void add_scene_files(const fs::path& dir, std::map<std::string, fs::path>& files, int depth = 0) {
-  const fs::path path = dir / kManifest;
-  if (!fs::is_regular_file(path) || depth > 1) return;
-  std::ifstream in(path);
-  const auto json = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (json.is_object() && json.contains("merged_from")) {
-    if (!json["merged_from"].is_array()) return;
-    for (const auto& source : json["merged_from"])
-      if (source.is_object() && source.contains("folder") && source["folder"].is_string())
-        add_scene_files(source["folder"].get<std::string>(), files, depth + 1);
-    return;
-  }
-  const Manifest manifest = Manifest::load(path);
-  for (const auto& task : manifest.protocol().tasks) files.emplace(task.task, task.scene_file);
+  return folder;
 }
 
 /// The generated scenes among `files` (a scene that is gone or unreadable is left out).
@@ -200,10 +208,10 @@ MergedRuns merge_runs(const std::vector<fs::path>& run_dirs) {
   for (std::size_t d = 0; d < run_dirs.size(); ++d) {
     const fs::path runs = run_dirs[d] / kRuns;
     if (!fs::is_regular_file(runs)) throw InputError(runs.string(), "", "no runs.csv here");
-    const auto [tasks, planners] = manifest_orders(run_dirs[d]);
-    extend_order(merged.task_order, tasks);
-    extend_order(merged.planner_order, planners);
-    add_scene_files(run_dirs[d], merged.scene_files);
+    const FolderManifest manifest = read_folder_manifest(run_dirs[d]);
+    extend_order(merged.task_order, manifest.tasks);
+    extend_order(merged.planner_order, manifest.planners);
+    merged.scene_files.insert(manifest.scene_files.begin(), manifest.scene_files.end());
     for (auto& r : read_runs_csv(runs).records) {
       if (!seen.insert(r.run.key()).second) {
         ++merged.duplicates;

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace segman {
 namespace {
@@ -71,6 +72,32 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
   out << text;
   out.close();
   if (!out) throw InputError(path.string(), "", "write failed");
+}
+
+std::filesystem::path locate_moved_file(const std::filesystem::path& recorded,
+                                        const std::filesystem::path& near) {
+  namespace fs = std::filesystem;
+  std::error_code error;  // of the absolute path only: a missing candidate is no error
+  std::error_code ignored;
+  if (fs::is_regular_file(recorded, ignored)) return recorded;
+  const fs::path relative = recorded.relative_path();
+  const std::vector<fs::path> parts(relative.begin(), relative.end());
+  // A run folder sits a few levels below the clone it was made in (results/NAME): the longest
+  // trailing part of the recorded path is looked for under `near` and the folders above it,
+  // nearest first, then the next longest.
+  constexpr int kLevelsUp = 4;
+  constexpr std::size_t kShortestTail = 2;  // a folder and the file name
+  std::vector<fs::path> bases{fs::absolute(near, error)};
+  while (!error && bases.size() <= kLevelsUp && bases.back() != bases.back().parent_path())
+    bases.push_back(bases.back().parent_path());
+  for (std::size_t first = 0; !error && first + kShortestTail <= parts.size(); ++first) {
+    for (const fs::path& base : bases) {
+      fs::path candidate = base;
+      for (std::size_t i = first; i < parts.size(); ++i) candidate /= parts[i];
+      if (fs::is_regular_file(candidate, ignored)) return candidate;
+    }
+  }
+  return recorded;
 }
 
 }  // namespace segman

@@ -31,4 +31,12 @@ nlohmann::json read_json_file(const std::filesystem::path& path, const SceneLimi
 /// opened for writing (an unwritable folder, ...) or the write fails.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
+/// Where the file `recorded` (a path written into a results file by another clone, or before
+/// a folder moved) is now: `recorded` itself when it exists, else the first existing file named
+/// by the longest trailing part of it (at least the folder and the file name, e.g.
+/// scenes/generated/grid-000.json) under `near` or one of the few folders above it; `recorded`
+/// unchanged when there is none (the caller reports it).
+std::filesystem::path locate_moved_file(const std::filesystem::path& recorded,
+                                        const std::filesystem::path& near);
+
 }  // namespace segman

@@ -22,6 +22,7 @@ RunFolder RunFolder::open(const fs::path& dir, const fs::path& scenes_dir) {
   const auto add_task = [&](const std::string& task, fs::path scene_file) {
     const auto same = [&task](const RunTask& t) { return t.task == task; };
     if (std::any_of(folder.tasks_.begin(), folder.tasks_.end(), same)) return;
+    if (!scene_file.empty()) scene_file = locate_moved_file(scene_file, dir);
     if (scene_file.empty() || !fs::is_regular_file(scene_file))
       scene_file = scenes_dir / (task + ".json");
     folder.tasks_.push_back({task, std::move(scene_file)});
