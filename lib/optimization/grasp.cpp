@@ -40,6 +40,10 @@ BodyBounds body_bounds(const World& world, int body) {
   return {(lo + hi) / 2.0, (hi - lo) / 2.0};
 }
 
+Vec2 side_middle(const BodyBounds& bounds, int axis, double sign, double radius) {
+  return bounds.center + sign * Vec2::Unit(axis) * (bounds.half_size[axis] + radius);
+}
+
 std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, const Vec2& agent,
                                    double tolerance) {
   const Body& b = world.scene().bodies[body];

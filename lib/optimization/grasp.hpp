@@ -35,5 +35,8 @@ struct BodyBounds {
   Vec2 half_size = Vec2::Zero();
 };
 BodyBounds body_bounds(const World& world, int body);
+/// Where the agent disc of `radius` touches `bounds` at the middle of its side facing `sign`
+/// (+1 or -1) along `axis` (0: x, 1: y): the push or pull grasp of a carry along that axis.
+Vec2 side_middle(const BodyBounds& bounds, int axis, double sign, double radius);
 
 }  // namespace segman

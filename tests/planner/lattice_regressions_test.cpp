@@ -67,3 +67,18 @@ TEST_CASE("the goal object in front of the only box to move: Phase II sets it as
                                       "..A...."};
   require_solved_moving_a_box("goal-object-in-the-way", rows, {1, 2, 3});
 }
+
+TEST_CASE("a carry that plugs the way home with the object: the agent pushes it on from behind",
+          "[planner][segman][lattice]") {
+  // The goal object must go up through the one-cell door the box closes. Carried along the
+  // bottom corridor, it plugs the corridor the agent came down, so the agent has no way back to
+  // where it started; Phase I refused every such carry as shutting the agent in, although the
+  // agent could still get round behind the object and push it on, until its outer iterations
+  // were spent. (Cut from a generated grid scene that failed so.)
+  const std::vector<std::string> rows{"#....A...#..#",
+                                      "#..#G........",
+                                      ".###B##......",
+                                      ".....#..#...#",
+                                      ".#.O.#...##.."};
+  require_solved_moving_a_box("object-plugs-the-way-home", rows, {1, 2, 3});
+}

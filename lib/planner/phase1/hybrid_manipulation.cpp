@@ -253,16 +253,16 @@ std::vector<Vec2> HybridManipulation::sides_only_obstacles_keep_from(
   if (carry.norm() < 1e-9) return {};
   // Every wall is axis-aligned: the carry's main axis is the one a corridor leaves it.
   const int axis = std::abs(carry.x()) >= std::abs(carry.y()) ? 0 : 1;
-  const Vec2 along = Vec2::Unit(axis) * (carry[axis] > 0.0 ? 1.0 : -1.0);
+  const double sign = carry[axis] > 0.0 ? 1.0 : -1.0;
   const BodyBounds bounds = body_bounds(world_, goal_object_);
-  const double reach = bounds.half_size[axis] + scene_.agent.radius;
   BodyMask obstacles = 0;
   for (const int b : scene_.movable_obstacle_indices()) obstacles |= body_bit(b);
   const double tolerance = params_.komo.penetration_tolerance;
   const Vec2 agent = state.configuration.agent;
   std::optional<ReachabilityGrid> without_obstacles;
   std::vector<Vec2> sides;
-  for (const Vec2& side : {Vec2(bounds.center - along * reach), Vec2(bounds.center + along * reach)}) {
+  for (const Vec2& side : {side_middle(bounds, axis, -sign, scene_.agent.radius),
+                           side_middle(bounds, axis, sign, scene_.agent.radius)}) {
     if (world_.disc_collides(side, scene_.agent.radius, obstacles, tolerance)) continue;  // a wall
     const bool reachable_now = !world_.disc_collides(side, scene_.agent.radius, 0, tolerance) &&
                                reachability().may_connect(agent, side);
@@ -281,21 +281,45 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
   if (onward.norm() < 1e-9) return true;  // the goal: nothing left to carry
   const Vec2 agent = state.configuration.agent;
   const MovingShape disc = MovingShape::agent(scene_.agent.radius);
+  const auto can_get_to = [&](const Vec2& point) {
+    if ((point - agent).norm() < 1e-9) return true;
+    if (!reachability().may_connect(agent, point)) return false;
+    RrtParameters rrt = params_.pick_path;
+    rrt.seed = rng_();
+    // The way must keep the clearance: a gap the agent fits through only to a millimetre is no
+    // way for the Bi-RRT and the optimizer to come back through.
+    rrt.motion_resolution = 2.0 * params_.trap_clearance;
+    rrt.tries = params_.trap_tries;
+    return plan_agent_path(world_, agent, point, 0, rrt).found;
+  };
   bool any_free = false;
   for (const Vec2& home : {home_, scene_.agent.position}) {
     if (!is_free(world_, disc, home, params_.komo.penetration_tolerance)) continue;
     any_free = true;
-    if ((home - agent).norm() < 1e-9) return true;
-    if (!reachability().may_connect(agent, home)) continue;
-    RrtParameters rrt = params_.pick_path;
-    rrt.seed = rng_();
-    // The way back must keep the clearance: a gap the agent fits through only to a millimetre
-    // is no way for the Bi-RRT and the optimizer to come back through.
-    rrt.motion_resolution = 2.0 * params_.trap_clearance;
-    rrt.tries = params_.trap_tries;
-    if (plan_agent_path(world_, agent, home, 0, rrt).found) return true;
+    if (can_get_to(home)) return true;
   }
-  return !any_free;  // both covered (by the object, say): no evidence of a trap
+  if (!any_free) return true;  // both covered (by the object, say): no evidence of a trap
+  // Cut off from home, the agent is not shut in if it can still get behind the object and push
+  // it on (along the onward carry's main axis: every wall of a corridor is axis-aligned): a carry
+  // into a one-cell corridor leaves the way home plugged by the object itself until the object
+  // is out at the far end.
+  for (const Vec2& grasp : push_grasps(agent, onward))
+    if (can_get_to(grasp)) return true;
+  return false;
+}
+
+std::vector<Vec2> HybridManipulation::push_grasps(const Vec2& agent, const Vec2& onward) const {
+  const BodyBounds bounds = body_bounds(world_, goal_object_);
+  const int axis = std::abs(onward.x()) >= std::abs(onward.y()) ? 0 : 1;
+  const double behind = onward[axis] > 0.0 ? -1.0 : 1.0;
+  std::vector<Vec2> grasps = grasp_candidates(world_, goal_object_, scene_.agent.radius, agent,
+                                              params_.komo.penetration_tolerance);
+  // A push grasp lies beyond the side that faces away from the onward carry (its middle or an
+  // end of its flat part: off the middle where a wall leaves room only there).
+  std::erase_if(grasps, [&](const Vec2& grasp) {
+    return behind * (grasp[axis] - bounds.center[axis]) < bounds.half_size[axis];
+  });
+  return grasps;
 }
 
 }  // namespace segman

@@ -109,10 +109,11 @@ class HybridManipulation {
   bool place_around_corner(ManipulationState& state, const Vec2& subgoal, int level,
                            const Vec2& onward);
   /// Whether, in `state` (the World in its configuration), the agent can still get back to where
-  /// it stood when this Phase I run started, or to its initial position (a Bi-RRT query). A carry
-  /// that pulls the object into a corridor leaves the agent shut in beyond it (Maze Easy: in the
-  /// crossing, the object behind it in the only way back), and no later pick-and-place can undo
-  /// that. Always true when `onward` is zero (the goal is reached) or both points are covered.
+  /// it stood when this Phase I run started, or to its initial position, or else behind the
+  /// object to push it `onward` (Bi-RRT queries). A carry that pulls the object into a corridor
+  /// leaves the agent shut in beyond it (Maze Easy: in the crossing, the object behind it in the
+  /// only way back), and no later pick-and-place can undo that. Always true when `onward` is zero
+  /// (the goal is reached) or both home points are covered.
   bool can_carry_on(const ManipulationState& state, const Vec2& onward);
   /// Of the two sides of the goal object from which its stuck carry (towards stuck_towards_) is
   /// made, a push from behind or a pull from ahead along the carry's main axis, those that only
@@ -120,6 +121,9 @@ class HybridManipulation {
   /// the World's configuration, reachable with the movable obstacles removed (reachability
   /// grids). Empty when the scene has none or the agent can reach a side already.
   std::vector<Vec2> sides_only_obstacles_keep_from(const ManipulationState& state);
+  /// The grasps from which the goal object, where it is now, is pushed along `onward`'s main axis
+  /// (every wall of a corridor is axis-aligned): free candidates beyond the side facing away.
+  std::vector<Vec2> push_grasps(const Vec2& agent, const Vec2& onward) const;
 
   const Scene& scene_;
   World& world_;

@@ -527,7 +527,7 @@ int ForwardSearch::set_goal_object_aside(SearchNode& node, int expansion) {
     const BodyBounds bounds = body_bounds(world_, body);
     for (int axis = 0; axis < 2 && !behind_goal_object; ++axis)
       for (const double sign : {-1.0, 1.0}) {
-        const Vec2 side = bounds.center + sign * Vec2::Unit(axis) * (bounds.half_size[axis] + radius);
+        const Vec2 side = side_middle(bounds, axis, sign, radius);
         if (world_.disc_collides(side, radius, body_bit(goal_object), tolerance)) continue;
         if (without_goal_object.may_connect(agent, side)) behind_goal_object = true;
       }
