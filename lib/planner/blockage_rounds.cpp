@@ -34,8 +34,11 @@ PlanningOutcome solve_in_blockage_rounds(const Scene& scene, HybridManipulation&
       case Kind::AgentCannotReachCarrySide:
       case Kind::NoObjectPath: break;
     }
-    if (scene.movable_obstacles.empty())
-      return not_solved(Status::Failed, result.reason + " (no movable obstacles)");
+    if (scene.movable_obstacles.empty()) {
+      PlanningOutcome outcome = not_solved(Status::Failed, result.reason + " (no movable obstacles)");
+      outcome.retry_may_help = false;  // the path searches end in the lattice's exhaustive search
+      return outcome;
+    }
     if (round >= max_rounds)
       return not_solved(Status::Failed, result.reason + " (obstacle removal round limit " +
                                             std::to_string(max_rounds) + " reached)");

@@ -35,6 +35,9 @@ struct PlanningOutcome {
   Status status = Status::Failed;
   Plan plan;           ///< the plan when solved (planning_time_s is filled by the caller)
   std::string reason;  ///< why not solved, one line
+  /// For a failure: whether another attempt with other random draws may succeed (a budget ran
+  /// out: an iteration, expansion or round limit), or not (no path and nothing movable).
+  bool retry_may_help = true;
 };
 
 const char* to_string(PlanningOutcome::Status status);

@@ -76,6 +76,14 @@ struct SegmanParameters {
   /// least this much along both axes, metres.
   double corner_min_offset = 0.01;
 
+  // ---- Restarts (SegmanPlanner::plan). ----
+  /// A run that fails before its deadline (Phase I's iteration limit, Phase II's expansion or
+  /// round limits) starts again from the initial state, the random generator running on, at
+  /// most this many times: the planner is randomized (Bi-RRT samples, random grasps), and a
+  /// failure is often one unlucky object path or grasp, while the rest of the time budget would
+  /// go unused. This project's choice, not the paper's; 0 gives the paper's single attempt.
+  int max_restarts = 8;
+
   // ---- After planning (planner/pick_and_place_merging.hpp). ----
   /// Whether a solved plan's runs of pick-and-places of one body are merged where one carry along
   /// the same path of the body does. This implementation's addition, not the paper's; false gives

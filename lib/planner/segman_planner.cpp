@@ -24,8 +24,24 @@ PlanningOutcome SegmanPlanner::solve(const Scene& scene, std::uint64_t seed,
 PlanningOutcome SegmanPlanner::plan(const Scene& scene, std::uint64_t seed,
                                     const Deadline& deadline) {
   using Status = PlanningOutcome::Status;
-  World world(scene);
   std::mt19937_64 rng(seed);
+  PlanningOutcome outcome;
+  for (attempts_ = 1;; ++attempts_) {
+    trace_.rounds.clear();  // the trace is the last attempt's
+    outcome = plan_once(scene, seed, rng, deadline);
+    if (outcome.status != Status::Failed || !outcome.retry_may_help ||
+        attempts_ > params_.max_restarts || deadline.expired())
+      break;
+    spdlog::debug("segman: attempt {} failed ({}); starting again from the initial state",
+                  attempts_, outcome.reason);
+  }
+  return outcome;
+}
+
+PlanningOutcome SegmanPlanner::plan_once(const Scene& scene, std::uint64_t seed,
+                                         std::mt19937_64& rng, const Deadline& deadline) {
+  using Status = PlanningOutcome::Status;
+  World world(scene);
   HybridManipulation phase_one(scene, world, params_, rng, deadline);
   ObstacleRemoval phase_two(scene, world, params_, rng, deadline);
   phase_two.set_record_pictures(!search_dump_.empty());

@@ -8,6 +8,7 @@
 #include "planner/segman_parameters.hpp"
 
 #include <filesystem>
+#include <random>
 
 namespace segman {
 
@@ -25,13 +26,20 @@ class SegmanPlanner final : public Planner {
   /// The Phase II rounds of the last solve() (recorded whether or not a dump is written; the
   /// LOG polygons only with a dump).
   const SearchTrace& search_trace() const { return trace_; }
+  /// The attempts the last solve() made (SegmanParameters::max_restarts).
+  int attempts() const { return attempts_; }
 
  private:
+  /// Attempts until one does not fail before the deadline (SegmanParameters::max_restarts).
   PlanningOutcome plan(const Scene& scene, std::uint64_t seed, const Deadline& deadline);
+  /// One attempt from the initial state: Phase I and Phase II in blockage rounds, then merging.
+  PlanningOutcome plan_once(const Scene& scene, std::uint64_t seed, std::mt19937_64& rng,
+                            const Deadline& deadline);
 
   SegmanParameters params_;
   std::filesystem::path search_dump_;
   SearchTrace trace_;
+  int attempts_ = 0;
 };
 
 }  // namespace segman

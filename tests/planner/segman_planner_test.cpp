@@ -68,4 +68,27 @@ TEST_CASE("a goal walled off fails cleanly before the deadline", "[planner][segm
   CHECK(outcome.status != PlanningOutcome::Status::Solved);
   CHECK_FALSE(outcome.reason.empty());
   CHECK(seconds < 35.0);  // a bound on the deadline logic, not a speed target
+  // Nothing could be moved and no path exists: starting again cannot help.
+  CHECK_FALSE(outcome.retry_may_help);
+  CHECK(planner.attempts() == 1);
+}
+
+TEST_CASE("a failure that a spent budget caused starts again, max_restarts times",
+          "[planner][segman]") {
+  // With no Phase I outer iteration allowed, every attempt fails at once on its iteration limit:
+  // the planner must try 1 + max_restarts times, then report that failure.
+  SegmanParameters params;
+  params.max_outer_iterations = 0;
+  params.max_restarts = 3;
+  SegmanPlanner planner(params);
+  const PlanningOutcome outcome = planner.solve(task("corner"), 1, Deadline(30.0));
+  CHECK(outcome.status == PlanningOutcome::Status::Failed);
+  CHECK(outcome.reason == "Phase I iteration limit (0) reached");
+  CHECK(outcome.retry_may_help);
+  CHECK(planner.attempts() == 4);
+  // Restarts off: the paper's single attempt.
+  params.max_restarts = 0;
+  SegmanPlanner single(params);
+  CHECK(single.solve(task("corner"), 1, Deadline(30.0)).status == PlanningOutcome::Status::Failed);
+  CHECK(single.attempts() == 1);
 }
