@@ -73,6 +73,10 @@ RunsCsvContents read_runs_csv(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) return contents;
   const CsvDocument doc = read_csv_file(path);
   contents.dropped_truncated_row = doc.truncated_last_row;
+  // The writers put the header first, atomically: a file without one, or with another, is not a
+  // runs.csv, even when it has no rows to show it.
+  if (doc.header.empty()) throw InputError(path.string(), "", "no header line (not a runs.csv)");
+  for (const auto& column : runs_csv_columns()) csv_column(doc, column, path.string());
   const FieldReader field(doc, path.string());
   for (std::size_t row = 0; row < doc.rows.size(); ++row) {
     RunRecord r;

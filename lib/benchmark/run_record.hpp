@@ -45,8 +45,9 @@ struct RunsCsvContents {
   /// A last row cut short by a killed writer was dropped.
   bool dropped_truncated_row = false;
 };
-/// Reads runs.csv. A missing file reads as empty; malformed rows are an InputError naming the
-/// file, line and column. Columns are found by name, so extra columns are ignored.
+/// Reads runs.csv. A missing file reads as empty; a file without the header line or one of its
+/// columns, and malformed rows, are an InputError naming the file (and the line and column).
+/// Columns are found by name, so extra columns are ignored.
 RunsCsvContents read_runs_csv(const std::filesystem::path& path);
 /// Rewrites runs.csv with exactly `records` (atomically).
 void write_runs_csv(const std::filesystem::path& path, const std::vector<RunRecord>& records);
