@@ -3,6 +3,7 @@
 // (and the shared --seed, --timeout, --planner), and the `table DIR...` subcommand. Parsing and
 // selection only; the protocol lives in lib/benchmark.
 #include "benchmark/child_process.hpp"
+#include "benchmark/ompl_log.hpp"
 #include "benchmark/protocol.hpp"
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/single_run.hpp"
@@ -237,8 +238,8 @@ void add_table_command(CLI::App& app, Action& action) {
   };
   auto opts = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
-      "table", "rebuild table.csv and table.md from run folders' runs.csv; several folders "
-               "(shards) are merged into --out");
+      "table", "rebuild table.csv, table.md and the OMPL benchmark logs (logs/ompl/<task>.log) "
+               "from run folders' runs.csv; several folders (shards) are merged into --out");
   sub->add_option("dirs", opts->dirs, "run folders")->required()->check(CLI::ExistingDirectory);
   sub->add_option("--out", opts->out, "folder for the merged runs.csv and tables");
   sub->callback([&action, opts] {
@@ -252,9 +253,10 @@ void add_table_command(CLI::App& app, Action& action) {
         std::cerr << fmt::format("segman_bench: {} duplicate runs (same task, planner, repeat, "
                                  "seed) kept once\n",
                                  merged.duplicates);
-      std::cout << fmt::format("{} runs from {} folder(s) -> {}, {}\n", merged.records.size(),
+      std::cout << fmt::format("{} runs from {} folder(s) -> {}, {}, {}\n", merged.records.size(),
                                dirs.size(), (where / "table.csv").string(),
-                               (where / "table.md").string());
+                               (where / "table.md").string(),
+                               (where / benchmark::OmplLogParameters{}.folder / "*.log").string());
       return kExitOk;
     };
   });

@@ -28,7 +28,10 @@ foreach(concern scene generator world plan motion optimization planner benchmark
   if(sources AND TARGET ${concern_library})
     add_executable(test_${concern} ${sources})
     target_link_libraries(test_${concern} PRIVATE segman_test_main ${test_links_${concern}})
-    catch_discover_tests(test_${concern} TEST_PREFIX "${concern}: " WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # A test that cannot run here (a tool it needs is not installed) says "SKIPPED: why" and
+    # returns; CTest then counts it as skipped, not passed.
+    catch_discover_tests(test_${concern} TEST_PREFIX "${concern}: " WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                         PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: ")
   endif()
 endforeach()
 # These tests run the built command lines.

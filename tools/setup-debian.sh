@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs exactly the Debian 12 packages segman-bench builds and runs with. Idempotent, quiet,
-# non-interactive. Needs root (or passwordless sudo); says so clearly otherwise.
+# Installs exactly the Debian 12 packages segman-bench builds, runs and is tested with.
+# Idempotent, quiet, non-interactive. Needs root (or passwordless sudo); says so clearly otherwise.
+#   --browser  also Debian's chromium, with which tools/plannerarena-check.sh renders Planner
+#              Arena's page (large: about 300 MB installed, so not part of the default set)
 set -euo pipefail
 
 packages=(
@@ -16,7 +18,15 @@ packages=(
   libfreetype-dev fonts-dejavu-core
   # The libFuzzer harnesses (docs/testing.md, "Fuzzing"): clang 14 and its sanitizer runtimes.
   clang libclang-rt-14-dev
+  # OMPL's ompl_benchmark_statistics turns the runs' OMPL logs into a benchmark database; the
+  # tests read that database with sqlite3.
+  ompl-demos sqlite3
 )
+case "${1:-}" in
+  "") ;;
+  --browser) packages+=(chromium) ;;
+  *) echo "setup-debian.sh: unknown option '$1' (only --browser)" >&2; exit 2 ;;
+esac
 
 if [ "$(id -u)" -eq 0 ]; then
   sudo=()

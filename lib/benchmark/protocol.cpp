@@ -1,6 +1,7 @@
 #include "benchmark/protocol.hpp"
 
 #include "benchmark/csv.hpp"
+#include "benchmark/ompl_log.hpp"
 #include "benchmark/suite_summary.hpp"
 #include "benchmark/table.hpp"
 #include "scene/scene_json.hpp"
@@ -227,6 +228,11 @@ void write_tables(const fs::path& out_dir, const MergedRuns& runs, const fs::pat
   write_file_atomically(out_dir / "table.csv", table_csv(rows));
   write_file_atomically(out_dir / "table.md",
                         table_markdown(rows, paper, "SeGMan benchmark: " + out_dir.filename().string()));
+  nlohmann::json manifest;
+  if (std::ifstream in(out_dir / kManifest); in)
+    manifest = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  write_ompl_logs(out_dir, runs.records, runs.task_order, runs.planner_order,
+                  ompl_run_facts(manifest));
   const std::map<std::string, SuiteTask> suite = suite_tasks(runs.scene_files);
   if (suite.empty()) return;
   const auto summary = suite_summary(runs.records, suite, runs.planner_order);

@@ -4,7 +4,8 @@
 //   build_tables     table.csv and table.md from the runs.csv of one or several (shard) folders.
 //
 // A run folder holds: manifest.json, runs.csv, plans/<stem>.json, logs/<stem>.log (the run's
-// stdout+stderr) and logs/<stem>.result.json (its run report), table.csv, table.md.
+// stdout+stderr) and logs/<stem>.result.json (its run report), table.csv, table.md, and
+// logs/ompl/<task>.log (the runs as OMPL benchmark logs, ompl_log.hpp).
 #pragma once
 
 #include "benchmark/manifest.hpp"
@@ -69,8 +70,9 @@ struct MergedRuns {
 };
 MergedRuns merge_runs(const std::vector<std::filesystem::path>& run_dirs);
 
-/// Writes table.csv and table.md of `runs` into `out_dir`, and suite.csv and suite.md
-/// (suite_summary.hpp) when some of its tasks are generated scenes.
+/// Writes table.csv and table.md of `runs` into `out_dir`, logs/ompl/<task>.log (ompl_log.hpp,
+/// with the facts of out_dir/manifest.json), and suite.csv and suite.md (suite_summary.hpp) when
+/// some of its tasks are generated scenes.
 void write_tables(const std::filesystem::path& out_dir, const MergedRuns& runs,
                   const std::filesystem::path& paper_table);
 
