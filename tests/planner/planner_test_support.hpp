@@ -34,8 +34,17 @@ inline Scene lattice_scene(const std::string& name, const std::vector<std::strin
 
 /// Solves `scene` with `planner` and `seed` (a 120 s deadline), requires a Solved outcome the
 /// validator accepts, returns the plan.
+/// The planning deadline of a test: a safety net against a hang, not a speed target. The
+/// sanitizer build runs several times slower (docs/testing.md, "Sanitizers"), and on a loaded
+/// CI machine Levit on Two Blocks once took 127 s there.
+#ifdef SEGMAN_SANITIZE
+inline constexpr double kTestDeadlineS = 600.0;
+#else
+inline constexpr double kTestDeadlineS = 120.0;
+#endif
+
 inline Plan solved_plan(Planner& planner, const Scene& scene, std::uint64_t seed) {
-  const PlanningOutcome outcome = planner.solve(scene, seed, Deadline(120.0));
+  const PlanningOutcome outcome = planner.solve(scene, seed, Deadline(kTestDeadlineS));
   INFO(planner.name() << " on " << scene.task << " seed " << seed << ": " << outcome.reason);
   REQUIRE(outcome.status == PlanningOutcome::Status::Solved);
   const ValidationResult validation = validate_plan(scene, outcome.plan);
