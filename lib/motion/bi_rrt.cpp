@@ -161,8 +161,9 @@ std::vector<Vec2> run_try(const FreeSpace& space, const Vec2& start, const Vec2&
   const auto deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(
                          std::chrono::duration<double>(parameters.time_budget_per_try));
-  const ob::PlannerTerminationCondition budget(
-      [&] { return drawn >= cap || Clock::now() >= deadline; });
+  const ob::PlannerTerminationCondition budget([&] {
+    return drawn >= cap || Clock::now() >= deadline || (parameters.stop && parameters.stop());
+  });
   if (planner.solve(budget) != ob::PlannerStatus::EXACT_SOLUTION) return {};
 
   auto& path = *problem->getSolutionPath()->as<og::PathGeometric>();
@@ -232,12 +233,13 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
   long drawn = 0;
   int tries = 0;
   std::vector<Vec2> waypoints;
-  while (waypoints.empty() && tries < parameters.tries)
+  const auto stopped = [&] { return parameters.stop && parameters.stop(); };
+  while (waypoints.empty() && tries < parameters.tries && !stopped())
     waypoints = run_try(space, start, goal, parameters, tries++, drawn);
 
   long lattice_expanded = 0;
   bool lattice = false;
-  if (waypoints.empty() && parameters.lattice_fallback) {
+  if (waypoints.empty() && parameters.lattice_fallback && !stopped()) {
     LatticePath fallback = plan_lattice_path(space, start, goal, parameters);
     lattice_expanded = fallback.expanded;
     lattice = fallback.found;

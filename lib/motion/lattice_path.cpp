@@ -107,6 +107,7 @@ LatticePath plan_lattice_path(const FreeSpace& space, const Vec2& start, const V
     closed[static_cast<std::size_t>(n)] = 1;
     if (n == goal_node) break;
     if (result.expanded == parameters.lattice_max_points) return result;  // the cap: not exhausted
+    if (parameters.stop && parameters.stop()) return result;             // the caller's deadline
     ++result.expanded;
     const Vec2 p = position(n);
     int ci = 0, cj = 0;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 namespace segman {
 
@@ -81,6 +82,12 @@ struct RrtParameters {
   double lattice_cell = 0.02;
   /// Expansions of one lattice search at most (a 7.7 m arena has ~150 000 lattice points).
   long lattice_max_points = 400000;
+
+  /// The caller's deadline (a planning run's --timeout), polled with the sample cap and the time
+  /// budget by every try, before each try, and by the lattice search at every expansion: once it
+  /// returns true the query ends without a path. Empty: never. It changes nothing before it
+  /// fires, so a path found in time is the same with or without it.
+  std::function<bool()> stop;
 
   /// Post-processing (off by default: the raw RRTConnect waypoints are reported). When true, the
   /// path is shortened with OMPL's PathSimplifier::shortcutPath (seeded, motion-checked).

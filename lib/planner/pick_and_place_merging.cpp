@@ -63,8 +63,8 @@ MergeSite merge_site(const Scene& scene, const Plan& plan, int first, int last) 
 std::optional<ManipulationState> recarried(const Scene& scene, World& world, const Plan& plan,
                                            const std::vector<Configuration>& configurations,
                                            const MergeSite& site, const SegmanParameters& params,
-                                           std::mt19937_64& rng,
-                                           const TransitScreen& screen) {
+                                           std::mt19937_64& rng, const TransitScreen& screen,
+                                           const Deadline& deadline) {
   const Configuration& at_pick = configurations[site.first];
   std::vector<Vec2> tried;
   for (int k = site.first; k <= site.last; ++k) {
@@ -94,6 +94,7 @@ std::optional<ManipulationState> recarried(const Scene& scene, World& world, con
       world.set_configuration(state.configuration);
       RrtParameters rrt = params.pick_path;
       rrt.seed = rng();
+      rrt.stop = deadline.stop_condition();
       const PathResult reach =
           plan_agent_path(world, state.configuration.agent, grasped.agent, 0, rrt);
       if (!reach.found || !commit_transit(state, scene, reach.waypoints).empty()) continue;
@@ -111,7 +112,8 @@ std::optional<ManipulationState> recarried(const Scene& scene, World& world, con
 /// not validate.
 std::optional<Plan> rejoined(const Scene& scene, World& world, const Plan& plan,
                              const MergeSite& site, const SegmanParameters& params,
-                             std::mt19937_64& rng, ManipulationState state) {
+                             std::mt19937_64& rng, ManipulationState state,
+                             const Deadline& deadline) {
   // The old plan went on from the end of the transit after the site (the next grasp), or from
   // the start of the next segment. A plan that ends in a transit needs nothing after the merge.
   const int size = static_cast<int>(plan.segments.size());
@@ -127,6 +129,7 @@ std::optional<Plan> rejoined(const Scene& scene, World& world, const Plan& plan,
     world.set_configuration(state.configuration);
     RrtParameters rrt = params.pick_path;
     rrt.seed = rng();
+    rrt.stop = deadline.stop_condition();
     const PathResult transit = plan_agent_path(world, state.configuration.agent, *rejoin, 0, rrt);
     if (!transit.found || !commit_transit(state, scene, transit.waypoints).empty())
       return std::nullopt;
@@ -182,8 +185,8 @@ MergeCounts merge_pick_and_places(const Scene& scene, World& world, Plan& plan,
       const MergeSite site = merge_site(scene, plan, transfers[a], transfers[b]);
       std::optional<Plan> merged;
       if (std::optional<ManipulationState> state =
-              recarried(scene, world, plan, configurations, site, params, rng, screen))
-        merged = rejoined(scene, world, plan, site, params, rng, std::move(*state));
+              recarried(scene, world, plan, configurations, site, params, rng, screen, deadline))
+        merged = rejoined(scene, world, plan, site, params, rng, std::move(*state), deadline);
       if (!merged) continue;
       spdlog::debug("merging: pick-and-places {}..{} of '{}' made one", a, b, object);
       plan = std::move(*merged);

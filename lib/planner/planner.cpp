@@ -12,6 +12,10 @@ Deadline::Deadline(double seconds)
 
 bool Deadline::expired() const { return !unlimited_ && Clock::now() >= end_; }
 
+std::function<bool()> Deadline::stop_condition() const {
+  return [this] { return expired(); };
+}
+
 double Deadline::remaining_seconds() const {
   if (unlimited_) return std::numeric_limits<double>::infinity();
   const std::chrono::duration<double> left = end_ - Clock::now();

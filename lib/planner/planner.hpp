@@ -22,6 +22,9 @@ class Deadline {
   explicit Deadline(double seconds);
   bool expired() const;
   double remaining_seconds() const;  ///< +inf without a deadline
+  /// expired() as a stop condition for the motion primitives (RrtParameters::stop); it refers
+  /// to this deadline, which must outlive it.
+  std::function<bool()> stop_condition() const;
 
  private:
   Clock::time_point end_;

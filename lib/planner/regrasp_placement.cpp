@@ -61,6 +61,7 @@ bool place_with_regrasps(World& world, const Scene& scene, ManipulationState& st
     }
     RrtParameters rrt = params.pick_path;
     rrt.seed = rng();
+    rrt.stop = deadline.stop_condition();
     const PathResult path = plan_agent_path(world, agent, grasp, 0, rrt);
     if (!path.found) {
       spdlog::debug("regrasp at ({:.3f}, {:.3f}): no transit from ({:.3f}, {:.3f}) ({})",

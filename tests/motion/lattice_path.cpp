@@ -94,3 +94,38 @@ TEST_CASE("plan_path: where the Bi-RRT's sample cap ends every try, the lattice 
   params.lattice_fallback = false;
   CHECK_FALSE(plan_path(band, Vec2(-1.9, 0.0), Vec2(1.8, 1.9), params).found);
 }
+
+TEST_CASE("the caller's stop condition ends the Bi-RRT tries and the lattice search",
+          "[motion][lattice][deadline]") {
+  const LBand band(0.015, false);
+  const Vec2 start(-1.9, 0.0), goal(1.8, 1.9);
+  RrtParameters params;
+  params.tries = 3;
+  params.max_samples_per_try = 200;  // every try fails: without a stop the lattice finds the path
+  params.seed = 7;
+  SECTION("already expired: no try, no lattice") {
+    params.stop = [] { return true; };
+    const PathResult result = plan_path(band, start, goal, params);
+    CHECK_FALSE(result.found);
+    CHECK(result.status == PathResult::Status::NoPathWithinBudget);
+    CHECK(result.tries == 0);
+    CHECK(result.samples == 0);
+    CHECK(result.lattice_expanded == 0);
+  }
+  SECTION("expiring during the lattice search: it stops there, unfound and not exhausted") {
+    long polls = 0;
+    params.stop = [&polls] { return ++polls > 100; };
+    const LatticePath lattice = plan_lattice_path(band, start, goal, params);
+    CHECK_FALSE(lattice.found);
+    CHECK_FALSE(lattice.exhausted);
+    CHECK(lattice.expanded == 100);
+  }
+  SECTION("never firing: the same path as without a stop condition") {
+    const PathResult without = plan_path(band, start, goal, params);
+    params.stop = [] { return false; };
+    const PathResult with = plan_path(band, start, goal, params);
+    REQUIRE(without.found);
+    CHECK(with.waypoints == without.waypoints);
+    CHECK(with.samples == without.samples);
+  }
+}

@@ -66,10 +66,10 @@ TEST_CASE("preliminary elimination on Two Blocks: the goal pocket opens with eit
   const BlockedPathQuery query(world, BlockedPath::GoalObjectToGoal, params);
   std::mt19937_64 rng(5);
   const Vec2 agent = scene.agent.position;
-  CHECK_FALSE(query.path_with_removed(agent, {}, rng).found);
-  CHECK(query.path_with_removed(agent, bodies(scene, {"obj1"}), rng).found);
-  CHECK(query.path_with_removed(agent, bodies(scene, {"obj2"}), rng).found);
   const Deadline none(0.0);
+  CHECK_FALSE(query.path_with_removed(agent, {}, rng, none).found);
+  CHECK(query.path_with_removed(agent, bodies(scene, {"obj1"}), rng, none).found);
+  CHECK(query.path_with_removed(agent, bodies(scene, {"obj2"}), rng, none).found);
   CHECK_FALSE(query.is_clear(agent, rng, none));
   // With obj1 moved out of the way (to the open floor), the path exists: termination holds.
   world.set_body_position(scene.body_index("obj1"), Vec2(0.5, 1.0));

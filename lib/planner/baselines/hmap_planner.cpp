@@ -35,7 +35,7 @@ class BlockingObstacleRelocation {
     const BlockedPath blocked = blockage.path;
     const std::vector<int> movable = scene_.movable_obstacle_indices();
     const BlockedPathQuery query(world_, blockage, params_.phase1);
-    const PathResult relaxed = query.path_with_removed(state.configuration.agent, movable, rng_);
+    const PathResult relaxed = query.path_with_removed(state.configuration.agent, movable, rng_, deadline_);
     if (!relaxed.found) return std::string("no path even without the movable obstacles (") +
                                to_string(blocked) + ")";
     const std::vector<Vec2> path = densify(relaxed.waypoints, params_.path_check_step);

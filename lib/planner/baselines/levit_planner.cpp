@@ -173,6 +173,7 @@ class LevitSearch {
     world_.set_configuration(base.configuration);
     RrtParameters rrt = RrtParameters::object_path(0);
     rrt.seed = rng_();
+    rrt.stop = deadline_.stop_condition();
     const PathResult path = plan_object_path(world_, body, subgoal, {}, rrt);
     if (!path.found) return std::nullopt;
     const SegmanParameters& p = params_.primitives;

@@ -110,6 +110,7 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
   space.blockers = blockers;
   RrtParameters rrt = RrtParameters::object_path(level);
   rrt.seed = rng_();
+  rrt.stop = deadline_.stop_condition();
   ++counts_.object_paths;
   const PathResult found = plan_object_path(world_, goal_object_, scene_.goal.center, space, rrt);
   if (!found.found) {
@@ -286,6 +287,7 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
     if (!reachability().may_connect(agent, point)) return false;
     RrtParameters rrt = params_.pick_path;
     rrt.seed = rng_();
+    rrt.stop = deadline_.stop_condition();
     // The way must keep the clearance: a gap the agent fits through only to a millimetre is no
     // way for the Bi-RRT and the optimizer to come back through.
     rrt.motion_resolution = 2.0 * params_.trap_clearance;

@@ -66,6 +66,7 @@ PickPlan find_pick_plan(const World& world, const Vec2& agent, int body, BodyMas
     }
     RrtParameters rrt = params.pick_path;
     rrt.seed = rng();
+    rrt.stop = deadline.stop_condition();
     const PathResult path = plan_agent_path(world, agent, grasp.grasp, passable, rrt);
     spdlog::debug("pick plan '{}': grasp trial {} at ({:.3f}, {:.3f}), Bi-RRT {} ({} waypoints)",
                   name, trial, grasp.grasp.x(), grasp.grasp.y(), path.found ? "found" : path.failure,

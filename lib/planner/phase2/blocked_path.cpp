@@ -22,6 +22,7 @@ PickPlan find_pick_plan_if_approachable(const World& world, const Vec2& agent, i
   if (deadline.expired()) return PickPlan{false, {}, 0, "deadline expired"};
   RrtParameters rrt = params.pick_path;
   rrt.seed = rng();
+  rrt.stop = deadline.stop_condition();
   const PathResult approach = plan_path_to_grasp_neighbourhood(world, agent, body, 0, rrt);
   if (!approach.found)
     return PickPlan{false, {}, 0, "no agent path to the object: " + approach.failure};
@@ -49,14 +50,16 @@ BlockedPathQuery::BlockedPathQuery(const World& world, const Blockage& blockage,
       goal_object_(world.scene().goal_object_index()) {}
 
 PathResult BlockedPathQuery::path_with_removed(const Vec2& agent, const ObjectSet& removed,
-                                               std::mt19937_64& rng) const {
+                                               std::mt19937_64& rng,
+                                               const Deadline& deadline) const {
   const BodyMask passable = body_mask(removed);
   if (path_ == BlockedPath::AgentToCarrySide)
-    return path_to_a_side(agent, passable, params_.phase2.elimination_rrt_tries, rng);
+    return path_to_a_side(agent, passable, params_.phase2.elimination_rrt_tries, rng, deadline);
   if (path_ == BlockedPath::AgentToGoalObject) {
     RrtParameters rrt = params_.pick_path;
     rrt.tries = params_.phase2.elimination_rrt_tries;
     rrt.seed = rng();
+    rrt.stop = deadline.stop_condition();
     return plan_path_to_grasp_neighbourhood(world_, agent, goal_object_, passable, rrt);
   }
   ObjectSpaceOptions space;
@@ -65,17 +68,20 @@ PathResult BlockedPathQuery::path_with_removed(const Vec2& agent, const ObjectSe
   RrtParameters rrt = RrtParameters::object_path(0);
   rrt.tries = params_.phase2.elimination_rrt_tries;
   rrt.seed = rng();
+  rrt.stop = deadline.stop_condition();
   return plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt);
 }
 
 PathResult BlockedPathQuery::path_to_a_side(const Vec2& agent, BodyMask passable, int tries,
-                                           std::mt19937_64& rng) const {
+                                           std::mt19937_64& rng,
+                                           const Deadline& deadline) const {
   PathResult result;
   result.failure = "no carry side given";
   for (const Vec2& side : sides_) {
     RrtParameters rrt = params_.pick_path;
     rrt.tries = tries;
     rrt.seed = rng();
+    rrt.stop = deadline.stop_condition();
     result = plan_agent_path(world_, agent, side, passable, rrt);
     if (result.found) break;
   }
@@ -86,7 +92,7 @@ bool BlockedPathQuery::is_clear(const Vec2& agent, std::mt19937_64& rng,
                                 const Deadline& deadline) const {
   if (deadline.expired()) return false;
   if (path_ == BlockedPath::AgentToCarrySide)
-    return path_to_a_side(agent, 0, params_.phase2.termination_rrt_tries, rng).found;
+    return path_to_a_side(agent, 0, params_.phase2.termination_rrt_tries, rng, deadline).found;
   if (path_ == BlockedPath::AgentToGoalObject) {
     return find_pick_plan_if_approachable(world_, agent, goal_object_, reach_params_, rng,
                                           deadline)
@@ -95,6 +101,7 @@ bool BlockedPathQuery::is_clear(const Vec2& agent, std::mt19937_64& rng,
   RrtParameters rrt = RrtParameters::object_path(0);
   rrt.tries = params_.phase2.termination_rrt_tries;
   rrt.seed = rng();
+  rrt.stop = deadline.stop_condition();
   ObjectSpaceOptions space;
   space.blockers = avoid_;
   return plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt).found;

@@ -63,13 +63,14 @@ class BlockedPathQuery {
   ///           off and plans to its centre; here the disc may also not fit at the centre);
   ///           for a carry side, an agent path to one of the sides.
   ///   type 1: an object-as-agent path of the goal object to the goal, avoiding avoid().
-  /// Bi-RRT with Phase2Parameters::elimination_rrt_tries restarts.
-  PathResult path_with_removed(const Vec2& agent, const ObjectSet& removed,
-                               std::mt19937_64& rng) const;
+  /// Bi-RRT with Phase2Parameters::elimination_rrt_tries restarts, stopped (no path) when
+  /// `deadline` expires.
+  PathResult path_with_removed(const Vec2& agent, const ObjectSet& removed, std::mt19937_64& rng,
+                               const Deadline& deadline) const;
 
   /// The first agent path found from `agent` to one of the carry sides, `passable` deleted.
   PathResult path_to_a_side(const Vec2& agent, BodyMask passable, int tries,
-                            std::mt19937_64& rng) const;
+                            std::mt19937_64& rng, const Deadline& deadline) const;
 
   /// Termination: the blocked path exists in the current configuration.
   ///   type 0: a pick plan for the goal object (find_pick_plan_if_approachable with

@@ -19,7 +19,7 @@ EliminationBatch ObjectSetSelection::next_batch(std::mt19937_64& rng, const Dead
     }
     const std::optional<ObjectSet> subset = generator_.next();
     if (!subset) break;
-    const PathResult path = query_.path_with_removed(initial_.agent, *subset, rng);
+    const PathResult path = query_.path_with_removed(initial_.agent, *subset, rng, deadline);
     batch.tried.push_back(*subset);
     batch.survived.push_back(path.found);
     batch.path_points.push_back(path.found ? static_cast<int>(path.waypoints.size()) : 0);
