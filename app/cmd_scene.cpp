@@ -1,5 +1,6 @@
 // Scene commands: --list, import-rai, inspect.
 #include "commands.hpp"
+#include "scene/input_error.hpp"
 #include "scene/rai_import.hpp"
 #include "scene/scene_json.hpp"
 #include "world/scene_check.hpp"
@@ -60,9 +61,10 @@ void add_import_rai_command(CLI::App& app, Action& action) {
       const Scene scene = import_rai(opts->input, opts->rai);
       check_initial_state(scene, opts->input);
       save_scene(scene, opts->output);
+      // Paths come from the command line: their control characters are escaped, as in errors.
       std::cout << fmt::format("{}: {} walls, {} bodies, {} movable obstacles -> {}\n",
-                               opts->input, scene.walls.size(), scene.bodies.size(),
-                               scene.movable_obstacles.size(), opts->output);
+                               one_line(opts->input), scene.walls.size(), scene.bodies.size(),
+                               scene.movable_obstacles.size(), one_line(opts->output));
       return kExitOk;
     };
   });
@@ -78,7 +80,7 @@ void add_inspect_command(CLI::App& app, Action& action) {
       const Scene scene = load_task_scene(path);
       const World world(scene);
       std::cout << fmt::format("{} ({}, {}) from {}\n", scene.task, scene.paper_name,
-                               scene.category, path.string());
+                               scene.category, one_line(path.string()));
       std::cout << fmt::format("  arena [{:.3f}, {:.3f}] x [{:.3f}, {:.3f}] m, {} walls\n",
                                scene.arena_min.x(), scene.arena_max.x(), scene.arena_min.y(),
                                scene.arena_max.y(), scene.walls.size());

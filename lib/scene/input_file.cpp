@@ -17,6 +17,55 @@ std::string strip_exception_id(const std::string& what) {
              : what;
 }
 
+/// The first pass over a document: no values are kept, only how deep arrays and objects nest,
+/// and the first syntax error. (nlohmann's DOM parser with a callback, the obvious place for a
+/// depth limit, searches the enclosing container for a discarded value each time an object
+/// closes: quadratic in the length of an array of objects, such as a plan's segments. The plain
+/// DOM parser of the second pass is linear, and iterative like this one.)
+class DepthCheck final : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  explicit DepthCheck(int max_depth) : max_depth_(max_depth) {}
+
+  bool too_deep() const { return too_deep_; }
+  const std::string& error() const { return error_; }
+
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool start_object(std::size_t) override { return open(); }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    error_ = e.what();
+    return false;
+  }
+
+ private:
+  bool open() {
+    if (depth_ >= max_depth_) {
+      too_deep_ = true;
+      return false;
+    }
+    ++depth_;
+    return true;
+  }
+  bool close() {
+    --depth_;
+    return true;
+  }
+
+  int max_depth_;
+  int depth_ = 0;
+  bool too_deep_ = false;
+  std::string error_;
+};
+
 }  // namespace
 
 std::string read_text_file(const std::filesystem::path& path, const SceneLimits& limits) {
@@ -40,23 +89,19 @@ std::string read_text_file(const std::filesystem::path& path, const SceneLimits&
 
 nlohmann::json parse_json_text(std::string_view text, const std::string& file,
                                const SceneLimits& limits) {
-  // The parser itself is iterative; the depth is checked as each array or object opens, so a
-  // hostile document never reaches code that recurses over it.
-  struct TooDeep {};
-  const auto depth_limit = [&limits](int depth, nlohmann::json::parse_event_t event,
-                                     nlohmann::json&) {
-    const bool opens = event == nlohmann::json::parse_event_t::object_start ||
-                       event == nlohmann::json::parse_event_t::array_start;
-    if (opens && depth >= limits.max_json_depth) throw TooDeep{};
-    return true;
-  };
+  // The depth is checked as each array or object opens, in a pass of its own, so a hostile
+  // document never reaches code that recurses over it.
+  DepthCheck check(limits.max_json_depth);
+  if (!nlohmann::json::sax_parse(text, &check)) {
+    if (check.too_deep())
+      throw InputError(file, "",
+                       "arrays and objects nested more than " +
+                           std::to_string(limits.max_json_depth) +
+                           " levels deep (SceneLimits::max_json_depth)");
+    throw InputError(file, "", "not valid JSON: " + strip_exception_id(check.error()));
+  }
   try {
-    return nlohmann::json::parse(text, depth_limit);
-  } catch (const TooDeep&) {
-    throw InputError(file, "",
-                     "arrays and objects nested more than " +
-                         std::to_string(limits.max_json_depth) +
-                         " levels deep (SceneLimits::max_json_depth)");
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, "", "not valid JSON: " + strip_exception_id(e.what()));
   }

@@ -21,20 +21,19 @@ struct Definition {
   std::string file;
   int line = 0;
   /// Where each key stands in `attributes` (a key may be written more than once): merging a
-  /// later definition costs its own length, however often the frame is defined again.
+  /// later definition costs its own length, however often the frame is defined again. Made by
+  /// the first merge: most frames are defined once and never need it.
   std::map<std::string, std::vector<std::size_t>> positions;
 
-  void index_attributes() {
-    for (std::size_t i = 0; i < attributes.size(); ++i) positions[attributes[i].key].push_back(i);
-  }
-
   /// A later definition's attribute replaces every earlier one of its key, or is appended.
-  void merge(const Graph& later) {
-    for (const auto& attribute : later) {
+  void merge(Graph&& later) {
+    if (positions.empty())
+      for (std::size_t i = 0; i < attributes.size(); ++i) positions[attributes[i].key].push_back(i);
+    for (auto& attribute : later) {
       auto& at = positions[attribute.key];
       if (at.empty()) {
         at.push_back(attributes.size());
-        attributes.push_back(attribute);
+        attributes.push_back(std::move(attribute));
       } else {
         for (const std::size_t i : at) attributes[i] = attribute;
       }
@@ -42,10 +41,10 @@ struct Definition {
   }
 };
 
-std::vector<Definition> merge_definitions(const Graph& top_level) {
+std::vector<Definition> merge_definitions(Graph&& top_level) {
   std::vector<Definition> definitions;
   std::map<std::string, std::size_t> index_of;
-  for (const auto& node : top_level) {
+  for (auto& node : top_level) {
     if (!node.is_graph())
       throw InputError(node.file, frame_field(node.key),
                        "expected a frame 'NAME (parent) { ... }' at line " +
@@ -57,12 +56,12 @@ std::vector<Definition> merge_definitions(const Graph& top_level) {
     const std::string parent = node.parents.empty() ? "" : node.parents.front();
     const auto [it, inserted] = index_of.emplace(node.key, definitions.size());
     if (inserted) {
-      definitions.push_back({node.key, parent, std::get<Graph>(node.value), node.file, node.line, {}});
-      definitions.back().index_attributes();
+      definitions.push_back(
+          {node.key, parent, std::move(std::get<Graph>(node.value)), node.file, node.line, {}});
       continue;
     }
     Definition& earlier = definitions[it->second];
-    earlier.merge(std::get<Graph>(node.value));
+    earlier.merge(std::move(std::get<Graph>(node.value)));
     if (!parent.empty()) earlier.parent = parent;
     earlier.file = node.file;
     earlier.line = node.line;
@@ -245,8 +244,8 @@ Pose parse_transformation(const std::string& text, const std::string& file,
   return pose;
 }
 
-FrameTree::FrameTree(const Graph& top_level) {
-  const std::vector<Definition> definitions = merge_definitions(top_level);
+FrameTree::FrameTree(Graph top_level) {
+  const std::vector<Definition> definitions = merge_definitions(std::move(top_level));
   for (std::size_t i = 0; i < definitions.size(); ++i)
     index_of_[definitions[i].name] = static_cast<int>(i);
   for (const auto& def : definitions) frames_.push_back(read_frame(def, index_of_));

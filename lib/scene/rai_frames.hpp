@@ -57,7 +57,7 @@ class FrameTree {
  public:
   /// Throws InputError naming the frame: non-frame top-level node, several or unknown parents,
   /// a parent cycle, a malformed or mistyped Q/X/shape/size/contact/joint.
-  explicit FrameTree(const Graph& top_level);
+  explicit FrameTree(Graph top_level);
 
   const std::vector<Frame>& frames() const { return frames_; }
   /// Index of the frame called `name`, or -1.

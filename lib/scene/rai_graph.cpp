@@ -28,8 +28,9 @@ std::string show(char c) {
 /// parse(), which knows the include stack.
 class Parser {
  public:
-  Parser(std::string_view text, std::string file, const SceneLimits& limits)
-      : s_(text), file_(std::move(file)), limits_(limits) {}
+  /// `nodes` counts the nodes made so far by every file of one import (see Includes).
+  Parser(std::string_view text, std::string file, const SceneLimits& limits, std::size_t& nodes)
+      : s_(text), file_(std::move(file)), limits_(limits), nodes_(nodes) {}
 
   Graph parse() {
     Graph nodes = parse_nodes(0);
@@ -86,6 +87,9 @@ class Parser {
   }
 
   Node parse_node(int depth) {
+    if (++nodes_ > limits_.max_rai_nodes)
+      fail("more than " + std::to_string(limits_.max_rai_nodes) +
+           " nodes in the file and its includes (SceneLimits::max_rai_nodes)");
     Node node;
     node.file = file_;
     node.line = line_;
@@ -222,15 +226,20 @@ class Parser {
   std::string_view s_;
   std::string file_;
   const SceneLimits& limits_;
+  std::size_t& nodes_;
   std::size_t pos_ = 0;
   int line_ = 1;
 };
 
 /// What the expansion of one import has seen so far: the files being included (for cycles and
-/// depth) and how many Include lines it has expanded.
+/// depth), how many Include lines it has expanded, and the bytes read and nodes parsed in all
+/// its files. An import is one input: a file that includes another 256 times is as large as
+/// the text it makes the parser read, and the caps bound that, not each file alone.
 struct Includes {
   std::vector<fs::path> stack;
   std::size_t expanded = 0;
+  std::size_t bytes = 0;
+  std::size_t nodes = 0;
 };
 
 Graph parse_with_includes(std::string_view text, const fs::path& file, const SceneLimits& limits,
@@ -246,7 +255,8 @@ Graph parse_with_includes(std::string_view text, const fs::path& file, const Sce
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(file, ec);
   includes.stack.push_back(ec ? file : canonical);
-  Graph parsed = Parser(text, file.string(), limits).parse();
+  includes.bytes += text.size();
+  Graph parsed = Parser(text, file.string(), limits, includes.nodes).parse();
   Graph out;
   const auto fail_at = [&file](const Node& node, const std::string& problem) {
     throw InputError(file.string(), "line " + std::to_string(node.line), problem);
@@ -277,7 +287,12 @@ Graph parse_with_includes(std::string_view text, const fs::path& file, const Sce
     std::error_code exists_ec;
     if (!fs::is_regular_file(included, exists_ec))
       fail_at(node, "included file " + quote(included.string(), 4 * kEchoedChars) + " does not exist");
-    Graph sub = read_with_includes(included, limits, includes);
+    const std::string included_text = read_text_file(included, limits);
+    if (includes.bytes + included_text.size() > limits.max_input_bytes)
+      fail_at(node, "Include of " + quote(path->text) + " makes more than " +
+                        std::to_string(limits.max_input_bytes) +
+                        " bytes in all (SceneLimits::max_input_bytes)");
+    Graph sub = parse_with_includes(included_text, included, limits, includes);
     for (auto& n : sub) out.push_back(std::move(n));
     check_frame_count(node);
   }

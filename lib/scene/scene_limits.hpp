@@ -52,6 +52,11 @@ struct SceneLimits {
   /// importer's work even for files that include each other many times over.
   std::size_t max_rai_frames = 50'000;
   std::size_t max_includes = 256;
+  /// Most nodes (keys, at every level of braces) a rai import may parse, in the file and all it
+  /// includes; max_input_bytes then counts the bytes of all those files together. The reference
+  /// frames have about 10 nodes each; the cap leaves 10 for each frame at max_rai_frames, and
+  /// bounds the parse of a file that is one frame with a million attributes.
+  std::size_t max_rai_nodes = 500'000;
 };
 
 }  // namespace segman

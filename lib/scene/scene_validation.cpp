@@ -49,6 +49,18 @@ bool valid_utf8(std::string_view text) {
   return true;
 }
 
+/// Whether well-formed UTF-8 `text` holds a control character: C0 (newline, tab, escape, ...),
+/// DEL, or C1 (U+0080 to U+009F, which some terminals read as escape sequences).
+bool has_control_character(std::string_view text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7F) return true;
+    if (c == 0xC2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) <= 0x9F)
+      return true;
+  }
+  return false;
+}
+
 /// Applies the rules to one scene; `file` and `limits` are shared by every check.
 class SceneValidator {
  public:
@@ -96,8 +108,13 @@ class SceneValidator {
     check_text(name, field);
   }
 
+  /// Every text of a scene is echoed (inspect, a run's result line, tables, messages): it must
+  /// be one line of printable characters, so that no consumer has to escape it.
   void check_text(const std::string& text, const std::string& field) const {
     if (!valid_utf8(text)) fail(field, "not valid UTF-8: " + quote(text));
+    if (has_control_character(text))
+      fail(field, "control character in " + quote(text) +
+                      " (names and labels are one line of printable text)");
   }
 
   /// A box given in world coordinates: numbers, extents, corner radius, inside the arena.

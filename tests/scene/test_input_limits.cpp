@@ -107,3 +107,61 @@ TEST_CASE("scene text must be UTF-8: a JSON scene cannot hold anything else", "[
   scene.paper_name = "Maze \xFF";
   REQUIRE_THROWS_WITH(validate_scene(scene, "s.json"), "s.json: paper_name: not valid UTF-8: 'Maze \\xff'");
 }
+
+TEST_CASE("rai node cap: every node counts, at every level and in every included file",
+          "[scene][limits][rai]") {
+  SceneLimits limits;
+  limits.max_rai_nodes = 5;
+  // a, its attribute b, and c with the two keys of its logical subgraph: five nodes.
+  CHECK(rai::parse_graph("a { b }\nc { logical:{ d } }\n", "ok.g", limits).size() == 2);
+  REQUIRE_THROWS_WITH(
+      rai::parse_graph("a { b }\nc { logical:{ d e } }\n", "big.g", limits),
+      "big.g: line 2: more than 5 nodes in the file and its includes (SceneLimits::max_rai_nodes)");
+  // a, b, the Include line and c in both.g (parsed first), then p and q in part.g: six nodes.
+  test::ScratchDir dir;
+  dir.write("part.g", "p { q }\n");
+  const auto both = dir.write("both.g", "a { b }\nInclude: <part.g>\nc\n");
+  limits.max_rai_nodes = 6;
+  CHECK(rai::read_graph_file(both, limits).size() == 3);
+  limits.max_rai_nodes = 5;
+  REQUIRE_THROWS_WITH(rai::read_graph_file(both, limits),
+                      Contains("part.g: line 1: more than 5 nodes in the file and its includes"));
+}
+
+TEST_CASE("rai byte cap: an import reads at most max_input_bytes in all its files",
+          "[scene][limits][rai]") {
+  test::ScratchDir dir;
+  const std::string part_text = "p { q }\n";  // 8 bytes
+  dir.write("part.g", part_text);
+  const std::string main_text = "Include: <part.g>\nInclude: <part.g>\n";  // 36 bytes
+  const auto main = dir.write("main.g", main_text);
+  SceneLimits limits;
+  limits.max_input_bytes = main_text.size() + 2 * part_text.size();
+  CHECK(rai::read_graph_file(main, limits).size() == 2);
+  limits.max_input_bytes -= 1;
+  REQUIRE_THROWS_WITH(rai::read_graph_file(main, limits),
+                      Contains("main.g: line 2: Include of 'part.g' makes more than 51 bytes in all "
+                               "(SceneLimits::max_input_bytes)"));
+}
+
+TEST_CASE("JSON depth cap: checked in a pass of its own, before or after a syntax error",
+          "[scene][limits]") {
+  SceneLimits limits;
+  limits.max_json_depth = 3;
+  CHECK(parse_json_text("[[[1]]]", "ok.json", limits).dump() == "[[[1]]]");
+  REQUIRE_THROWS_WITH(parse_json_text("[[[[1]]]]", "deep.json", limits),
+                      "deep.json: arrays and objects nested more than 3 levels deep "
+                      "(SceneLimits::max_json_depth)");
+  // Whichever comes first in the text is reported.
+  REQUIRE_THROWS_WITH(parse_json_text("[[[[1]]]] x", "deep.json", limits),
+                      Contains("nested more than 3 levels deep"));
+  REQUIRE_THROWS_WITH(parse_json_text("[1,,[[[[1]]]]]", "bad.json", limits),
+                      Contains("bad.json: not valid JSON: parse error at line 1, column 4"));
+  REQUIRE_THROWS_WITH(parse_json_text("[1e999]", "big.json", limits),
+                      "big.json: not valid JSON: number overflow parsing '1e999'");
+  // An array of many objects, which nlohmann's callback parser walks once per object.
+  std::string many = "[";
+  for (int i = 0; i < 100000; ++i) many += i ? ",{\"k\":[0]}" : "{\"k\":[0]}";
+  many += "]";
+  CHECK(parse_json_text(many, "many.json").size() == 100000);
+}
