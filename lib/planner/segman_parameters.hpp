@@ -44,6 +44,13 @@ struct SegmanParameters {
   /// (seeds 1-30) it took the median planning time from 1.52 s to 1.02 s, the mean PnP from 18.6
   /// to 18.9; on seeds 1-10 no other task runs a second outer iteration.
   bool resume_at_finest_level = true;
+  /// A Phase I run stops (fails, and SeGMan starts again: max_restarts) once this many outer
+  /// iterations in a row have ended with the goal object within stall_diameters agent diameters
+  /// of where the first of them left it: a new pick plan and object path from the same place
+  /// meet the same obstacle, and the rest of the iteration limit would be spent on it (a
+  /// generated rooms scene spent 18 s so). This project's choice; 0 turns it off.
+  int max_stalled_iterations = 4;
+  double stall_diameters = 0.25;
   /// Grasps tried for the pick plan, each connected to the agent by Bi-RRT (paper IV-A.1 "trial
   /// limit"; *ref* K = 3-4 grasp tries).
   int pick_plan_trials = 4;
@@ -57,6 +64,14 @@ struct SegmanParameters {
   /// halves the step when it fails, and a long carry that no grasp can make costs a Bi-RRT and a
   /// solver run per grasp side (negative: every grasp, as at step 1).
   int long_step_regrasps = 1;
+  /// Making room (HybridManipulation::make_room): when the goal object got stuck at the finest
+  /// level because the agent cannot reach the side of it the next carry needs (the object plugs
+  /// the mouth of a one-cell corridor, the agent behind it), the object is carried on in the
+  /// direction it came, in steps of room_step_diameters agent diameters up to
+  /// room_max_diameters, until the agent can reach a side it could not. This project's choice:
+  /// the agent must pass the object's place, so a little more than one agent diameter beyond it.
+  double room_step_diameters = 0.4;
+  double room_max_diameters = 1.6;
   /// How far along the object path past a subgoal the direction of the next carry is taken, for
   /// the check that a pick-and-place does not shut the agent in (HybridManipulation::
   /// can_carry_on), metres: about one object length.

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <string>
 
 using namespace segman;
 
@@ -25,12 +26,15 @@ Scene tube_scene() {
   return scene;
 }
 
-/// Object paths planned by one Phase I run on the tube scene with `iterations` outer iterations.
-SubgoalCounts run_stuck(bool resume_at_finest_level, int iterations) {
+/// Object paths planned by one Phase I run on the tube scene with `iterations` outer iterations
+/// (and the stall rule off unless `stalled_iterations` is given).
+SubgoalCounts run_stuck(bool resume_at_finest_level, int iterations, int stalled_iterations = 0,
+                        std::string* reason = nullptr) {
   const Scene scene = tube_scene();
   SegmanParameters params;
   params.max_outer_iterations = iterations;
   params.resume_at_finest_level = resume_at_finest_level;
+  params.max_stalled_iterations = stalled_iterations;
   World world(scene);
   std::mt19937_64 rng(1);
   const Deadline deadline(120.0);
@@ -39,6 +43,7 @@ SubgoalCounts run_stuck(bool resume_at_finest_level, int iterations) {
   const PhaseOneOutcome outcome = phase1.run(state);
   INFO(outcome.reason);
   REQUIRE(outcome.kind == PhaseOneOutcome::Kind::Failed);  // the iteration limit, not a timeout
+  if (reason) *reason = outcome.reason;
   return phase1.subgoal_counts();
 }
 
@@ -53,4 +58,49 @@ TEST_CASE("Phase I: after the first outer iteration, the next ones resume at the
   CHECK(run_stuck(true, 1).object_paths == 4);
   // The reference's loop starts every iteration at level 0: 4 object paths each.
   CHECK(run_stuck(false, 3).object_paths == 3 * 4);
+}
+
+TEST_CASE("Phase I: outer iterations that leave the goal object where it was stop the run early",
+          "[planner][phase1]") {
+  // Iteration 1 carries the object into the tube (4 object paths); every later one starts from
+  // the same place, gets stuck there again (2 object paths) and leaves the object where it was.
+  // With SegmanParameters::max_stalled_iterations = 4 the run stops after the fourth of those:
+  // 4 + 4 * 2 object paths, not the 4 + 19 * 2 of the whole iteration limit.
+  std::string reason;
+  CHECK(run_stuck(true, 20, 4, &reason).object_paths == 4 + 4 * 2);
+  CHECK(reason.find("stalled") != std::string::npos);
+  CHECK(run_stuck(true, 20, 0, &reason).object_paths == 4 + 19 * 2);
+  CHECK(reason.find("iteration limit") != std::string::npos);
+}
+
+TEST_CASE("Phase I: a goal object that plugs the mouth of a corridor is carried on to make room",
+          "[planner][phase1][lattice]") {
+  // The object comes out of a one-cell corridor into a room, where the goal is one cell up. The
+  // agent, behind it in the corridor, can neither push it up (a wall below) nor reach the side
+  // above it to pull, since the object itself plugs the corridor's mouth: every outer iteration
+  // got stuck at the same place (a generated rooms scene failed so). Carried on past the mouth
+  // (HybridManipulation::make_room), the object lets the agent out into the room and round it.
+  const Scene scene = test::lattice_scene("corridor-mouth", {"....#...#",
+                                                             "....#...#",
+                                                             "..G##...#",
+                                                             ".....O.A."});
+  const auto outcome = [&](double room_max_diameters, std::uint64_t seed) {
+    SegmanParameters params;
+    params.room_max_diameters = room_max_diameters;
+    World world(scene);
+    std::mt19937_64 rng(seed);
+    const Deadline deadline(120.0);
+    HybridManipulation phase1(scene, world, params, rng, deadline);
+    ManipulationState state = ManipulationState::initial(scene);
+    const PhaseOneOutcome result = phase1.run(state);
+    INFO(result.reason);
+    if (result.kind == PhaseOneOutcome::Kind::Reached)
+      CHECK(validate_plan(scene, state.plan).valid);
+    return result.kind;
+  };
+  // Seeds 1-8 all reach the goal; without making room 6 of them fail (1, 3 and 5 among them),
+  // the other two by a lucky object path.
+  for (const std::uint64_t seed : {1, 2, 3, 4, 5})
+    CHECK(outcome(SegmanParameters{}.room_max_diameters, seed) == PhaseOneOutcome::Kind::Reached);
+  for (const std::uint64_t seed : {1, 3, 5}) CHECK(outcome(0.0, seed) == PhaseOneOutcome::Kind::Failed);
 }

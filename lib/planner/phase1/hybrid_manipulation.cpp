@@ -35,6 +35,8 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
   home_ = state.configuration.agent;
   const int levels = SegmanParameters::kGranularityLevels;
   bool finest_level_reached = false;  // see SegmanParameters::resume_at_finest_level
+  Vec2 stall_anchor = world_.body_position(goal_object_);  // see max_stalled_iterations
+  int stalled = 0;
   for (int iteration = 0; iteration < params_.max_outer_iterations; ++iteration) {
     if (deadline_.expired()) return {Kind::Timeout, "deadline expired in Phase I"};
     // 1. Pick plan (IV-A.1).
@@ -94,11 +96,23 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
                       "the agent cannot reach the side of the goal object the next carry needs",
                       {}, std::move(sides), true};
           }
+          // The object itself may keep the agent from the side: carried on a little, it lets
+          // the agent round it, and the next pick plan and object path start from there.
+          if (level == levels - 1 && make_room(state)) attempt = levels;
           break;
       }
     }
     spdlog::debug("phase I: iteration {} could not follow the object path; new pick plan",
                   iteration);
+    const Vec2 object = world_.body_position(goal_object_);
+    if ((object - stall_anchor).norm() <= params_.stall_diameters * 2.0 * scene_.agent.radius) {
+      if (params_.max_stalled_iterations > 0 && ++stalled >= params_.max_stalled_iterations)
+        return {Kind::Failed, "Phase I stalled: " + std::to_string(stalled) +
+                                  " outer iterations in a row left the goal object where it was"};
+    } else {
+      stall_anchor = object;
+      stalled = 0;
+    }
   }
   return {Kind::Failed, "Phase I iteration limit (" + std::to_string(params_.max_outer_iterations) +
                             ") reached"};
@@ -166,10 +180,13 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
   const double clearance =
       std::sqrt(0.5) * (params_.stuck_blocker_side + footprint.size.maxCoeff());
   constexpr double kSearchStep = 0.01;  // along the path, metres
+  constexpr double kIncomingArc = 0.1;  // of path before the stuck place giving its direction
   double s = subgoals[last];
   while (s < path.length() && (path.at(s) - object).norm() < clearance) s += kSearchStep;
   stuck_at_ = path.at(s);
   stuck_towards_ = path.at(subgoals[std::min<std::size_t>(last + 1, subgoals.size() - 1)]);
+  stuck_incoming_ = last > 0 ? Vec2(object - path.at(std::max(0.0, subgoals[last] - kIncomingArc)))
+                             : Vec2::Zero();
   RoundedBox at_goal = object_as_agent_footprint(scene_, goal_object_, 0.0);
   at_goal.center += scene_.goal.center;
   const RoundedBox blocker{stuck_at_, Vec2::Constant(params_.stuck_blocker_side), 0.0};
@@ -278,22 +295,24 @@ std::vector<Vec2> HybridManipulation::sides_only_obstacles_keep_from(
   return sides;
 }
 
+bool HybridManipulation::agent_can_get_to(const Vec2& agent, const Vec2& point) {
+  if ((point - agent).norm() < 1e-9) return true;
+  if (!reachability().may_connect(agent, point)) return false;
+  RrtParameters rrt = params_.pick_path;
+  rrt.seed = rng_();
+  rrt.stop = deadline_.stop_condition();
+  // The way must keep the clearance: a gap the agent fits through only to a millimetre is no
+  // way for the Bi-RRT and the optimizer to come back through.
+  rrt.motion_resolution = 2.0 * params_.trap_clearance;
+  rrt.tries = params_.trap_tries;
+  return plan_agent_path(world_, agent, point, 0, rrt).found;
+}
+
 bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2& onward) {
   if (onward.norm() < 1e-9) return true;  // the goal: nothing left to carry
   const Vec2 agent = state.configuration.agent;
   const MovingShape disc = MovingShape::agent(scene_.agent.radius);
-  const auto can_get_to = [&](const Vec2& point) {
-    if ((point - agent).norm() < 1e-9) return true;
-    if (!reachability().may_connect(agent, point)) return false;
-    RrtParameters rrt = params_.pick_path;
-    rrt.seed = rng_();
-    rrt.stop = deadline_.stop_condition();
-    // The way must keep the clearance: a gap the agent fits through only to a millimetre is no
-    // way for the Bi-RRT and the optimizer to come back through.
-    rrt.motion_resolution = 2.0 * params_.trap_clearance;
-    rrt.tries = params_.trap_tries;
-    return plan_agent_path(world_, agent, point, 0, rrt).found;
-  };
+  const auto can_get_to = [&](const Vec2& point) { return agent_can_get_to(agent, point); };
   bool any_free = false;
   for (const Vec2& home : {home_, scene_.agent.position}) {
     if (!is_free(world_, disc, home, params_.komo.penetration_tolerance)) continue;
@@ -307,6 +326,55 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
   // is out at the far end.
   for (const Vec2& grasp : push_grasps(agent, onward))
     if (can_get_to(grasp)) return true;
+  return false;
+}
+
+bool HybridManipulation::can_reach_turn_side(const Vec2& agent, int axis) {
+  // The sides across `axis`: a push or a pull that turns the object off the axis it came along.
+  const int across = 1 - axis;
+  const BodyBounds bounds = body_bounds(world_, goal_object_);
+  for (const double sign : {-1.0, 1.0}) {
+    const Vec2 side = side_middle(bounds, across, sign, scene_.agent.radius);
+    if (world_.disc_collides(side, scene_.agent.radius, 0, params_.komo.penetration_tolerance))
+      continue;
+    if (agent_can_get_to(agent, side)) return true;
+  }
+  return false;
+}
+
+bool HybridManipulation::make_room(ManipulationState& state) {
+  const Vec2 object = world_.body_position(goal_object_);
+  const Vec2 agent = state.configuration.agent;
+  // The way the object came; when it did not move on the last path, the way the agent pushes it.
+  const Vec2 along = stuck_incoming_.norm() > 1e-9 ? stuck_incoming_ : Vec2(object - agent);
+  if (along.norm() < 1e-9) return false;
+  // Along the main axis: every wall of a corridor is axis-aligned.
+  const int axis = std::abs(along.x()) >= std::abs(along.y()) ? 0 : 1;
+  Vec2 direction = Vec2::Zero();
+  direction[axis] = along[axis] > 0.0 ? 1.0 : -1.0;
+  if (can_reach_turn_side(agent, axis)) return false;  // the object is not what stops the turn
+  const double diameter = 2.0 * scene_.agent.radius;
+  const double step = params_.room_step_diameters * diameter;
+  const MovingShape footprint = MovingShape::object(goal_object_);
+  const int finest = SegmanParameters::kGranularityLevels - 1;
+  for (double distance = step; distance <= params_.room_max_diameters * diameter + 1e-9;
+       distance += step) {
+    if (deadline_.expired()) return false;
+    const Vec2 target = object + distance * direction;
+    if (!is_free(world_, footprint, target, 0.0)) break;  // something ahead: farther is no better
+    ManipulationState trial = state;
+    if (place_goal_object(trial, target, {object, target}, finest, direction) &&
+        can_reach_turn_side(trial.configuration.agent, axis)) {
+      spdlog::debug("phase I: made room: the goal object carried on {:.3f} m to ({:.3f}, {:.3f}) "
+                    "lets the agent round it",
+                    distance, target.x(), target.y());
+      state = std::move(trial);
+      ++counts_.tried;  // an inserted subgoal, as a corner is
+      ++counts_.reached;
+      return true;
+    }
+    world_.set_configuration(state.configuration);
+  }
   return false;
 }
 

@@ -121,6 +121,18 @@ class HybridManipulation {
   /// the World's configuration, reachable with the movable obstacles removed (reachability
   /// grids). Empty when the scene has none or the agent can reach a side already.
   std::vector<Vec2> sides_only_obstacles_keep_from(const ManipulationState& state);
+  /// A stuck carry that must turn the goal object off the axis it came along (stuck_incoming_,
+  /// else the way the agent pushes it), while the agent can reach neither side across that axis:
+  /// carries the object on along the axis in steps (SegmanParameters::room_step_diameters) until
+  /// the agent can, so that the next pick plan and object path turn it from there (the object
+  /// plugged the mouth of a one-cell corridor). Returns whether `state` was extended so.
+  bool make_room(ManipulationState& state);
+  /// Whether the agent can get (Bi-RRT, as for the way back) to the middle of a side of the goal
+  /// object across `axis`, from which a carry turns the object off that axis.
+  bool can_reach_turn_side(const Vec2& agent, int axis);
+  /// Whether an agent transit from `agent` to `point` exists in the World's configuration: the
+  /// reachability grid first, then a Bi-RRT that keeps SegmanParameters::trap_clearance.
+  bool agent_can_get_to(const Vec2& agent, const Vec2& point);
   /// The grasps from which the goal object, where it is now, is pushed along `onward`'s main axis
   /// (every wall of a corridor is axis-aligned): free candidates beyond the side facing away.
   std::vector<Vec2> push_grasps(const Vec2& agent, const Vec2& onward) const;
@@ -136,6 +148,8 @@ class HybridManipulation {
   Vec2 stuck_at_ = Vec2::Zero();     ///< the subgoal the last failed following could not reach
   bool stuck_blocker_fits_ = false;  ///< a blocker at stuck_at_ leaves the object and goal free
   Vec2 stuck_towards_ = Vec2::Zero();  ///< the next subgoal the stuck object could not reach
+  /// Direction the stuck object came along its last object path (zero: it did not move on it).
+  Vec2 stuck_incoming_ = Vec2::Zero();
   Vec2 home_ = Vec2::Zero();         ///< the agent's position when run() started
   /// The stuck places of the last blockage handed over: the next run's first object path avoids
   /// them, since the obstacle removal opened a route that does.
