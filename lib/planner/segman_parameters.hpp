@@ -44,12 +44,12 @@ struct SegmanParameters {
   /// (seeds 1-30) it took the median planning time from 1.52 s to 1.02 s, the mean PnP from 18.6
   /// to 18.9; on seeds 1-10 no other task runs a second outer iteration.
   bool resume_at_finest_level = true;
-  /// A Phase I run stops (fails, and SeGMan starts again: max_restarts) once this many outer
-  /// iterations in a row have ended with the goal object within stall_diameters agent diameters
-  /// of where the first of them left it: a new pick plan and object path from the same place
-  /// meet the same obstacle, and the rest of the iteration limit would be spent on it (a
-  /// generated rooms scene spent 18 s so). This project's choice; 0 turns it off.
-  int max_stalled_iterations = 4;
+  /// If positive, a Phase I run stops (fails, and SeGMan starts again: max_restarts) once this
+  /// many outer iterations in a row have ended with the goal object within stall_diameters agent
+  /// diameters of where the first of them left it. Off (0): the restart it brings on early
+  /// repeats the Phase II rounds before it, and over the generated suite it cost as many scenes
+  /// as it saved (docs/design.md, Phase I parameters).
+  int max_stalled_iterations = 0;
   double stall_diameters = 0.25;
   /// Grasps tried for the pick plan, each connected to the agent by Bi-RRT (paper IV-A.1 "trial
   /// limit"; *ref* K = 3-4 grasp tries).
