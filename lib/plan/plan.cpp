@@ -1,5 +1,7 @@
 #include "plan/plan.hpp"
 
+#include "plan/polyline.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <iterator>
@@ -27,6 +29,30 @@ void Plan::append(Segment segment) {
   if (!path.empty() && first != segment.agent_path.end() && *first == path.back()) ++first;
   path.insert(path.end(), std::make_move_iterator(first),
               std::make_move_iterator(segment.agent_path.end()));
+}
+
+std::vector<Configuration> configurations_along(const Scene& scene, const Plan& plan) {
+  std::vector<Configuration> configurations{scene.initial_configuration()};
+  configurations.reserve(plan.segments.size() + 1);
+  for (const Segment& segment : plan.segments) {
+    Configuration next = configurations.back();
+    if (!segment.agent_path.empty()) next.agent = segment.agent_path.back();
+    const int body = segment.kind == Segment::Kind::Transfer ? scene.body_index(segment.object) : -1;
+    if (body >= 0) next.bodies[body] = next.agent + segment.offset;
+    configurations.push_back(std::move(next));
+  }
+  return configurations;
+}
+
+PlanLengths plan_lengths(const Scene& scene, const Plan& plan) {
+  PlanLengths lengths;
+  for (const Segment& segment : plan.segments) {
+    const double length = path_length(segment.agent_path);
+    lengths.agent_m += length;
+    if (segment.kind != Segment::Kind::Transfer) continue;
+    (segment.object == scene.goal_object ? lengths.object_m : lengths.obstacle_m) += length;
+  }
+  return lengths;
 }
 
 bool same_planner(const std::string& a, const std::string& b) {

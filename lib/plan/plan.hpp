@@ -46,6 +46,22 @@ struct Plan {
   void append(Segment segment);
 };
 
+/// Configurations of a plan's replay: element k is the configuration before segment k (element 0
+/// is the scene's initial one, the last is after the whole plan). The carried body ends each
+/// transfer at the transfer's last agent point plus its offset; a transfer of a body the scene
+/// does not have moves nothing (the validator rejects such a plan).
+std::vector<Configuration> configurations_along(const Scene& scene, const Plan& plan);
+
+/// How far a plan moves things, metres: what anyone executing it pays besides its PnP count.
+struct PlanLengths {
+  double agent_m = 0.0;     ///< the agent's polyline over every segment
+  double object_m = 0.0;    ///< the goal object's path: its transfers' agent polylines
+  double obstacle_m = 0.0;  ///< every other carried body's path, added up
+};
+/// The three lengths of `plan` (a carried body translates rigidly with the agent, so its path in a
+/// transfer is as long as the agent's).
+PlanLengths plan_lengths(const Scene& scene, const Plan& plan);
+
 /// Whether two planner names denote the same planner: compared case-insensitively and ignoring
 /// '-', so that the paper's "SeGMan", "H-MaP" and "Levit-Random" (table1.csv) are this
 /// project's "segman", "hmap" and "levit-random".

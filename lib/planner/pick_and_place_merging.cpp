@@ -141,19 +141,6 @@ std::optional<Plan> rejoined(const Scene& scene, World& world, const Plan& plan,
 
 }  // namespace
 
-std::vector<Configuration> configurations_along(const Scene& scene, const Plan& plan) {
-  std::vector<Configuration> configurations{scene.initial_configuration()};
-  configurations.reserve(plan.segments.size() + 1);
-  for (const Segment& segment : plan.segments) {
-    Configuration next = configurations.back();
-    next.agent = segment.agent_path.back();
-    if (segment.kind == Kind::Transfer)
-      next.bodies[scene.body_index(segment.object)] = next.agent + segment.offset;
-    configurations.push_back(std::move(next));
-  }
-  return configurations;
-}
-
 MergeCounts merge_pick_and_places(const Scene& scene, World& world, Plan& plan,
                                   const SegmanParameters& params, std::mt19937_64& rng,
                                   const Deadline& deadline) {

@@ -24,11 +24,6 @@
 
 namespace segman {
 
-/// Configurations of a plan's replay: element k is the configuration before segment k (element 0
-/// is the scene's initial one, the last is after the whole plan). The carried body ends each
-/// transfer at the transfer's last agent point plus its offset.
-std::vector<Configuration> configurations_along(const Scene& scene, const Plan& plan);
-
 struct MergeCounts {
   int attempts = 0;  ///< runs of pick-and-places tried as one carry
   int merged = 0;    ///< of them accepted: each removed at least one pick-and-place
