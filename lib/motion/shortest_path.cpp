@@ -1,0 +1,307 @@
+#include "motion/shortest_path.hpp"
+
+#include "plan/polyline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <queue>
+#include <stdexcept>
+
+namespace segman {
+
+namespace {
+
+/// Points this close to a polygon's side count as on it, metres: far below any tolerance of the
+/// validator, far above the rounding of the sums that place the sides.
+constexpr double kOnSide = 1e-9;
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// A polygon prepared for the search: outward unit normals and offsets of its sides (inside:
+/// n . x < c for every side).
+struct Obstacle {
+  const ConvexPolygon* polygon = nullptr;
+  std::vector<Vec2> normals;
+  std::vector<double> offsets;
+
+  explicit Obstacle(const ConvexPolygon& p) : polygon(&p) {
+    const auto& v = p.vertices;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Vec2 edge = v[(i + 1) % v.size()] - v[i];
+      const Vec2 n = Vec2(edge.y(), -edge.x()).normalized();
+      normals.push_back(n);
+      offsets.push_back(n.dot(v[i]));
+    }
+  }
+
+  /// Depth of q inside (> 0) or its distance to the nearest side's line outside (<= 0), and
+  /// that side.
+  std::pair<double, std::size_t> depth(const Vec2& q) const {
+    double depth = std::numeric_limits<double>::infinity();
+    std::size_t side = 0;
+    for (std::size_t i = 0; i < normals.size(); ++i) {
+      const double d = offsets[i] - normals[i].dot(q);
+      if (d < depth) {
+        depth = d;
+        side = i;
+      }
+    }
+    return {depth, side};
+  }
+  bool strictly_contains(const Vec2& q) const {
+    if ((q.array() <= polygon->lower.array()).any() || (q.array() >= polygon->upper.array()).any())
+      return false;
+    return depth(q).first > kOnSide;
+  }
+
+  /// Whether the open segment p-q passes through the interior (Cyrus-Beck clipping against the
+  /// interior shrunk by kOnSide: grazing a side or a vertex is not entering).
+  bool blocks(const Vec2& p, const Vec2& q) const {
+    const Vec2 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+    if ((hi.array() <= polygon->lower.array()).any() || (lo.array() >= polygon->upper.array()).any())
+      return false;
+    const Vec2 d = q - p;
+    double t0 = 0.0, t1 = 1.0;
+    for (std::size_t i = 0; i < normals.size(); ++i) {
+      const double room = offsets[i] - kOnSide - normals[i].dot(p);  // inside while t * rate < room
+      const double rate = normals[i].dot(d);
+      if (std::abs(rate) < 1e-15) {
+        if (room <= 0.0) return false;
+        continue;
+      }
+      const double t = room / rate;
+      if (rate > 0.0)
+        t1 = std::min(t1, t);
+      else
+        t0 = std::max(t0, t);
+      if (t0 >= t1) return false;
+    }
+    return t1 - t0 > 1e-12;
+  }
+};
+
+/// A node of the visibility graph: a polygon vertex (with its neighbours on the polygon, for the
+/// tangency test) or an endpoint (no polygon).
+struct Node {
+  Vec2 at;
+  bool vertex = false;
+  Vec2 before = Vec2::Zero(), after = Vec2::Zero();
+};
+
+/// A shortest path bends only at polygon vertices it is tangent to: leaving or reaching vertex
+/// `node` from `other`, both polygon neighbours of the vertex lie on one side of the line.
+bool tangent(const Node& node, const Vec2& other) {
+  if (!node.vertex) return true;
+  const Vec2 direction = node.at - other;
+  const double a = cross(direction, node.before - node.at);
+  const double b = cross(direction, node.after - node.at);
+  return a * b >= -1e-18;
+}
+
+/// A way out of every obstacle containing `point`, through the nearest side each time; nothing
+/// when it does not get out in a few steps (obstacles nested around the point).
+std::optional<std::vector<Vec2>> leave(const std::vector<Obstacle>& obstacles, const Vec2& point) {
+  std::vector<Vec2> way{point};
+  for (int step = 0; step < 4; ++step) {
+    const Obstacle* inside = nullptr;
+    for (const Obstacle& o : obstacles)
+      if (o.strictly_contains(way.back())) {
+        inside = &o;
+        break;
+      }
+    if (!inside) return way;
+    const auto [depth, side] = inside->depth(way.back());
+    way.push_back(way.back() + (depth + 2 * kOnSide) * inside->normals[side]);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+RoundedBox configuration_obstacle(const RoundedBox& fixed, const RoundedBox& moving) {
+  return RoundedBox{fixed.center - moving.center, fixed.size + moving.size,
+                    fixed.corner_radius + moving.corner_radius};
+}
+
+std::optional<ConvexPolygon> inscribed_polygon(const RoundedBox& box, double shrink, double sag) {
+  if (!(sag > 0.0)) throw std::invalid_argument("inscribed_polygon: the sagitta must be positive");
+  // The shrunk box: the corner radius gives way first, then the core.
+  const double radius = std::max(0.0, box.corner_radius - shrink);
+  const Vec2 core_half =
+      (box.size / 2).array() - box.corner_radius - std::max(0.0, shrink - box.corner_radius);
+  if ((core_half.array() < 0.0).any() || ((core_half.array() <= 0.0).all() && radius <= 0.0))
+    return std::nullopt;
+  // Chords of a quarter arc: one spanning angle a sags by r (1 - cos(a / 2)).
+  int chords = 1;
+  if (radius > sag) {
+    const double span = 2.0 * std::acos(1.0 - sag / radius);
+    chords = std::max(1, static_cast<int>(std::ceil(std::numbers::pi / 2 / span)));
+  }
+  ConvexPolygon polygon;
+  const Vec2 corners[4] = {{core_half.x(), -core_half.y()},
+                           {core_half.x(), core_half.y()},
+                           {-core_half.x(), core_half.y()},
+                           {-core_half.x(), -core_half.y()}};
+  for (int c = 0; c < 4; ++c) {
+    const double first = std::numbers::pi / 2 * (c - 1);  // -90, 0, 90, 180 degrees
+    const int points = radius > 0.0 ? chords + 1 : 1;
+    for (int k = 0; k < points; ++k) {
+      const double angle = first + std::numbers::pi / 2 * k / chords;
+      const Vec2 p = box.center + corners[c] + radius * Vec2(std::cos(angle), std::sin(angle));
+      if (polygon.vertices.empty() || (p - polygon.vertices.back()).norm() > kOnSide)
+        polygon.vertices.push_back(p);
+    }
+  }
+  while (polygon.vertices.size() > 1 &&
+         (polygon.vertices.front() - polygon.vertices.back()).norm() <= kOnSide)
+    polygon.vertices.pop_back();
+  if (polygon.vertices.size() < 3) return std::nullopt;
+  polygon.lower = polygon.upper = polygon.vertices.front();
+  for (const Vec2& v : polygon.vertices) {
+    polygon.lower = polygon.lower.cwiseMin(v);
+    polygon.upper = polygon.upper.cwiseMax(v);
+  }
+  return polygon;
+}
+
+PolygonPath shortest_path_among(const std::vector<ConvexPolygon>& polygons, const Vec2& lower,
+                                const Vec2& upper, const Vec2& start, const Vec2& goal,
+                                InsideEndpoint inside) {
+  PolygonPath path;
+  if (start == goal) {
+    path.found = true;
+    path.points = {start};
+    return path;
+  }
+  std::vector<Obstacle> obstacles;
+  obstacles.reserve(polygons.size());
+  for (const ConvexPolygon& p : polygons) {
+    Obstacle o(p);
+    if (inside == InsideEndpoint::Ignore && (o.strictly_contains(start) || o.strictly_contains(goal)))
+      continue;
+    obstacles.push_back(std::move(o));
+  }
+  // The endpoints the graph search connects: the given ones, or where the ways out of the
+  // obstacles around them end.
+  std::vector<Vec2> head{start}, tail{goal};
+  if (inside == InsideEndpoint::Leave) {
+    auto out_of_start = leave(obstacles, start);
+    auto out_of_goal = leave(obstacles, goal);
+    if (!out_of_start || !out_of_goal) return path;
+    head = std::move(*out_of_start);
+    tail = std::move(*out_of_goal);
+    std::reverse(tail.begin(), tail.end());
+  }
+  const auto visible = [&obstacles](const Vec2& p, const Vec2& q) {
+    return std::none_of(obstacles.begin(), obstacles.end(),
+                        [&](const Obstacle& o) { return o.blocks(p, q); });
+  };
+
+  std::vector<Node> nodes{{head.back()}, {tail.front()}};
+  const Vec2 from = head.back(), to = tail.front();
+  if (!visible(from, to)) {
+    for (const Obstacle& o : obstacles) {
+      const auto& v = o.polygon->vertices;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if ((v[i].array() < lower.array()).any() || (v[i].array() > upper.array()).any()) continue;
+        if (std::any_of(obstacles.begin(), obstacles.end(),
+                        [&](const Obstacle& other) { return other.strictly_contains(v[i]); }))
+          continue;
+        nodes.push_back({v[i], true, v[(i + v.size() - 1) % v.size()], v[(i + 1) % v.size()]});
+      }
+    }
+  }
+  // A* over the visibility graph, edges tested lazily: only when they would improve a node.
+  const std::size_t n = nodes.size();
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  std::vector<double> cost(n, kInfinity);
+  std::vector<std::size_t> parent(n, 0);
+  std::vector<char> closed(n, 0);
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  cost[0] = 0.0;
+  open.push({(to - from).norm(), 0});
+  while (!open.empty()) {
+    const std::size_t u = open.top().second;
+    open.pop();
+    if (closed[u]) continue;
+    closed[u] = 1;
+    if (u == 1) break;
+    for (std::size_t v = 1; v < n; ++v) {
+      if (closed[v]) continue;
+      const double through = cost[u] + (nodes[v].at - nodes[u].at).norm();
+      if (through >= cost[v] || through + (to - nodes[v].at).norm() >= cost[1]) continue;
+      if (!tangent(nodes[u], nodes[v].at) || !tangent(nodes[v], nodes[u].at)) continue;
+      if (!visible(nodes[u].at, nodes[v].at)) continue;
+      cost[v] = through;
+      parent[v] = u;
+      open.push({through + (to - nodes[v].at).norm(), v});
+    }
+  }
+  if (!closed[1]) return path;
+  std::vector<Vec2> middle;
+  for (std::size_t v = 1; v != 0; v = parent[v]) middle.push_back(nodes[v].at);
+  middle.push_back(nodes[0].at);
+  std::reverse(middle.begin(), middle.end());
+  path.points = head;
+  path.points.insert(path.points.end(), middle.begin() + 1, middle.end() - 1);
+  path.points.insert(path.points.end(), tail.begin(), tail.end());
+  path.found = true;
+  path.length = path_length(path.points);
+  return path;
+}
+
+SegmentSpace segment_space(const Scene& scene, const Configuration& before, const Segment& segment) {
+  const double r = scene.agent.radius;
+  std::vector<RoundedBox> moving{{Vec2::Zero(), Vec2(2 * r, 2 * r), r}};
+  const int carried =
+      segment.kind == Segment::Kind::Transfer ? scene.body_index(segment.object) : -1;
+  if (carried >= 0)
+    for (const NamedBox& part : scene.bodies[carried].parts)
+      moving.push_back(part_at(part, segment.offset));
+  std::vector<RoundedBox> fixed;
+  for (const NamedBox& wall : scene.walls) fixed.push_back(wall.box);
+  for (int b = 0; b < static_cast<int>(scene.bodies.size()); ++b)
+    if (b != carried)
+      for (const NamedBox& part : scene.bodies[b].parts) fixed.push_back(part_at(part, before.bodies[b]));
+  SegmentSpace space;
+  space.lower = Vec2::Constant(-std::numeric_limits<double>::infinity());
+  space.upper = Vec2::Constant(std::numeric_limits<double>::infinity());
+  for (const RoundedBox& m : moving) {
+    space.lower = space.lower.cwiseMax(scene.arena_min - m.center + m.size / 2);
+    space.upper = space.upper.cwiseMin(scene.arena_max - m.center - m.size / 2);
+    for (const RoundedBox& f : fixed) space.obstacles.push_back(configuration_obstacle(f, m));
+  }
+  return space;
+}
+
+PolygonPath shortest_path_in(const SegmentSpace& space, const Vec2& start, const Vec2& goal,
+                             const ShortestPathParameters& parameters) {
+  std::vector<ConvexPolygon> polygons;
+  polygons.reserve(space.obstacles.size());
+  for (const RoundedBox& box : space.obstacles)
+    if (auto polygon = inscribed_polygon(box, parameters.shrink, parameters.sag))
+      polygons.push_back(std::move(*polygon));
+  const Vec2 slack = Vec2::Constant(parameters.arena_slack);
+  return shortest_path_among(polygons, space.lower - slack, space.upper + slack, start, goal,
+                             parameters.inside);
+}
+
+double agent_path_lower_bound(const Scene& scene, const Plan& plan) {
+  const std::vector<Configuration> along = configurations_along(scene, plan);
+  double bound = 0.0;
+  for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+    const Segment& segment = plan.segments[k];
+    if (segment.agent_path.size() < 2) continue;
+    const Vec2& start = segment.agent_path.front();
+    const Vec2& goal = segment.agent_path.back();
+    const PolygonPath shortest = shortest_path_in(segment_space(scene, along[k], segment), start,
+                                                  goal, ShortestPathParameters::lower_bound());
+    bound += shortest.found ? shortest.length : (goal - start).norm();
+  }
+  return bound;
+}
+
+}  // namespace segman

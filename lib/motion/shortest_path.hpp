@@ -1,0 +1,116 @@
+// Shortest paths of a translating shape among axis-aligned rounded boxes, exactly enough to bound
+// a plan's length from below and to shorten it (docs/design.md, "Plan quality").
+//
+// Every shape of a scene is an axis-aligned rounded box and nothing rotates, so the
+// configuration-space obstacle of a moving rounded box (relative to its reference point, the
+// agent's centre) against a fixed one is their Minkowski sum fixed + (-moving): again an
+// axis-aligned rounded box, centres subtracted, sizes and corner radii added. A disc is the
+// rounded box whose corner radius is half its side. The agent alone, or the agent with the body it
+// carries, is a union of such boxes, and its configuration-space obstacles are the union of every
+// (fixed, moving) pair's sum.
+//
+// Each of those boxes is replaced by an inscribed convex polygon (every corner arc by chords of a
+// bounded sagitta), and the shortest path among the polygons is found on their visibility graph
+// (Dijkstra's search, A* with the Euclidean distance to the goal). Among obstacles inside the true
+// ones a path can only get shorter: with the boxes first shrunk by the validator's penetration
+// tolerance, the length is a lower bound of every path the validator accepts. Without shrinking,
+// the path enters a true obstacle at most by the sagitta: a candidate for the validator.
+#pragma once
+
+#include "plan/plan.hpp"
+#include "scene/scene.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace segman {
+
+/// The configuration-space obstacle of `moving` (relative to the reference point) against
+/// `fixed` (world frame): fixed + (-moving).
+RoundedBox configuration_obstacle(const RoundedBox& fixed, const RoundedBox& moving);
+
+/// A convex polygon (vertices counter-clockwise, no two equal in a row) and its bounding box.
+struct ConvexPolygon {
+  std::vector<Vec2> vertices;
+  Vec2 lower = Vec2::Zero();
+  Vec2 upper = Vec2::Zero();
+};
+
+/// A convex polygon inside `box` shrunk by `shrink` (the box's points at least that deep): the
+/// shrunk core rectangle's corners, each quarter arc replaced by chords of sagitta at most `sag`
+/// (vertices on the arc). Nothing when the shrunk box is empty. Requires sag > 0.
+std::optional<ConvexPolygon> inscribed_polygon(const RoundedBox& box, double shrink, double sag);
+
+/// What a path search does with an endpoint inside an obstacle.
+enum class InsideEndpoint {
+  /// The obstacle is left out of the search: for a lower bound, leaving out an obstacle only
+  /// makes the path shorter (an endpoint the validator accepted lies at most its tolerance deep).
+  Ignore,
+  /// The path leaves it first, straight out through the nearest side: for a candidate path, whose
+  /// first stretch then gets no deeper than the endpoint already is.
+  Leave,
+};
+
+/// The parameters of one kind of search. This project's choices.
+struct ShortestPathParameters {
+  /// How much each configuration-space box is shrunk before it is approximated, metres.
+  double shrink = 0.0;
+  /// Largest sagitta of the chords that replace a corner arc, metres.
+  double sag = 5e-4;
+  InsideEndpoint inside = InsideEndpoint::Leave;
+  /// The reference point's box (where the moving shape stays inside the arena) is widened by this.
+  double arena_slack = 0.0;
+
+  /// For a lower bound of validated plans: the boxes shrunk, and the arena widened, by the
+  /// validator's penetration tolerance (1 mm, ValidatorTolerances::penetration), so a path the
+  /// validator accepts avoids the polygons; a sagitta of 1 mm loses less than 0.2 % of the
+  /// length around a corner of the agent's radius (0.2 m), for 9 chords per quarter arc.
+  static ShortestPathParameters lower_bound() {
+    return ShortestPathParameters{1e-3, 1e-3, InsideEndpoint::Ignore, 1e-3};
+  }
+  /// For a shortened path: the true boxes, so that the path penetrates at most the sagitta,
+  /// 0.5 mm, half the validator's tolerance (12 chords per quarter arc of the agent's radius).
+  static ShortestPathParameters candidate() {
+    return ShortestPathParameters{0.0, 5e-4, InsideEndpoint::Leave, 0.0};
+  }
+};
+
+/// A path among polygons.
+struct PolygonPath {
+  bool found = false;
+  double length = 0.0;
+  std::vector<Vec2> points;  ///< start ... goal when found
+};
+
+/// The shortest path from `start` to `goal` that enters no polygon's interior and whose bends lie
+/// in the box [lower, upper] (the reference point's room in the arena; start and goal may lie
+/// outside it by a tolerance: a straight line between points of a box stays in it).
+PolygonPath shortest_path_among(const std::vector<ConvexPolygon>& obstacles, const Vec2& lower,
+                                const Vec2& upper, const Vec2& start, const Vec2& goal,
+                                InsideEndpoint inside);
+
+/// Where a segment's moving shape may go: its configuration-space obstacles and the box its
+/// reference point (the agent's centre) keeps inside the arena.
+struct SegmentSpace {
+  std::vector<RoundedBox> obstacles;
+  Vec2 lower = Vec2::Zero();
+  Vec2 upper = Vec2::Zero();
+};
+
+/// The space `segment` moves in when it starts in `before`: the agent's disc, and for a transfer
+/// the carried body's parts at the segment's offset, against the walls and every other body at
+/// its position in `before` (the validator's collision rules). A transfer of a body the scene does
+/// not have moves the agent alone.
+SegmentSpace segment_space(const Scene& scene, const Configuration& before, const Segment& segment);
+
+/// The shortest path between `start` and `goal` in `space` under `parameters`.
+PolygonPath shortest_path_in(const SegmentSpace& space, const Vec2& start, const Vec2& goal,
+                             const ShortestPathParameters& parameters);
+
+/// A lower bound of the agent's path length of `plan` (valid for `scene`): for every segment, the
+/// shortest path of its moving shape between its endpoints in the configuration it starts in
+/// (ShortestPathParameters::lower_bound()), added up. A segment whose search finds nothing (which
+/// only rounding can cause) counts its endpoints' distance, itself a lower bound.
+double agent_path_lower_bound(const Scene& scene, const Plan& plan);
+
+}  // namespace segman
