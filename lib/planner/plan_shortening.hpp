@@ -1,0 +1,50 @@
+// Shortening a solved plan's motions: the path simplification every motion-planning benchmark
+// applies after planning (OMPL's PathSimplifier), here for a manipulation plan, the same for
+// every planner. docs/design.md, "Plan quality".
+//
+// Each transit and each carry is replaced by the shortest path of its moving shape (the agent's
+// disc; the agent with the body it holds, rigidly) between the same endpoints, in the
+// configuration it moves in (motion/shortest_path.hpp: the visibility graph of the
+// configuration-space obstacles, their corner arcs cut by chords, so the path enters an obstacle
+// by at most the chords' sagitta). The new path is kept only if the validator's own rules accept
+// the segment from where the plan stands (plan/validator.hpp, validate_continuation), and only if
+// it is shorter; otherwise the segment keeps its path. Endpoints do not move, so every body ends
+// where it did, the goal object included, and the PnP count is the same. Since each accepted
+// segment is validated from the configuration the plan reaches before it, and the configurations
+// between segments do not change, the plan stays valid as a whole.
+#pragma once
+
+#include "motion/shortest_path.hpp"
+#include "plan/plan.hpp"
+#include "planner/planner.hpp"
+#include "scene/scene.hpp"
+
+namespace segman {
+
+/// The parameters of the shortening. Not part of the paper or the reference: this project's.
+struct PlanShorteningParameters {
+  /// Whether solved plans are shortened at all (`--no-shortening` turns it off).
+  bool enabled = true;
+  /// How each candidate path is searched: on the true obstacles, corner arcs cut by chords of
+  /// 0.5 mm sagitta, half the validator's penetration tolerance (ShortestPathParameters).
+  ShortestPathParameters search = ShortestPathParameters::candidate();
+  /// A candidate must be at least this much shorter than the segment's path to be validated and
+  /// kept, metres: below a millimetre the validation costs more than the path gains.
+  double min_gain_m = 1e-3;
+};
+
+/// What a shortening did.
+struct ShorteningCounts {
+  int segments = 0;   ///< segments with a path that bends (more than two points)
+  int shorter = 0;    ///< of them with a shorter candidate path
+  int accepted = 0;   ///< of those, accepted by the validator and so replaced
+  double before_m = 0.0;  ///< the agent's path length before ...
+  double after_m = 0.0;   ///< ... and after
+};
+
+/// Shortens every segment of `plan` (valid for `scene`) in place, in plan order, until the
+/// deadline (the rest keep their paths).
+ShorteningCounts shorten_plan(const Scene& scene, Plan& plan, const PlanShorteningParameters& parameters,
+                              const Deadline& deadline);
+
+}  // namespace segman

@@ -1,0 +1,145 @@
+// Shortening solved plans (planner/plan_shortening.hpp): on a hand-made plan round one wall whose
+// shortest paths are worked out by hand, and on a real planner's plans, the shortened plan stays
+// valid, never gets longer, keeps its PnP count and ends in the same configuration.
+#include "plan/validator.hpp"
+#include "plan/polyline.hpp"
+#include "planner/plan_shortening.hpp"
+#include "planner/segman_planner.hpp"
+#include "planner_test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace segman;
+
+namespace {
+
+NamedBox wall(const std::string& name, double x, double y, double sx, double sy, double r) {
+  return NamedBox{name, RoundedBox{Vec2(x, y), Vec2(sx, sy), r}};
+}
+
+/// The 4.1 m arena (inner faces at +-1.95) with one wall of 0.2 m x 2.0 m, square corners, at
+/// the origin; the agent (r 0.2) at (-1, 0), the goal object (0.3 m square, radius 0.02) at
+/// (1.35, 0), the goal at (1.35, -1).
+Scene one_wall() {
+  Scene scene;
+  scene.task = "one-wall";
+  scene.walls = {wall("bottom", 0.0, -2.0, 4.1, 0.1, 0.04), wall("right", 2.0, 0.0, 0.1, 4.1, 0.04),
+                 wall("top", 0.0, 2.0, 4.1, 0.1, 0.04),     wall("left", -2.0, 0.0, 0.1, 4.1, 0.04),
+                 wall("wall", 0.0, 0.0, 0.2, 2.0, 0.0)};
+  scene.agent.position = Vec2(-1, 0);
+  scene.agent.radius = 0.2;
+  scene.bodies = {Body{"obj", Vec2(1.35, 0), {NamedBox{"obj", RoundedBox{Vec2::Zero(), Vec2(0.3, 0.3), 0.02}}}}};
+  scene.goal_object = "obj";
+  scene.goal.center = Vec2(1.35, -1.0);
+  return scene;
+}
+
+/// Over the wall in a wide detour, then the object pushed down in a zigzag.
+Plan wandering_plan() {
+  Plan plan;
+  plan.task = "one-wall";
+  plan.segments = {
+      Segment{Segment::Kind::Transit, "", Vec2::Zero(),
+              {{-1, 0}, {-1.5, 1.5}, {0, 1.6}, {0.8, 1.5}, {0.8, 0.3}, {1, 0}}},
+      Segment{Segment::Kind::Transfer, "obj", Vec2(0.35, 0), {{1, 0}, {1.1, -0.5}, {1, -1}}},
+  };
+  return plan;
+}
+
+/// Round the wall from (-1, 0) to (1, 0) by hand (tests/motion/shortest_path.cpp): tangent
+/// sqrt(1.81 - 0.04) = 1.330413 twice, arcs of 0.2 x 0.987188 rad twice, 0.2 m over the top.
+constexpr double kRoundTheWall = 3.255702;
+
+}  // namespace
+
+TEST_CASE("shortening: a detour round a wall and a zigzag carry become shortest paths",
+          "[planner][shortening]") {
+  const Scene scene = one_wall();
+  Plan plan = wandering_plan();
+  REQUIRE(validate_plan(scene, plan).valid);
+  const Plan before = plan;
+  const ShorteningCounts counts = shorten_plan(scene, plan, {}, Deadline(60.0));
+  CHECK(counts.segments == 2);
+  CHECK(counts.accepted == 2);
+  // The transit hugs the wall within the chords' sagitta: at most 1 mm of arc shorter than by hand.
+  const double transit = path_length(plan.segments[0].agent_path);
+  CHECK(transit <= kRoundTheWall);
+  CHECK(transit >= kRoundTheWall - 0.001);
+  // The carry is the straight push, 1 m.
+  CHECK(plan.segments[1].agent_path.size() == 2);
+  CHECK(path_length(plan.segments[1].agent_path) == Approx(1.0));
+  CHECK(counts.before_m == Approx(path_length(before.segments[0].agent_path) +
+                                  path_length(before.segments[1].agent_path)));
+  CHECK(counts.after_m == Approx(transit + 1.0));
+  // Same endpoints, grasp and PnP count; still valid.
+  for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+    CHECK(plan.segments[k].agent_path.front() == before.segments[k].agent_path.front());
+    CHECK(plan.segments[k].agent_path.back() == before.segments[k].agent_path.back());
+    CHECK(plan.segments[k].offset == before.segments[k].offset);
+  }
+  CHECK(plan.pnp_count() == before.pnp_count());
+  CHECK(validate_plan(scene, plan).valid);
+  // A shortest plan stays as it is.
+  const Plan shortest = plan;
+  const ShorteningCounts again = shorten_plan(scene, plan, {}, Deadline(60.0));
+  CHECK(again.accepted == 0);
+  for (std::size_t k = 0; k < plan.segments.size(); ++k)
+    CHECK(plan.segments[k].agent_path == shortest.segments[k].agent_path);
+}
+
+TEST_CASE("shortening: a path the validator rejects is not taken", "[planner][shortening]") {
+  // Chords of 5 cm sagitta cut the agent's 0.2 m corner arcs deep enough (5 cm > the 1 mm
+  // tolerance) that the validator rejects the path round the wall; the straight carry stays
+  // acceptable.
+  const Scene scene = one_wall();
+  Plan plan = wandering_plan();
+  const Plan before = plan;
+  PlanShorteningParameters coarse;
+  coarse.search.sag = 0.05;
+  const ShorteningCounts counts = shorten_plan(scene, plan, coarse, Deadline(60.0));
+  CHECK(counts.shorter == 2);
+  CHECK(counts.accepted == 1);
+  CHECK(plan.segments[0].agent_path == before.segments[0].agent_path);
+  CHECK(path_length(plan.segments[1].agent_path) == Approx(1.0));
+  CHECK(validate_plan(scene, plan).valid);
+}
+
+TEST_CASE("shortening: an expired deadline leaves the plan as it is", "[planner][shortening]") {
+  const Scene scene = one_wall();
+  Plan plan = wandering_plan();
+  const Plan before = plan;
+  const Deadline past(1e-9);
+  while (!past.expired()) {
+  }
+  CHECK(shorten_plan(scene, plan, {}, past).accepted == 0);
+  for (std::size_t k = 0; k < plan.segments.size(); ++k)
+    CHECK(plan.segments[k].agent_path == before.segments[k].agent_path);
+}
+
+TEST_CASE("shortening: SeGMan's plans stay valid, never longer, same PnPs and final configuration",
+          "[planner][shortening]") {
+  for (const std::string task : {"corner", "wall-easy", "two-blocks"}) {
+    const Scene scene = test::task(task);
+    SegmanPlanner planner;
+    for (std::uint64_t seed : {1, 2}) {
+      Plan plan = test::solved_plan(planner, scene, seed);
+      const Plan before = plan;
+      const ShorteningCounts counts = shorten_plan(scene, plan, {}, Deadline(60.0));
+      INFO(task << " seed " << seed);
+      const ValidationResult validation = validate_plan(scene, plan);
+      INFO(validation.summary);
+      CHECK(validation.valid);
+      CHECK(plan.pnp_count() == before.pnp_count());
+      CHECK(counts.after_m <= counts.before_m);
+      REQUIRE(plan.segments.size() == before.segments.size());
+      for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+        CHECK(path_length(plan.segments[k].agent_path) <=
+              path_length(before.segments[k].agent_path) + 1e-12);
+        CHECK(plan.segments[k].agent_path.back() == before.segments[k].agent_path.back());
+      }
+      const auto end_before = configurations_along(scene, before).back();
+      const auto end_after = configurations_along(scene, plan).back();
+      CHECK(end_after.bodies == end_before.bodies);
+    }
+  }
+}
