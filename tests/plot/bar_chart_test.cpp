@@ -186,6 +186,28 @@ TEST_CASE("result charts: the paper's figures of the same planner are a second, 
   CHECK(pnp_chart(data, style).series[0].bars[0]->samples == std::vector<double>{3.0, 3.0});
 }
 
+TEST_CASE("path chart: the agent's mean path, the runs as dots, no paper series") {
+  segman::plot_test::ScratchDir dir("path");
+  dir.write("table.csv",
+            "task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count,agent_path_m\n"
+            "corner,Corner,no-obstacle,segman,0.5,0.1,100,3,7.25\n");
+  dir.write("paper.csv",
+            "task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count\n"
+            "corner,Corner,no-obstacle,SeGMan,0.62,0.08,100,3.7\n");
+  dir.write("runs.csv",
+            "task,paper_name,category,planner,repeat,seed,status,time_s,wall_s,pnp,peak_rss_mib,"
+            "plan_file,reason,agent_path_m\n"
+            "corner,Corner,no-obstacle,segman,0,1,solved,0.4,0.6,3,20,plans/a.json,,7.0\n"
+            "corner,Corner,no-obstacle,segman,1,2,solved,0.6,0.8,3,20,plans/b.json,,7.5\n");
+  const ResultData data{read_result_table(dir.path / "table.csv"),
+                        read_result_table(dir.path / "paper.csv"), read_runs(dir.path / "runs.csv")};
+  const BarChart chart = path_chart(data, ChartStyle{});
+  REQUIRE(chart.series.size() == 1);  // the paper reports no path lengths
+  REQUIRE(chart.series[0].bars[0].has_value());
+  CHECK(chart.series[0].bars[0]->value == 7.25);
+  CHECK(chart.series[0].bars[0]->samples == std::vector<double>{7.0, 7.5});
+}
+
 TEST_CASE("time chart: where std > mean, the median of the runs and their min-max instead") {
   // Wall Hard's shape: a long tail (1, 2, 3, 40 s: mean 11.5, std 19.3) whose mean - std is
   // below zero, off a log axis; beside it a task whose std is below its mean keeps mean +- std.

@@ -8,6 +8,7 @@
 #include "plot/search_dump.hpp"
 #include "scene/input_error.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -41,10 +42,15 @@ std::vector<fs::path> write_charts(Renderer& renderer, const fs::path& run_dir,
   if (!options.paths.paper_table.empty()) data.paper = read_result_table(options.paths.paper_table);
   create_folder(out_dir);
   const ChartStyle& style = options.parameters.chart;
+  std::vector<std::pair<const char*, BarChart>> charts{{"time.png", time_chart(data, style)},
+                                                       {"solved.png", solved_chart(data, style)},
+                                                       {"pnp.png", pnp_chart(data, style)}};
+  // A folder older than the path columns has no path lengths to draw.
+  if (std::any_of(data.ours.begin(), data.ours.end(),
+                  [](const ResultRow& row) { return row.agent_path_m.has_value(); }))
+    charts.emplace_back("path.png", path_chart(data, style));
   std::vector<fs::path> written;
-  for (const auto& [name, chart] : {std::pair{"time.png", time_chart(data, style)},
-                                    std::pair{"solved.png", solved_chart(data, style)},
-                                    std::pair{"pnp.png", pnp_chart(data, style)}}) {
+  for (const auto& [name, chart] : charts) {
     renderer.render_png(bar_chart_picture(chart, style, options.parameters.text, renderer.fonts()),
                         out_dir / name);
     written.push_back(out_dir / name);

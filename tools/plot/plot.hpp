@@ -46,8 +46,9 @@ void render_scene_png(const Scene& scene, const std::optional<Plan>& plan,
 void render_montage(const std::filesystem::path& run_dir, const std::filesystem::path& out,
                     const PlotOptions& options = {});
 
-/// time.png, solved.png and pnp.png from run_dir/table.csv (+ runs.csv, + the paper's table)
-/// into out_dir (created if needed). Returns the files written.
+/// time.png, solved.png, pnp.png and, when the table has path lengths, path.png from
+/// run_dir/table.csv (+ runs.csv, + the paper's table) into out_dir (created if needed). Returns
+/// the files written.
 std::vector<std::filesystem::path> render_charts(const std::filesystem::path& run_dir,
                                                  const std::filesystem::path& out_dir,
                                                  const PlotOptions& options = {});

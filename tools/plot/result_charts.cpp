@@ -62,7 +62,10 @@ BarChart results_chart(const ResultData& data, const ChartStyle& style, const Me
       paper.bars.push_back(paper_row ? measure.bar(*paper_row) : std::nullopt);
     }
     chart.series.push_back(std::move(ours));
-    if (in_paper) chart.series.push_back(std::move(paper));
+    // A measure the paper does not report gets no empty paper series in the legend.
+    const bool paper_has_bars = std::any_of(paper.bars.begin(), paper.bars.end(),
+                                            [](const std::optional<Bar>& bar) { return bar.has_value(); });
+    if (in_paper && paper_has_bars) chart.series.push_back(std::move(paper));
   }
   return chart;
 }
@@ -116,18 +119,36 @@ BarChart solved_chart(const ResultData& data, const ChartStyle& style) {
   return chart;
 }
 
-BarChart pnp_chart(const ResultData& data, const ChartStyle& style) {
+namespace {
+
+/// A chart of a mean over solved runs, the runs as dots: `mean` of a table row, `sample` of a run.
+BarChart mean_chart(const ResultData& data, const ChartStyle& style,
+                    std::optional<double> ResultRow::*mean, std::optional<double> RunRow::*sample) {
   BarChart chart = results_chart(
       data, style,
-      {[](const ResultRow& row) -> std::optional<Bar> {
-         if (!row.pnp_count) return std::nullopt;
-         return Bar{*row.pnp_count, {}, {}, {}};
+      {[mean](const ResultRow& row) -> std::optional<Bar> {
+         if (!(row.*mean)) return std::nullopt;
+         return Bar{*(row.*mean), {}, {}, {}};
        },
-       [](const RunRow& run) { return run.pnp; }});
-  chart.title = "Pick-and-place count per task (mean over solved runs; fewer is better)";
-  chart.y_label = "PnP count";
+       [sample](const RunRow& run) { return run.*sample; }});
   chart.value_label_decimals = 1;
   chart.missing_label = "not solved";
+  return chart;
+}
+
+}  // namespace
+
+BarChart pnp_chart(const ResultData& data, const ChartStyle& style) {
+  BarChart chart = mean_chart(data, style, &ResultRow::pnp_count, &RunRow::pnp);
+  chart.title = "Pick-and-place count per task (mean over solved runs; fewer is better)";
+  chart.y_label = "PnP count";
+  return chart;
+}
+
+BarChart path_chart(const ResultData& data, const ChartStyle& style) {
+  BarChart chart = mean_chart(data, style, &ResultRow::agent_path_m, &RunRow::agent_path_m);
+  chart.title = "Agent path length per task (mean over solved runs; shorter is better)";
+  chart.y_label = "agent path (m)";
   return chart;
 }
 

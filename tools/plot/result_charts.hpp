@@ -1,7 +1,8 @@
-// The three charts of a run's results (paper Table I): planning time (mean +- standard deviation
-// over solved runs, log scale, the single runs as dots; median and min-max of the runs where the
-// standard deviation exceeds the mean), solved percentage, and mean PnP count,
-// per task, per planner of the run, each beside the paper's figures of the same planner
+// The charts of a run's results (paper Table I): planning time (mean +- standard deviation over
+// solved runs, log scale, the single runs as dots; median and min-max of the runs where the
+// standard deviation exceeds the mean), solved percentage, mean PnP count and, beyond the paper,
+// the mean path length of the agent, per task, per planner of the run, each beside the paper's
+// figures of the same planner where the paper has them
 // (planner names compared by same_planner: our "segman" and "hmap" are the paper's "SeGMan" and
 // "H-MaP").
 #pragma once
@@ -28,5 +29,7 @@ struct ResultData {
 BarChart time_chart(const ResultData& data, const ChartStyle& style);
 BarChart solved_chart(const ResultData& data, const ChartStyle& style);
 BarChart pnp_chart(const ResultData& data, const ChartStyle& style);
+/// The agent's path length (the paper reports none: no paper series).
+BarChart path_chart(const ResultData& data, const ChartStyle& style);
 
 }  // namespace segman::plot

@@ -97,6 +97,7 @@ std::vector<ResultRow> read_result_table(const std::filesystem::path& path) {
     row.std_s = cells.number("std_s");
     row.solved_pct = cells.number("solved_pct").value_or(0.0);
     row.pnp_count = cells.number("pnp_count");
+    if (table.has_column("agent_path_m")) row.agent_path_m = cells.number("agent_path_m");
     rows.push_back(std::move(row));
   }
   return rows;
@@ -120,6 +121,7 @@ std::vector<RunRow> read_runs(const std::filesystem::path& path) {
     row.pnp = cells.number("pnp");
     row.plan_file = cells.text("plan_file");
     if (has_reason) row.reason = cells.text("reason");
+    if (table.has_column("agent_path_m")) row.agent_path_m = cells.number("agent_path_m");
     rows.push_back(std::move(row));
   }
   return rows;

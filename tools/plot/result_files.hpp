@@ -3,9 +3,10 @@
 //
 // This reader depends on the column names only (extra columns are ignored, order is free), so
 // the plots do not link the benchmark library and keep working when it adds a column:
-//   table.csv: task, paper_name, category, planner, mean_s, std_s, solved_pct, pnp_count
+//   table.csv: task, paper_name, category, planner, mean_s, std_s, solved_pct, pnp_count, and
+//              optionally agent_path_m
 //   runs.csv : task, paper_name, category, planner, repeat, seed, status, time_s, pnp,
-//              plan_file (relative to the run folder), and optionally reason
+//              plan_file (relative to the run folder), and optionally reason and agent_path_m
 // An empty cell (or "-") of a numeric column means "no value" (a task no run solved).
 #pragma once
 
@@ -41,6 +42,7 @@ struct ResultRow {
   std::optional<double> mean_s, std_s;
   double solved_pct = 0.0;
   std::optional<double> pnp_count;
+  std::optional<double> agent_path_m;
 };
 std::vector<ResultRow> read_result_table(const std::filesystem::path& path);
 
@@ -51,6 +53,7 @@ struct RunRow {
   std::uint64_t seed = 0;
   std::optional<double> time_s;
   std::optional<double> pnp;
+  std::optional<double> agent_path_m;
   bool solved() const { return status == "solved"; }
 };
 /// A missing runs.csv reads as no runs.
