@@ -168,16 +168,17 @@ int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
   config.repeats = o.repeats;
   config.base_seed = planning.seed;
   config.timeout_s = planning.timeout_s;
+  config.plan_shortening = !planning.no_shortening;
   const benchmark::ProtocolParameters defaults;
   const fs::path dir = o.out.empty() ? benchmark::default_run_dir(defaults.out_root, config.shard)
                                      : fs::path(o.out);
   std::cerr << fmt::format(
       "segman_bench: {} runs ({} tasks x {} planners x {} repeats{}), seeds {}..{}, timeout {} s, "
-      "{} jobs -> {}\n",
+      "{}{} jobs -> {}\n",
       config.run_list().size(), config.tasks.size(), config.planners.size(), config.repeats,
       config.shard.whole() ? "" : ", shard " + config.shard.to_string(), config.base_seed,
       benchmark::seed_for_repeat(config.base_seed, config.repeats - 1), config.timeout_s,
-      session.jobs, dir.string());
+      config.plan_shortening ? "" : "plans not shortened, ", session.jobs, dir.string());
   return report(benchmark::start_protocol(config, dir, session), !o.no_plots);
 }
 
@@ -228,7 +229,8 @@ void add_protocol_options(CLI::App& app, Action& action,
   suite->excludes(resume);
   // A resumed protocol is the one recorded in its manifest: nothing may redefine it.
   resume->excludes(repeats, out, shard);
-  resume->excludes(planning->seed_option, planning->timeout_option, planning->planner_option);
+  resume->excludes(planning->seed_option, planning->timeout_option, planning->planner_option,
+                   planning->no_shortening_option);
 }
 
 void add_table_command(CLI::App& app, Action& action) {

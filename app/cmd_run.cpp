@@ -1,5 +1,5 @@
 // The single run: `--scene NAME_OR_FILE [--seed S] [--timeout SECONDS] [--planner NAME]
-// [--plan-out FILE]`. Plans once, validates the plan before calling it solved, prints one line.
+// [--no-shortening] [--plan-out FILE]`. Plans once, validates the plan before calling it solved, prints one line.
 // It is also what the protocol runs in a child process per run (with the hidden --result-json).
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/single_run.hpp"
@@ -41,6 +41,10 @@ std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app) {
       app.add_option("--planner", opts->planner,
                      "planner name; for the protocol also a comma-separated list or 'all'")
           ->capture_default_str();
+  opts->no_shortening_option = app.add_flag(
+      "--no-shortening", opts->no_shortening,
+      "keep a solved plan's paths as the planner made them (by default every transit and carry "
+      "is replaced by its shortest path where the validator accepts it)");
   return opts;
 }
 
@@ -60,8 +64,10 @@ int run_once(const RunOptions& opts, const PlanningOptions& planning) {
     segman->set_search_dump(opts.dump_search);
   }
   const Scene scene = load_task_scene(resolve_scene(opts.scene));
-  const benchmark::SingleRunResult result =
-      benchmark::plan_once(scene, *planner, planning.planner, planning.seed, planning.timeout_s);
+  PlanShorteningParameters shortening;
+  shortening.enabled = !planning.no_shortening;
+  const benchmark::SingleRunResult result = benchmark::plan_once(
+      scene, *planner, planning.planner, planning.seed, planning.timeout_s, shortening);
   if (!opts.plan_out.empty() && result.plan) {
     try {
       save_plan(*result.plan, opts.plan_out);

@@ -43,16 +43,19 @@ void add_validate_command(CLI::App& app, Action& action);
 /// `generate --family F --count N --seed S --out DIR ...`: a procedural suite (cmd_generate.cpp).
 void add_generate_command(CLI::App& app, Action& action);
 
-/// --seed, --timeout, --planner: shared by the single run (--scene) and the protocol (--all ...).
+/// --seed, --timeout, --planner, --no-shortening: shared by the single run (--scene) and the
+/// protocol (--all ...).
 /// Registered once on the top-level app by add_planning_options (cmd_run.cpp); the option
 /// pointers let the protocol tell given flags from defaults.
 struct PlanningOptions {
   std::uint64_t seed = 0;
   double timeout_s = 0.0;
   std::string planner;
+  bool no_shortening = false;  ///< solved plans keep their paths (planner/plan_shortening.hpp)
   CLI::Option* seed_option = nullptr;
   CLI::Option* timeout_option = nullptr;
   CLI::Option* planner_option = nullptr;
+  CLI::Option* no_shortening_option = nullptr;
 };
 std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app);
 /// `--scene NAME_OR_FILE [--plan-out FILE]`: one planning run (cmd_run.cpp).

@@ -102,6 +102,12 @@ std::size_t csv_column(const CsvDocument& doc, std::string_view name, const std:
   throw InputError(file, std::string(name), "missing column");
 }
 
+bool csv_has_column(const CsvDocument& doc, std::string_view name) {
+  for (const auto& column : doc.header)
+    if (column == name) return true;
+  return false;
+}
+
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
   const std::filesystem::path temporary = path.string() + ".tmp";
   {

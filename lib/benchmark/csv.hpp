@@ -39,6 +39,8 @@ CsvDocument read_csv_file(const std::filesystem::path& path);
 
 /// Column index of `name` in `doc.header`; InputError(file, name, "missing column") if absent.
 std::size_t csv_column(const CsvDocument& doc, std::string_view name, const std::string& file);
+/// Whether `doc.header` has the column `name`.
+bool csv_has_column(const CsvDocument& doc, std::string_view name);
 
 /// Writes `text` to `path` atomically (a temporary file in the same folder, then rename), so a
 /// reader or a crash never sees half a file. InputError when the folder is not writable.

@@ -4,6 +4,7 @@
 //
 //   {"format_version": 1, "command_line": "segman_bench --all --repeats 10",
 //    "seed": 1, "seed_rule": "...", "repeats": 10, "timeout_s": 1000, "shard": "1/1",
+//    "plan_shortening": true,
 //    "planners": ["segman"], "tasks": [{"task": "corner", "scene_file": "/.../corner.json"}],
 //    "runs": 150, "jobs": 2, "git_commit": "...", "git_dirty": false, "compiler": "GNU 12.2.0",
 //    "build_type": "Release", "machine": {"hostname": "...", "cores": 2, "cpu_model": "..."},
@@ -35,6 +36,10 @@ struct ProtocolConfig {
   std::uint64_t base_seed = ProtocolParameters{}.base_seed;
   double timeout_s = ProtocolParameters{}.timeout_s;
   Shard shard;
+  /// Whether each run shortens its solved plan (planner/plan_shortening.hpp; `--no-shortening`
+  /// turns it off). A manifest written before the shortening existed says nothing: its runs were
+  /// not shortened, and a resume goes on without.
+  bool plan_shortening = true;
 
   std::vector<std::string> task_names() const;
   std::vector<RunSpec> run_list() const;

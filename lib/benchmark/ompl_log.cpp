@@ -100,7 +100,11 @@ std::vector<std::string> run_values(const OmplRun& run) {
           run.solution_length_m ? number(*run.solution_length_m, "{:.4f}") : "",
           number(r.wall_s, "{:.6f}"),
           std::to_string(r.run.seed),
-          std::to_string(r.run.repeat)};
+          std::to_string(r.run.repeat),
+          r.object_path_m ? number(*r.object_path_m, "{:.4f}") : "",
+          r.obstacle_path_m ? number(*r.obstacle_path_m, "{:.4f}") : "",
+          r.agent_path_ratio ? number(*r.agent_path_ratio, "{:.4f}") : "",
+          r.shortening_s ? number(*r.shortening_s, "{:.6f}") : ""};
 }
 
 /// The "common properties" of a planner: how its runs were made, the same in every log.
@@ -160,7 +164,9 @@ const std::vector<OmplRunProperty>& ompl_run_properties() {
   static const std::vector<OmplRunProperty> properties{
       {"time", "REAL"},         {"solved", "BOOLEAN"},        {"status", "ENUM"},
       {"pnp", "INTEGER"},       {"memory", "REAL"},           {"solution length", "REAL"},
-      {"wall time", "REAL"},    {"seed", "INTEGER"},          {"repeat", "INTEGER"}};
+      {"wall time", "REAL"},    {"seed", "INTEGER"},          {"repeat", "INTEGER"},
+      {"object path length", "REAL"},  {"obstacle path length", "REAL"},
+      {"path length ratio", "REAL"},   {"simplification time", "REAL"}};
   return properties;
 }
 
@@ -268,8 +274,9 @@ std::vector<fs::path> write_ompl_logs(const fs::path& run_dir, const std::vector
   std::map<std::string, std::vector<OmplRun>> by_task;
   for (const auto& r : records) {
     if (std::find(tasks.begin(), tasks.end(), r.run.task) == tasks.end()) tasks.push_back(r.run.task);
-    OmplRun run{r, std::nullopt};
-    if (r.status == RunStatus::Solved && !r.plan_file.empty()) {
+    OmplRun run{r, r.agent_path_m};
+    // A runs.csv older than its path columns: the agent's path from the plan file.
+    if (r.status == RunStatus::Solved && !run.solution_length_m && !r.plan_file.empty()) {
       try {
         double length = 0.0;
         for (const auto& segment : load_plan(run_dir / r.plan_file).segments)

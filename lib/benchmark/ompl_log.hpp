@@ -81,10 +81,14 @@ struct OmplRunProperty {
 };
 /// time REAL (planning time, s), solved BOOLEAN, status ENUM, pnp INTEGER, memory REAL (peak
 /// RSS, MiB), solution length REAL (the agent's path in the plan, m), wall time REAL (s),
-/// seed INTEGER, repeat INTEGER.
+/// seed INTEGER, repeat INTEGER, object path length REAL (the goal object's, m), obstacle path
+/// length REAL (the relocated obstacles' together, m), path length ratio REAL (the agent's path
+/// over its lower bound), simplification time REAL (OMPL's name: the part of the planning time
+/// spent shortening the plan, s).
 const std::vector<OmplRunProperty>& ompl_run_properties();
 
-/// A run of one log: the record and, when solved with a readable plan, its agent path length.
+/// A run of one log: the record and, when solved, its agent path length (runs.csv's
+/// agent_path_m, or for an older runs.csv the plan file's).
 struct OmplRun {
   RunRecord record;
   std::optional<double> solution_length_m;
@@ -97,9 +101,9 @@ std::string ompl_log_text(const std::string& experiment, const std::vector<OmplR
                           const std::vector<std::string>& planner_order, const OmplRunFacts& facts);
 
 /// Writes <run_dir>/logs/ompl/<task>.log for every task of `records` (task names made file- and
-/// log-safe: characters other than letters, digits, '.', '_' and '-' become '_'). Plan files are
-/// read, relative to `run_dir`, for the solution length; one that cannot be read leaves it empty
-/// (with a warning). Returns the files written, in `task_order` then first appearance.
+/// log-safe: characters other than letters, digits, '.', '_' and '-' become '_'). A solved run
+/// without agent_path_m has its plan file read, relative to `run_dir`, for the solution length;
+/// one that cannot be read leaves it empty (with a warning). Returns the files written, in `task_order` then first appearance.
 std::vector<std::filesystem::path> write_ompl_logs(const std::filesystem::path& run_dir,
                                                    const std::vector<RunRecord>& records,
                                                    const std::vector<std::string>& task_order,

@@ -120,6 +120,7 @@ ProtocolOutcome run_session(const fs::path& run_dir, Manifest& manifest,
   runner_options.run_dir = run_dir;
   runner_options.jobs = options.jobs;
   runner_options.timeout_s = config.timeout_s;
+  runner_options.plan_shortening = config.plan_shortening;
   ProtocolRunner runner(runner_options, std::move(tasks));
 
   ProtocolOutcome outcome;

@@ -70,11 +70,13 @@ struct ActiveRun {
 
 std::vector<std::string> run_command(const RunnerOptions& options, const RunSpec& run,
                                      const TaskInfo& task, const RunFiles& files) {
-  return {options.executable.string(), "--scene",       task.scene_file.string(),
-          "--planner",                 run.planner,     "--seed",
-          std::to_string(run.seed),    "--timeout",     fmt::format("{}", options.timeout_s),
-          "--plan-out",                files.plan.string(), "--result-json",
-          files.report.string()};
+  std::vector<std::string> command{options.executable.string(), "--scene",       task.scene_file.string(),
+                                   "--planner",                 run.planner,     "--seed",
+                                   std::to_string(run.seed),    "--timeout",     fmt::format("{}", options.timeout_s),
+                                   "--plan-out",                files.plan.string(), "--result-json",
+                                   files.report.string()};
+  if (!options.plan_shortening) command.push_back("--no-shortening");
+  return command;
 }
 
 ProtocolRunner::ProtocolRunner(RunnerOptions options, std::map<std::string, TaskInfo> tasks)

@@ -75,6 +75,7 @@ RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& fi
     return record;
   }
   record.time_s = report.planning_time_s;
+  if (report.status == RunStatus::Solved) record.shortening_s = report.shortening_s;
   record.pnp = report.pnp;
   record.status = report.status;
   record.reason = report.reason;
@@ -82,11 +83,21 @@ RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& fi
 
   // The child says solved: check it independently on the plan file it wrote.
   try {
-    const PlanVerdict verdict = judge_claimed_plan(task.scene, load_plan(files.plan));
+    const Plan plan = load_plan(files.plan);
+    const PlanVerdict verdict = judge_claimed_plan(task.scene, plan);
     record.pnp = verdict.pnp;
     record.status = verdict.status;
-    if (verdict.status != RunStatus::Solved)
+    if (verdict.status != RunStatus::Solved) {
       record.reason = "runner's re-validation: " + verdict.reason;
+    } else {
+      // Measured on the plan the runner checked, like its PnP count.
+      const PlanMeasures measures = measure_plan(task.scene, plan);
+      record.agent_path_m = measures.lengths.agent_m;
+      record.object_path_m = measures.lengths.object_m;
+      record.obstacle_path_m = measures.lengths.obstacle_m;
+      record.agent_path_bound_m = measures.agent_bound_m;
+      record.agent_path_ratio = measures.agent_ratio;
+    }
   } catch (const InputError& e) {
     record.status = RunStatus::Invalid;
     record.reason = std::string("runner's re-validation: unreadable plan: ") + e.what();

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 
@@ -13,9 +14,23 @@ namespace segman::benchmark {
 const std::vector<std::string>& runs_csv_columns() {
   static const std::vector<std::string> columns{
       "task",   "paper_name", "category",     "planner",   "repeat", "seed", "status",
-      "time_s", "wall_s",     "pnp",          "peak_rss_mib", "plan_file", "reason"};
+      "time_s", "wall_s",     "pnp",          "peak_rss_mib", "plan_file", "reason",
+      "agent_path_m", "object_path_m", "obstacle_path_m", "agent_path_bound_m", "agent_path_ratio",
+      "shortening_s"};
   return columns;
 }
+
+namespace {
+
+/// Columns added after the first run folders were written: a runs.csv may lack them.
+bool optional_column(const std::string& column) {
+  static const std::vector<std::string> added{"agent_path_m", "object_path_m", "obstacle_path_m",
+                                              "agent_path_bound_m", "agent_path_ratio",
+                                              "shortening_s"};
+  return std::find(added.begin(), added.end(), column) != added.end();
+}
+
+}  // namespace
 
 namespace {
 
@@ -41,6 +56,11 @@ class FieldReader {
     if (ec != std::errc() || end != s.data() + s.size() || s.empty()) throw bad(row, column, s);
     return value;
   }
+  /// An empty cell, or a column the file does not have: no value.
+  std::optional<double> optional_real(std::size_t row, std::string_view column) const {
+    if (!csv_has_column(doc_, column) || text(row, column).empty()) return std::nullopt;
+    return real(row, column);
+  }
   double real(std::size_t row, std::string_view column) const {
     const std::string& s = text(row, column);
     char* end = nullptr;
@@ -60,12 +80,24 @@ class FieldReader {
 
 }  // namespace
 
+namespace {
+
+std::string optional_number(const std::optional<double>& value) {
+  return value ? fmt::format("{:.4f}", *value) : "";
+}
+
+}  // namespace
+
 std::string runs_csv_line(const RunRecord& r) {
   return csv_line({r.run.task, r.paper_name, r.category, r.run.planner,
                    std::to_string(r.run.repeat), std::to_string(r.run.seed),
                    std::string(to_string(r.status)), fmt::format("{:.6f}", r.time_s),
                    fmt::format("{:.6f}", r.wall_s), r.pnp ? std::to_string(*r.pnp) : "",
-                   fmt::format("{:.1f}", r.peak_rss_mib), r.plan_file, one_line(r.reason)});
+                   fmt::format("{:.1f}", r.peak_rss_mib), r.plan_file, one_line(r.reason),
+                   optional_number(r.agent_path_m), optional_number(r.object_path_m),
+                   optional_number(r.obstacle_path_m), optional_number(r.agent_path_bound_m),
+                   optional_number(r.agent_path_ratio),
+                   r.shortening_s ? fmt::format("{:.6f}", *r.shortening_s) : ""});
 }
 
 RunsCsvContents read_runs_csv(const std::filesystem::path& path) {
@@ -76,7 +108,8 @@ RunsCsvContents read_runs_csv(const std::filesystem::path& path) {
   // The writers put the header first, atomically: a file without one, or with another, is not a
   // runs.csv, even when it has no rows to show it.
   if (doc.header.empty()) throw InputError(path.string(), "", "no header line (not a runs.csv)");
-  for (const auto& column : runs_csv_columns()) csv_column(doc, column, path.string());
+  for (const auto& column : runs_csv_columns())
+    if (!optional_column(column)) csv_column(doc, column, path.string());
   const FieldReader field(doc, path.string());
   for (std::size_t row = 0; row < doc.rows.size(); ++row) {
     RunRecord r;
@@ -95,6 +128,12 @@ RunsCsvContents read_runs_csv(const std::filesystem::path& path) {
     r.peak_rss_mib = field.real(row, "peak_rss_mib");
     r.plan_file = field.text(row, "plan_file");
     r.reason = field.text(row, "reason");
+    r.agent_path_m = field.optional_real(row, "agent_path_m");
+    r.object_path_m = field.optional_real(row, "object_path_m");
+    r.obstacle_path_m = field.optional_real(row, "obstacle_path_m");
+    r.agent_path_bound_m = field.optional_real(row, "agent_path_bound_m");
+    r.agent_path_ratio = field.optional_real(row, "agent_path_ratio");
+    r.shortening_s = field.optional_real(row, "shortening_s");
     contents.records.push_back(std::move(r));
   }
   return contents;

@@ -2,13 +2,21 @@
 //
 // Columns, in order:
 //   task, paper_name, category, planner, repeat, seed, status, time_s, wall_s, pnp, peak_rss_mib,
-//   plan_file, reason
+//   plan_file, reason, agent_path_m, object_path_m, obstacle_path_m, agent_path_bound_m,
+//   agent_path_ratio, shortening_s
 // time_s is the planning time the run reported (the paper's "computation time"); for a run that
 // reported nothing (timeout cut by the runner, crash) it is the runner's wall time. wall_s is the
 // runner's own clock from the start of the run's process to its end (process start and scene
 // loading included). pnp is empty unless the run produced a plan. plan_file is relative to the
 // run folder (plans/<stem>.json), empty when there is no plan. reason says why a run is not
-// solved (empty when solved).
+// solved (empty when solved). The path columns are the plan's lengths in metres (plan/plan.hpp,
+// plan_lengths): the agent's, the goal object's and the other carried bodies' together; empty
+// unless the run is solved. agent_path_bound_m is a lower bound of the agent's path between the
+// same endpoints of every segment (motion/shortest_path.hpp, agent_path_lower_bound) and
+// agent_path_ratio the agent's path over it (>= 1; empty for a plan that does not move the
+// agent). shortening_s is the part of time_s the run spent shortening its plan
+// (planner/plan_shortening.hpp), as the run reported it. Folders written before these columns
+// existed read with them empty.
 #pragma once
 
 #include "benchmark/run_list.hpp"
@@ -33,6 +41,12 @@ struct RunRecord {
   double peak_rss_mib = 0.0;
   std::string plan_file;
   std::string reason;
+  std::optional<double> agent_path_m;
+  std::optional<double> object_path_m;
+  std::optional<double> obstacle_path_m;
+  std::optional<double> agent_path_bound_m;
+  std::optional<double> agent_path_ratio;
+  std::optional<double> shortening_s;
 };
 
 /// The header line of runs.csv.
@@ -47,7 +61,8 @@ struct RunsCsvContents {
 };
 /// Reads runs.csv. A missing file reads as empty; a file without the header line or one of its
 /// columns, and malformed rows, are an InputError naming the file (and the line and column).
-/// Columns are found by name, so extra columns are ignored.
+/// Columns are found by name, so extra columns are ignored; the path columns may be missing (an
+/// older runs.csv), and read as empty then.
 RunsCsvContents read_runs_csv(const std::filesystem::path& path);
 /// Rewrites runs.csv with exactly `records` (atomically).
 void write_runs_csv(const std::filesystem::path& path, const std::vector<RunRecord>& records);

@@ -1,6 +1,7 @@
 #include "benchmark/single_run.hpp"
 
 #include "benchmark/csv.hpp"
+#include "motion/shortest_path.hpp"
 #include "plan/validator.hpp"
 #include "scene/input_error.hpp"
 
@@ -27,6 +28,16 @@ std::unique_ptr<Planner> make_planner(const std::string& name) {
                        ")");
 }
 
+PlanMeasures measure_plan(const Scene& scene, const Plan& plan) {
+  PlanMeasures measures;
+  measures.lengths = plan_lengths(scene, plan);
+  measures.agent_bound_m = agent_path_lower_bound(scene, plan);
+  // Below a micrometre the bound is rounding: a plan whose agent does not move has no ratio.
+  if (measures.agent_bound_m > 1e-6)
+    measures.agent_ratio = measures.lengths.agent_m / measures.agent_bound_m;
+  return measures;
+}
+
 PlanVerdict judge_claimed_plan(const Scene& scene, const Plan& plan) {
   PlanVerdict verdict;
   verdict.pnp = plan.pnp_count();
@@ -46,13 +57,21 @@ PlanVerdict judge_claimed_plan(const Scene& scene, const Plan& plan) {
 }
 
 SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::string& planner_name,
-                          std::uint64_t seed, double timeout_s) {
+                          std::uint64_t seed, double timeout_s,
+                          const PlanShorteningParameters& shortening) {
+  using Clock = std::chrono::steady_clock;
   const Deadline deadline(timeout_s);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   PlanningOutcome outcome = planner.solve(scene, seed, deadline);
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-
   SingleRunResult result;
+  std::optional<Plan> claimed;  // as the planner made it, judged first (after the clock stops)
+  if (outcome.status == PlanningOutcome::Status::Solved && shortening.enabled) {
+    claimed = outcome.plan;
+    const auto shortening_start = Clock::now();
+    result.shortening = shorten_plan(scene, outcome.plan, shortening, deadline);
+    result.shortening_s = std::chrono::duration<double>(Clock::now() - shortening_start).count();
+  }
+  const std::chrono::duration<double> elapsed = Clock::now() - start;
   result.planning_time_s = elapsed.count();
   switch (outcome.status) {
     case PlanningOutcome::Status::Failed:
@@ -66,12 +85,27 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
       return result;
     case PlanningOutcome::Status::Solved: break;
   }
+  // The shortening replaces a segment only by one the validator accepts, so it could make a
+  // claim valid that was not: the planner's own plan is judged first, and an invalid one is the
+  // run's plan and verdict.
+  const auto stamp = [&](Plan& plan) {
+    plan.task = scene.task;
+    plan.planner = planner_name;
+    plan.seed = seed;
+    plan.planning_time_s = result.planning_time_s;
+  };
   Plan& plan = outcome.plan;
-  plan.task = scene.task;
-  plan.planner = planner_name;
-  plan.seed = seed;
-  plan.planning_time_s = result.planning_time_s;
-  const PlanVerdict verdict = judge_claimed_plan(scene, plan);
+  stamp(plan);
+  PlanVerdict verdict;
+  if (claimed) {
+    stamp(*claimed);
+    verdict = judge_claimed_plan(scene, *claimed);
+    if (verdict.status != RunStatus::Solved) {
+      plan = std::move(*claimed);
+      result.shortening.reset();
+    }
+  }
+  if (!claimed || verdict.status == RunStatus::Solved) verdict = judge_claimed_plan(scene, plan);
   result.pnp = verdict.pnp;
   result.plan = std::move(plan);
   if (timeout_s > 0.0 && result.planning_time_s > timeout_s) {
@@ -81,6 +115,7 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
     result.status = verdict.status;
     result.reason = verdict.reason;
   }
+  if (result.status == RunStatus::Solved) result.measures = measure_plan(scene, *result.plan);
   return result;
 }
 
@@ -90,6 +125,7 @@ void save_run_report(const SingleRunResult& result, const std::filesystem::path&
   j["reason"] = result.reason;
   j["planning_time_s"] = result.planning_time_s;
   j["pnp"] = result.pnp ? nlohmann::json(*result.pnp) : nlohmann::json(nullptr);
+  j["shortening_s"] = result.shortening_s;
   write_file_atomically(file, j.dump() + "\n");
 }
 
@@ -105,6 +141,7 @@ SingleRunResult load_run_report(const std::filesystem::path& file) {
     result.reason = j.at("reason").get<std::string>();
     result.planning_time_s = j.at("planning_time_s").get<double>();
     if (!j.at("pnp").is_null()) result.pnp = j.at("pnp").get<int>();
+    result.shortening_s = j.value("shortening_s", 0.0);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string(), "", std::string("malformed run report: ") + e.what());
   }
@@ -118,6 +155,10 @@ std::string single_run_line(const std::string& task, std::uint64_t seed,
   if (!result.reason.empty()) line += " (" + result.reason + ")";
   line += fmt::format(" time={:.3f}s", result.planning_time_s);
   if (result.pnp) line += fmt::format(" pnp={}", *result.pnp);
+  if (result.measures) {
+    line += fmt::format(" path={:.2f}m", result.measures->lengths.agent_m);
+    if (result.measures->agent_ratio) line += fmt::format(" ratio={:.3f}", *result.measures->agent_ratio);
+  }
   return line;
 }
 

@@ -9,6 +9,7 @@
 
 #include "benchmark/run_status.hpp"
 #include "plan/plan.hpp"
+#include "planner/plan_shortening.hpp"
 #include "planner/planner.hpp"
 #include "scene/scene.hpp"
 
@@ -34,6 +35,15 @@ struct PlanVerdict {
 /// validator rejects it.
 PlanVerdict judge_claimed_plan(const Scene& scene, const Plan& plan);
 
+/// What a solved plan measures besides its PnP count: its path lengths (plan/plan.hpp), a lower
+/// bound of the agent's (motion/shortest_path.hpp) and the agent's path over that bound.
+struct PlanMeasures {
+  PlanLengths lengths;
+  double agent_bound_m = 0.0;
+  std::optional<double> agent_ratio;  ///< none when the bound is 0 (the agent does not move)
+};
+PlanMeasures measure_plan(const Scene& scene, const Plan& plan);
+
 /// How one planning run ended.
 struct SingleRunResult {
   RunStatus status = RunStatus::Failed;  ///< Solved, Failed, Timeout or Invalid
@@ -41,23 +51,33 @@ struct SingleRunResult {
   double planning_time_s = 0.0;          ///< wall time of Planner::solve
   std::optional<Plan> plan;              ///< the claimed plan (Solved, Invalid, or late)
   std::optional<int> pnp;                ///< its PnP count
+  /// Time spent shortening the plan (part of planning_time_s), and what it did; none when the
+  /// shortening is off or there was nothing to shorten.
+  double shortening_s = 0.0;
+  std::optional<ShorteningCounts> shortening;
+  std::optional<PlanMeasures> measures;  ///< its measures, when solved (not in the run report:
+                                         ///< see save_run_report)
 };
 
-/// Runs `planner` once on `scene` with `seed` and a deadline of `timeout_s` (<= 0: none), then
-/// judges the outcome: a claimed plan is validated (judge_claimed_plan); a claimed plan delivered
-/// after the deadline is a timeout (the protocol counts runs past the cutoff as failures).
+/// Runs `planner` once on `scene` with `seed` and a deadline of `timeout_s` (<= 0: none), shortens
+/// a solved plan (plan_shortening.hpp; the planning time includes it), then judges the outcome: a
+/// claimed plan is validated (judge_claimed_plan); a claimed plan delivered after the deadline is
+/// a timeout (the protocol counts runs past the cutoff as failures).
 SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::string& planner_name,
-                          std::uint64_t seed, double timeout_s);
+                          std::uint64_t seed, double timeout_s,
+                          const PlanShorteningParameters& shortening = {});
 
 /// The run report: how a child process hands its SingleRunResult (without the plan, which goes to
 /// its own file) to the protocol runner. JSON:
-///   {"status": "solved", "reason": "", "planning_time_s": 0.53, "pnp": 3}   (pnp may be null)
+///   {"status": "solved", "reason": "", "planning_time_s": 0.53, "pnp": 3, "shortening_s": 0.002}
+/// (pnp may be null; shortening_s is missing in reports of older builds: 0).
+/// The runner measures the plan itself (measure_plan), on the plan file it re-validates.
 void save_run_report(const SingleRunResult& result, const std::filesystem::path& file);
 /// Reads a run report; InputError when missing or malformed. `plan` is left empty.
 SingleRunResult load_run_report(const std::filesystem::path& file);
 
 /// The one line the single run prints, e.g.
-///   "corner seed=1 planner=segman solved time=0.532s pnp=3"
+///   "corner seed=1 planner=segman solved time=0.532s pnp=3 path=7.12m ratio=1.04"
 ///   "corner seed=1 planner=diag-fail failed (diag-fail gives up on purpose) time=0.000s"
 std::string single_run_line(const std::string& task, std::uint64_t seed,
                             const std::string& planner_name, const SingleRunResult& result);

@@ -40,7 +40,7 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
   for (const auto& task : tasks) {
     for (const auto& planner : planners) {
       TableRow row;
-      std::vector<double> times, pnps;
+      std::vector<double> times, pnps, agent_paths, object_paths, obstacle_paths, ratios;
       for (const auto& r : records) {
         if (r.run.task != task || r.run.planner != planner) continue;
         row.task = task;
@@ -52,6 +52,10 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
         if (r.status != RunStatus::Solved) continue;
         times.push_back(r.time_s);
         if (r.pnp) pnps.push_back(*r.pnp);
+        if (r.agent_path_m) agent_paths.push_back(*r.agent_path_m);
+        if (r.object_path_m) object_paths.push_back(*r.object_path_m);
+        if (r.obstacle_path_m) obstacle_paths.push_back(*r.obstacle_path_m);
+        if (r.agent_path_ratio) ratios.push_back(*r.agent_path_ratio);
       }
       if (row.runs == 0) continue;
       if (const auto t = sample_statistics(times)) {
@@ -59,6 +63,14 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
         row.std_s = t->standard_deviation;
       }
       if (const auto p = sample_statistics(pnps)) row.pnp_count = p->mean;
+      const auto mean = [](const std::vector<double>& values) -> std::optional<double> {
+        if (const auto s = sample_statistics(values)) return s->mean;
+        return std::nullopt;
+      };
+      row.agent_path_m = mean(agent_paths);
+      row.object_path_m = mean(object_paths);
+      row.obstacle_path_m = mean(obstacle_paths);
+      row.agent_path_ratio = mean(ratios);
       row.solved_pct = 100.0 * static_cast<double>(times.size()) / row.runs;
       rows.push_back(std::move(row));
     }
@@ -70,6 +82,9 @@ namespace {
 
 const std::vector<std::string> kColumns{"task",  "paper_name", "category",   "planner",
                                         "mean_s", "std_s",     "solved_pct", "pnp_count"};
+/// After the paper's columns; the paper's table1.csv has none of them.
+const std::vector<std::string> kPathColumns{"agent_path_m", "object_path_m", "obstacle_path_m",
+                                            "agent_path_ratio"};
 
 std::string optional_number(const std::optional<double>& v, const char* format) {
   return v ? fmt::format(fmt::runtime(format), *v) : "";
@@ -99,11 +114,17 @@ std::string percent_cell(double pct) {
 }  // namespace
 
 std::string table_csv(const std::vector<TableRow>& rows) {
-  std::string text = csv_line(kColumns);
+  std::vector<std::string> header = kColumns;
+  header.insert(header.end(), kPathColumns.begin(), kPathColumns.end());
+  std::string text = csv_line(header);
   for (const auto& r : rows)
     text += csv_line({r.task, r.paper_name, r.category, r.planner, optional_number(r.mean_s, "{:.4f}"),
                       optional_number(r.std_s, "{:.4f}"), fmt::format("{:.4g}", r.solved_pct),
-                      optional_number(r.pnp_count, "{:.4g}")});
+                      optional_number(r.pnp_count, "{:.4g}"),
+                      optional_number(r.agent_path_m, "{:.4f}"),
+                      optional_number(r.object_path_m, "{:.4f}"),
+                      optional_number(r.obstacle_path_m, "{:.4f}"),
+                      optional_number(r.agent_path_ratio, "{:.4f}")});
   return text;
 }
 
@@ -127,6 +148,12 @@ std::vector<TableRow> read_table_csv(const std::filesystem::path& path) {
     if (!pct) throw InputError(file, fmt::format("line {} solved_pct", line), "missing");
     r.solved_pct = *pct;
     r.pnp_count = read_optional(f[column[7]], file, line, kColumns[7]);
+    std::optional<double>* path_fields[] = {&r.agent_path_m, &r.object_path_m, &r.obstacle_path_m,
+                                            &r.agent_path_ratio};
+    for (std::size_t k = 0; k < kPathColumns.size(); ++k)
+      if (csv_has_column(doc, kPathColumns[k]))
+        *path_fields[k] = read_optional(f[csv_column(doc, kPathColumns[k], file)], file, line,
+                                        kPathColumns[k]);
     rows.push_back(std::move(r));
   }
   return rows;
@@ -145,11 +172,16 @@ std::string table_markdown(const std::vector<TableRow>& ours, const std::vector<
   };
   std::string md = "# " + title + "\n\n";
   md += "Time: mean ± sample standard deviation of the planning time over solved runs (s); "
-        "PnP: mean pick-and-place count over solved runs; — : no run solved.\n\n";
+        "PnP: mean pick-and-place count over solved runs; Agent, Object, Obstacles: mean path "
+        "length over solved runs (m) of the agent, the goal object and the relocated obstacles "
+        "together; Ratio: mean of the agent's path over its lower bound (the shortest paths "
+        "between the same endpoints, 1 = nothing to gain); — : no run solved (or a folder older "
+        "than the path columns).\n\n";
   const bool with_paper = !paper.empty();
-  md += "| Task | Category | Planner | Runs | Solved % | Time (s) | PnP |";
+  md += "| Task | Category | Planner | Runs | Solved % | Time (s) | PnP | Agent (m) | Object (m) | "
+        "Obstacles (m) | Ratio |";
   md += with_paper ? " Paper planner | Paper solved % | Paper time (s) | Paper PnP |\n" : "\n";
-  md += "|---|---|---|---:|---:|---:|---:|";
+  md += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|";
   md += with_paper ? "---|---:|---:|---:|\n" : "\n";
   std::map<RunStatus, int> totals;
   int runs = 0;
@@ -160,6 +192,9 @@ std::string table_markdown(const std::vector<TableRow>& ours, const std::vector<
                       r.category, r.planner, r.runs, percent_cell(r.solved_pct),
                       time_cell(r, "{:.3f} ± {:.3f}"),
                       r.pnp_count ? fmt::format("{:.1f}", *r.pnp_count) : "—");
+    for (const auto& length : {r.agent_path_m, r.object_path_m, r.obstacle_path_m})
+      md += " " + (length ? fmt::format("{:.2f}", *length) : std::string("—")) + " |";
+    md += " " + (r.agent_path_ratio ? fmt::format("{:.3f}", *r.agent_path_ratio) : std::string("—")) + " |";
     if (with_paper) {
       if (const TableRow* p = paper_row(r))
         md += fmt::format(" {} | {} | {} | {} |", p->planner, percent_cell(p->solved_pct),

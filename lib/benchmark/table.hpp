@@ -1,7 +1,8 @@
 // The results table in the layout of the paper's Table I: one row per task and planner with the
 // mean and standard deviation of the planning time over solved runs, the solved percentage and
-// the mean PnP count over solved runs. Written as table.csv (the columns of the paper's
-// table1.csv, so the two can be joined) and table.md (ours beside the paper's figures).
+// the mean PnP count over solved runs, then what the paper does not report: the mean path
+// lengths of the solved plans. Written as table.csv (the columns of the paper's table1.csv first,
+// so the two can be joined) and table.md (ours beside the paper's figures).
 #pragma once
 
 #include "benchmark/run_record.hpp"
@@ -20,6 +21,12 @@ struct TableRow {
   std::optional<double> std_s;      ///< its sample standard deviation (n-1; 0 for one solved run)
   double solved_pct = 0.0;          ///< 100 * solved / runs
   std::optional<double> pnp_count;  ///< mean PnP count over solved runs
+  /// Mean path lengths over the solved runs that have them (runs.csv's path columns), metres;
+  /// empty when none has (a folder older than the columns, the paper's table).
+  std::optional<double> agent_path_m, object_path_m, obstacle_path_m;
+  /// Mean over the same runs of the agent's path over its lower bound (runs.csv's
+  /// agent_path_ratio).
+  std::optional<double> agent_path_ratio;
   // Not in table.csv (0 / empty when read back from a file):
   int runs = 0;
   std::map<RunStatus, int> statuses;
@@ -40,9 +47,11 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
                                  const std::vector<std::string>& task_order,
                                  const std::vector<std::string>& planner_order = {});
 
-/// The CSV text: header task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count.
+/// The CSV text: header task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count,
+/// agent_path_m,object_path_m,obstacle_path_m,agent_path_ratio.
 std::string table_csv(const std::vector<TableRow>& rows);
-/// Reads a table in that layout (the paper's table1.csv); InputError on malformed input.
+/// Reads a table in that layout (the paper's table1.csv, without the path columns); InputError on
+/// malformed input.
 std::vector<TableRow> read_table_csv(const std::filesystem::path& path);
 
 /// The Markdown table: our figures, then for each row the paper's figures of the same planner

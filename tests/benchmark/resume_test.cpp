@@ -1,6 +1,7 @@
 // Resume after an interruption yields exactly the expected rows, none duplicated .
 #include "bench_process.hpp"
 
+#include "benchmark/csv.hpp"
 #include "benchmark/run_record.hpp"
 
 #include <catch2/catch.hpp>
@@ -85,9 +86,7 @@ TEST_CASE("resume: a runs.csv cut mid-row by a kill -9 is completed, none duplic
   const std::string third = runs_csv_line(complete[2]);
   {
     std::ofstream csv(out / "runs.csv", std::ios::trunc);
-    csv << "task,paper_name,category,planner,repeat,seed,status,time_s,wall_s,pnp,peak_rss_mib,"
-           "plan_file,reason\n"
-        << runs_csv_line(complete[0]) << runs_csv_line(complete[1])
+    csv << csv_line(runs_csv_columns()) << runs_csv_line(complete[0]) << runs_csv_line(complete[1])
         << third.substr(0, third.size() / 2);
   }
   const BenchResult resumed = run_bench({"--resume", out.string()}, tmp.path());

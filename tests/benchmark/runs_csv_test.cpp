@@ -63,9 +63,9 @@ TEST_CASE("runs.csv: a last row cut short is dropped, a malformed one is an erro
   CHECK(contents.dropped_truncated_row);
   CHECK(contents.records.size() == 1);
 
-  { std::ofstream(dir / "bad.csv") << complete << "corner,Corner,no-obstacle,segman,x,2,solved,1,1,3,1,,\n"; }
+  { std::ofstream(dir / "bad.csv") << complete << "corner,Corner,no-obstacle,segman,x,2,solved,1,1,3,1,,,,,,,,\n"; }
   CHECK_THROWS_WITH(read_runs_csv(dir / "bad.csv"), Catch::Contains("line 3 repeat"));
-  { std::ofstream(dir / "status.csv") << complete << "corner,Corner,no-obstacle,segman,1,2,great,1,1,3,1,,\n"; }
+  { std::ofstream(dir / "status.csv") << complete << "corner,Corner,no-obstacle,segman,1,2,great,1,1,3,1,,,,,,,,\n"; }
   CHECK_THROWS_AS(read_runs_csv(dir / "status.csv"), segman::InputError);
   CHECK(read_runs_csv(dir / "missing.csv").records.empty());
 }
@@ -87,4 +87,24 @@ TEST_CASE("csv: an unterminated last row is dropped, or kept when asked and comp
   const auto short_row = parse_csv("a,b\n1,2\n3", "t.csv", UnterminatedRow::KeepIfComplete);
   CHECK(short_row.rows.size() == 1);
   CHECK(short_row.truncated_last_row);
+}
+
+TEST_CASE("runs.csv: a committed one from before the path columns reads, without them",
+          "[benchmark]") {
+  const auto results = std::filesystem::path(SEGMAN_SCENES_DIR).parent_path() / "results";
+  const auto contents = read_runs_csv(results / "2026-12-18-full-protocol" / "runs.csv");
+  REQUIRE(contents.records.size() == 150);
+  for (const RunRecord& r : contents.records) {
+    CHECK(r.status == RunStatus::Solved);
+    CHECK_FALSE(r.agent_path_m);
+    CHECK_FALSE(r.agent_path_ratio);
+    CHECK_FALSE(r.shortening_s);
+  }
+  // Written again, it gets the columns, empty.
+  TempDir dir;
+  write_runs_csv(dir / "runs.csv", contents.records);
+  const auto again = read_runs_csv(dir / "runs.csv");
+  REQUIRE(again.records.size() == 150);
+  CHECK(runs_csv_line(again.records[7]) == runs_csv_line(contents.records[7]));
+  CHECK(runs_csv_line(again.records[7]).find(",,,,,,\n") != std::string::npos);
 }
