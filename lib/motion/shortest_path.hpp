@@ -13,8 +13,9 @@
 // bounded sagitta), and the shortest path among the polygons is found on their visibility graph
 // (Dijkstra's search, A* with the Euclidean distance to the goal). Among obstacles inside the true
 // ones a path can only get shorter: with the boxes first shrunk by the validator's penetration
-// tolerance, the length is a lower bound of every path the validator accepts. Without shrinking,
-// the path enters a true obstacle at most by the sagitta: a candidate for the validator.
+// tolerance, the length is a lower bound of every path the validator accepts. Shrunk by less,
+// the path enters a true obstacle at most by the shrink and the sagitta: a candidate for the
+// validator.
 #pragma once
 
 #include "plan/plan.hpp"
@@ -68,10 +69,14 @@ struct ShortestPathParameters {
   static ShortestPathParameters lower_bound() {
     return ShortestPathParameters{1e-3, 1e-3, InsideEndpoint::Ignore, 1e-3};
   }
-  /// For a shortened path: the true boxes, so that the path penetrates at most the sagitta,
-  /// 0.5 mm, half the validator's tolerance (12 chords per quarter arc of the agent's radius).
+  /// For a shortened path: the boxes, and the arena, 0.25 mm smaller, and chords of 0.5 mm
+  /// sagitta (12 per quarter arc of the agent's radius), so that the path penetrates at most
+  /// 0.75 mm, a quarter below the validator's tolerance. The 0.25 mm open the passages exactly as
+  /// wide as the moving shape, where touching on both sides is free but float geometry puts the
+  /// two sides a hair into each other (Lock at seed 1: without them a transit stayed 0.79 m
+  /// longer).
   static ShortestPathParameters candidate() {
-    return ShortestPathParameters{0.0, 5e-4, InsideEndpoint::Leave, 0.0};
+    return ShortestPathParameters{2.5e-4, 5e-4, InsideEndpoint::Leave, 2.5e-4};
   }
 };
 

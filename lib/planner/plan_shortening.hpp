@@ -6,7 +6,7 @@
 // disc; the agent with the body it holds, rigidly) between the same endpoints, in the
 // configuration it moves in (motion/shortest_path.hpp: the visibility graph of the
 // configuration-space obstacles, their corner arcs cut by chords, so the path enters an obstacle
-// by at most the chords' sagitta). The new path is kept only if the validator's own rules accept
+// by at most the chords' sagitta and a quarter of a millimetre). The new path is kept only if the validator's own rules accept
 // the segment from where the plan stands (plan/validator.hpp, validate_continuation), and only if
 // it is shorter; otherwise the segment keeps its path. Endpoints do not move, so every body ends
 // where it did, the goal object included, and the PnP count is the same. Since each accepted
@@ -25,8 +25,9 @@ namespace segman {
 struct PlanShorteningParameters {
   /// Whether solved plans are shortened at all (`--no-shortening` turns it off).
   bool enabled = true;
-  /// How each candidate path is searched: on the true obstacles, corner arcs cut by chords of
-  /// 0.5 mm sagitta, half the validator's penetration tolerance (ShortestPathParameters).
+  /// How each candidate path is searched: the obstacles 0.25 mm smaller, corner arcs cut by
+  /// chords of 0.5 mm sagitta, so the path penetrates at most 0.75 mm, under the validator's
+  /// 1 mm (ShortestPathParameters::candidate).
   ShortestPathParameters search = ShortestPathParameters::candidate();
   /// A candidate must be at least this much shorter than the segment's path to be validated and
   /// kept, metres: below a millimetre the validation costs more than the path gains.

@@ -107,7 +107,8 @@ TEST_CASE("single run: a solved plan is shortened, measured, and its ratio is ne
   // where a straight line is free, 2.030394 m instead of 2.136932; its third goes round the
   // released object with a 0.1 m gap, where the shortest way hugs it: 0.13 m along its top, a
   // quarter arc of radius 0.22 (0.345575 m), 0.13 m down its side, 0.605575 m in all, to within
-  // the chords' 1 mm. The two carries are straight already: 2 x hypot(1.6, 1.6).
+  // 1.5 mm (the search's obstacles are 0.25 mm smaller, its arcs chords). The two carries are
+  // straight already: 2 x hypot(1.6, 1.6).
   const Scene scene = test::corner_scene();
   FixedPlanPlanner planner(test::valid_corner_plan());
   const auto result = benchmark::plan_once(scene, planner, "fixed", 1, 10.0);
@@ -119,7 +120,7 @@ TEST_CASE("single run: a solved plan is shortened, measured, and its ratio is ne
   const double shortest = 2.030394 + 0.605575 + 2 * std::hypot(1.6, 1.6);
   REQUIRE(result.measures);
   CHECK(result.measures->lengths.agent_m <= shortest + 1e-6);
-  CHECK(result.measures->lengths.agent_m >= shortest - 0.001);
+  CHECK(result.measures->lengths.agent_m >= shortest - 0.0015);
   CHECK(result.measures->lengths.object_m == Approx(2 * std::hypot(1.6, 1.6)));
   CHECK(result.measures->lengths.obstacle_m == 0.0);
   CHECK(result.measures->agent_bound_m <= result.measures->lengths.agent_m);

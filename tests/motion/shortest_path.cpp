@@ -88,12 +88,12 @@ TEST_CASE("shortest path: round one wall, the length worked out by hand", "[moti
   REQUIRE(bound.found);
   CHECK(bound.length <= kRoundTheWall);
   CHECK(bound.length >= kRoundTheWall - 0.005);
-  // The candidate path of the shortening: on the true obstacle, within its 0.5 mm sagitta.
+  // The candidate path of the shortening: the obstacle 0.25 mm smaller, chords of 0.5 mm sagitta.
   const PolygonPath candidate =
       shortest_path_in(space, Vec2(-1, 0), Vec2(1, 0), ShortestPathParameters::candidate());
   REQUIRE(candidate.found);
   CHECK(candidate.length <= kRoundTheWall);
-  CHECK(candidate.length >= kRoundTheWall - 0.001);
+  CHECK(candidate.length >= kRoundTheWall - 0.0015);
   CHECK(candidate.length >= bound.length);
   const RoundedBox wall = scene.walls[0].box;
   double deepest = 0.0;
@@ -102,7 +102,7 @@ TEST_CASE("shortest path: round one wall, the length worked out by hand", "[moti
       const Vec2 p = candidate.points[i - 1] + (candidate.points[i] - candidate.points[i - 1]) * (k / 100.0);
       deepest = std::min(deepest, rounded_box_distance(RoundedBox{p, Vec2(0.4, 0.4), 0.2}, wall));
     }
-  CHECK(deepest >= -5e-4 - 1e-9);
+  CHECK(deepest >= -7.5e-4 - 1e-9);
   // Over the top, not below (the wall is centred: both ways are as long, the search takes one).
   for (const Vec2& p : candidate.points) CHECK(std::abs(p.y()) <= 1.2 + 1e-9);
 }
@@ -156,9 +156,10 @@ TEST_CASE("shortest path: an endpoint inside an obstacle", "[motion][shortest]")
   const PolygonPath bound = shortest_path_in(space, start, goal, ShortestPathParameters::lower_bound());
   REQUIRE(bound.found);
   CHECK(bound.length == Approx(std::sqrt(0.7005 * 0.7005 + 0.25)));
-  // The candidate leaves it through the nearest side first (0.5 mm to x = -0.3), then goes
-  // straight: 0.0005 + sqrt(0.7^2 + 0.5^2).
-  const PolygonPath candidate = shortest_path_in(space, start, goal, ShortestPathParameters::candidate());
+  // A path that must leave (the true obstacle, not shrunk) goes through the nearest side first
+  // (0.5 mm to x = -0.3), then straight: 0.0005 + sqrt(0.7^2 + 0.5^2).
+  const ShortestPathParameters leaving{0.0, 5e-4, InsideEndpoint::Leave, 0.0};
+  const PolygonPath candidate = shortest_path_in(space, start, goal, leaving);
   REQUIRE(candidate.found);
   REQUIRE(candidate.points.size() == 3);
   CHECK(candidate.points.front() == start);

@@ -61,10 +61,11 @@ TEST_CASE("shortening: a detour round a wall and a zigzag carry become shortest 
   const ShorteningCounts counts = shorten_plan(scene, plan, {}, Deadline(60.0));
   CHECK(counts.segments == 2);
   CHECK(counts.accepted == 2);
-  // The transit hugs the wall within the chords' sagitta: at most 1 mm of arc shorter than by hand.
+  // The transit hugs the wall, 0.25 mm and the chords' sagitta inside it: at most 1.5 mm shorter
+  // than by hand.
   const double transit = path_length(plan.segments[0].agent_path);
   CHECK(transit <= kRoundTheWall);
-  CHECK(transit >= kRoundTheWall - 0.001);
+  CHECK(transit >= kRoundTheWall - 0.0015);
   // The carry is the straight push, 1 m.
   CHECK(plan.segments[1].agent_path.size() == 2);
   CHECK(path_length(plan.segments[1].agent_path) == Approx(1.0));
