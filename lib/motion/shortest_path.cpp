@@ -100,6 +100,18 @@ bool tangent(const Node& node, const Vec2& other) {
   return a * b >= -1e-18;
 }
 
+/// Distance from `p` to the box [lower, upper] (0 inside).
+double box_distance(const Vec2& p, const Vec2& lower, const Vec2& upper) {
+  return (p.cwiseMax(lower).cwiseMin(upper) - p).norm();
+}
+
+/// Whether some point of the box [lower, upper] is within `length` of start and goal together;
+/// dist(start, box) + dist(goal, box) is at most that sum at any point of the box.
+bool within_reach(const Vec2& lower, const Vec2& upper, const Vec2& start, const Vec2& goal,
+                  double length) {
+  return box_distance(start, lower, upper) + box_distance(goal, lower, upper) <= length;
+}
+
 /// A way out of every obstacle containing `point`, through the nearest side each time; nothing
 /// when it does not get out in a few steps (obstacles nested around the point).
 std::optional<std::vector<Vec2>> leave(const std::vector<Obstacle>& obstacles, const Vec2& point) {
@@ -168,7 +180,7 @@ std::optional<ConvexPolygon> inscribed_polygon(const RoundedBox& box, double shr
 
 PolygonPath shortest_path_among(const std::vector<ConvexPolygon>& polygons, const Vec2& lower,
                                 const Vec2& upper, const Vec2& start, const Vec2& goal,
-                                InsideEndpoint inside) {
+                                InsideEndpoint inside, double max_length) {
   PolygonPath path;
   if (start == goal) {
     path.found = true;
@@ -178,6 +190,7 @@ PolygonPath shortest_path_among(const std::vector<ConvexPolygon>& polygons, cons
   std::vector<Obstacle> obstacles;
   obstacles.reserve(polygons.size());
   for (const ConvexPolygon& p : polygons) {
+    if (!within_reach(p.lower, p.upper, start, goal, max_length)) continue;
     Obstacle o(p);
     if (inside == InsideEndpoint::Ignore && (o.strictly_contains(start) || o.strictly_contains(goal)))
       continue;
@@ -278,15 +291,18 @@ SegmentSpace segment_space(const Scene& scene, const Configuration& before, cons
 }
 
 PolygonPath shortest_path_in(const SegmentSpace& space, const Vec2& start, const Vec2& goal,
-                             const ShortestPathParameters& parameters) {
+                             const ShortestPathParameters& parameters, double max_length) {
   std::vector<ConvexPolygon> polygons;
   polygons.reserve(space.obstacles.size());
-  for (const RoundedBox& box : space.obstacles)
+  for (const RoundedBox& box : space.obstacles) {
+    const Vec2 half = box.size / 2;
+    if (!within_reach(box.center - half, box.center + half, start, goal, max_length)) continue;
     if (auto polygon = inscribed_polygon(box, parameters.shrink, parameters.sag))
       polygons.push_back(std::move(*polygon));
+  }
   const Vec2 slack = Vec2::Constant(parameters.arena_slack);
   return shortest_path_among(polygons, space.lower - slack, space.upper + slack, start, goal,
-                             parameters.inside);
+                             parameters.inside, max_length);
 }
 
 double agent_path_lower_bound(const Scene& scene, const Plan& plan) {
@@ -297,8 +313,10 @@ double agent_path_lower_bound(const Scene& scene, const Plan& plan) {
     if (segment.agent_path.size() < 2) continue;
     const Vec2& start = segment.agent_path.front();
     const Vec2& goal = segment.agent_path.back();
-    const PolygonPath shortest = shortest_path_in(segment_space(scene, along[k], segment), start,
-                                                  goal, ShortestPathParameters::lower_bound());
+    // The segment's own path avoids the shrunk obstacles: no shorter one leaves its ellipse.
+    const PolygonPath shortest =
+        shortest_path_in(segment_space(scene, along[k], segment), start, goal,
+                         ShortestPathParameters::lower_bound(), path_length(segment.agent_path) + 1e-6);
     bound += shortest.found ? shortest.length : (goal - start).norm();
   }
   return bound;

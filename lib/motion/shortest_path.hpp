@@ -21,6 +21,7 @@
 #include "plan/plan.hpp"
 #include "scene/scene.hpp"
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -89,10 +90,15 @@ struct PolygonPath {
 
 /// The shortest path from `start` to `goal` that enters no polygon's interior and whose bends lie
 /// in the box [lower, upper] (the reference point's room in the arena; start and goal may lie
-/// outside it by a tolerance: a straight line between points of a box stays in it).
+/// outside it by a tolerance: a straight line between points of a box stays in it). A path no
+/// longer than `max_length` stays within the ellipse of points whose distances to start and goal
+/// add up to at most that, so polygons outside it are left out of the search: given the length
+/// of a path known to be free, the result is the same and the work local. (A smaller one only
+/// leaves out more, which can make the result shorter, never longer.)
 PolygonPath shortest_path_among(const std::vector<ConvexPolygon>& obstacles, const Vec2& lower,
                                 const Vec2& upper, const Vec2& start, const Vec2& goal,
-                                InsideEndpoint inside);
+                                InsideEndpoint inside,
+                                double max_length = std::numeric_limits<double>::infinity());
 
 /// Where a segment's moving shape may go: its configuration-space obstacles and the box its
 /// reference point (the agent's centre) keeps inside the arena.
@@ -108,9 +114,11 @@ struct SegmentSpace {
 /// not have moves the agent alone.
 SegmentSpace segment_space(const Scene& scene, const Configuration& before, const Segment& segment);
 
-/// The shortest path between `start` and `goal` in `space` under `parameters`.
+/// The shortest path between `start` and `goal` in `space` under `parameters`; `max_length` as
+/// for shortest_path_among (obstacles beyond its ellipse are not even approximated).
 PolygonPath shortest_path_in(const SegmentSpace& space, const Vec2& start, const Vec2& goal,
-                             const ShortestPathParameters& parameters);
+                             const ShortestPathParameters& parameters,
+                             double max_length = std::numeric_limits<double>::infinity());
 
 /// A lower bound of the agent's path length of `plan` (valid for `scene`): for every segment, the
 /// shortest path of its moving shape between its endpoints in the configuration it starts in

@@ -18,9 +18,10 @@ ShorteningCounts shorten_plan(const Scene& scene, Plan& plan, const PlanShorteni
     counts.after_m += length;
     if (segment.agent_path.size() < 3 || deadline.expired()) continue;
     ++counts.segments;
+    // Only what a path no longer than the segment's own can reach matters.
     const PolygonPath shortest =
         shortest_path_in(segment_space(scene, along[k], segment), segment.agent_path.front(),
-                         segment.agent_path.back(), parameters.search);
+                         segment.agent_path.back(), parameters.search, length + 1e-6);
     if (!shortest.found || shortest.length > length - parameters.min_gain_m) {
       spdlog::debug("shortening: segment {} ({:.3f} m, {} points): {}", k, length,
                     segment.agent_path.size(),

@@ -177,3 +177,23 @@ TEST_CASE("shortest path: the lower bound of a plan adds its segments", "[motion
   CHECK(bound <= kRoundTheWall);
   CHECK(bound >= kRoundTheWall - 0.005);
 }
+
+TEST_CASE("shortest path: obstacles no path of the given length reaches are left out",
+          "[motion][shortest]") {
+  // Round the wall from (-1, 0) to (1, 0) is 3.2557 m. Given 3.3 m (a free path of that length
+  // known), the wall is within reach and the result is the same; given 1.3 m, no point of the
+  // wall's obstacle (x in [-0.3, 0.3]) is within 1.3 m of both ends together (its nearest points
+  // are 0.7 m from each, 1.4 m together), it is left out and the straight line remains: shorter,
+  // as the shorter length asks for.
+  const Scene scene = one_wall();
+  const SegmentSpace space = segment_space(scene, scene.initial_configuration(),
+                                           Segment{Segment::Kind::Transit, "", Vec2::Zero(), {}});
+  const auto bound = ShortestPathParameters::lower_bound();
+  const PolygonPath all = shortest_path_in(space, Vec2(-1, 0), Vec2(1, 0), bound);
+  const PolygonPath reach = shortest_path_in(space, Vec2(-1, 0), Vec2(1, 0), bound, 3.3);
+  REQUIRE(reach.found);
+  CHECK(reach.length == Approx(all.length).margin(1e-12));
+  const PolygonPath near = shortest_path_in(space, Vec2(-1, 0), Vec2(1, 0), bound, 1.3);
+  REQUIRE(near.found);
+  CHECK(near.length == Approx(2.0));
+}
