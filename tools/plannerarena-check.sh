@@ -24,10 +24,10 @@ screenshot=${2:+$(realpath -m "$2")}
 [ -f "$db" ] || { echo "plannerarena-check: $1: no such database" >&2; exit 2; }
 
 # Bounds of the waits (seconds): the server imports polars and plotnine before it answers, which
-# takes 15-25 s on a loaded 2-core machine; a render needs one more plot.
+# takes 15-25 s on a loaded 2-core machine; the plot of a render comes after that, and a virtual
+# time budget (chromium --dump-dom) ran out before it under a load average of 4 on 2 cores.
 server_start_limit=180
-render_tries=4
-render_budget_ms=60000
+render_wait=300
 
 say() { echo "plannerarena-check: $*"; }
 work=$(mktemp -d)
@@ -112,20 +112,14 @@ if [ -z "$chromium" ]; then
   say "SKIPPED: rendering the page needs Debian's chromium (tools/setup-debian.sh --browser)"
   exit 0
 fi
-browse() {
-  timeout 180 "$chromium" --headless --no-sandbox --disable-gpu --hide-scrollbars \
-    --user-data-dir="$work/chromium" --window-size=1400,1000 \
-    --virtual-time-budget="$render_budget_ms" "$@" "$url" 2>>"$work/chromium.log"
-}
-rendered=""
-for (( try = 1; try <= render_tries; try++ )); do
-  browse --dump-dom >"$work/dom.html" || true
-  # The plot arrives last, as an image inside the plot output, after the data has loaded.
-  if grep -q 'id="performance-plot"[^>]*>[[:space:]]*<img src="data:image/png' "$work/dom.html"; then
-    rendered=yes; break
-  fi
-done
-[ -n "$rendered" ] || { say "FAILED: no plot rendered after $render_tries tries"; exit 1; }
+# Driven over the DevTools protocol (tools/plannerarena-render.py): it waits in real time for
+# the plot, which arrives over Shiny's websocket after the page has loaded.
+render_script="$(dirname "$(realpath "$0")")/plannerarena-render.py"
+if ! "$vpython" "$render_script" "$chromium" "$url" "$work/dom.html" ${screenshot:+"$screenshot"} \
+    --wait "$render_wait" 2>>"$work/chromium.log"; then
+  tail -5 "$work/chromium.log"
+  say "FAILED: no plot rendered in $render_wait s"; exit 1
+fi
 missing=()
 while read -r name; do
   grep -q "value=\"$name\"" "$work/dom.html" || missing+=("$name")
@@ -134,7 +128,6 @@ done <"$work/expected.txt"
 say "renders the Overall performance view of $(head -1 "$work/expected.txt") with planners" \
   "$(tail -n +2 "$work/expected.txt" | paste -sd, -) and its plot"
 if [ -n "$screenshot" ]; then
-  browse --screenshot="$screenshot" >/dev/null
   [ -s "$screenshot" ] || { say "FAILED: no screenshot written"; exit 1; }
   say "screenshot: $screenshot"
 fi
