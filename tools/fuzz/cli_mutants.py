@@ -349,6 +349,8 @@ class JsonMutator(ByteOps):
             for _ in range(self.rng.choice([1, 1, 2, 5])):
                 c, i = self.rng.choice(s)
                 v = get_slot(c, i)
+                if not isinstance(v, (int, float, str)) or isinstance(v, bool):
+                    continue  # an earlier round of this loop made it a raw token
                 set_slot(c, i, mutate_string(v, self.rng) if isinstance(v, str)
                          else mutate_number(float(v), self.rng))
         return tree
