@@ -19,6 +19,11 @@
 
 namespace segman {
 
+namespace {
+/// The axis (0: x, 1: y) a motion mostly goes along: every wall of a corridor is axis-aligned.
+int main_axis(const Vec2& v) { return std::abs(v.x()) >= std::abs(v.y()) ? 0 : 1; }
+}  // namespace
+
 HybridManipulation::HybridManipulation(const Scene& scene, World& world,
                                        const SegmanParameters& params, std::mt19937_64& rng,
                                        const Deadline& deadline, SubgoalPolicy policy)
@@ -270,7 +275,7 @@ std::vector<Vec2> HybridManipulation::sides_only_obstacles_keep_from(
   const Vec2 carry = stuck_towards_ - object;
   if (carry.norm() < 1e-9) return {};
   // Every wall is axis-aligned: the carry's main axis is the one a corridor leaves it.
-  const int axis = std::abs(carry.x()) >= std::abs(carry.y()) ? 0 : 1;
+  const int axis = main_axis(carry);
   const double sign = carry[axis] > 0.0 ? 1.0 : -1.0;
   const BodyBounds bounds = body_bounds(world_, goal_object_);
   BodyMask obstacles = 0;
@@ -312,12 +317,11 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
   if (onward.norm() < 1e-9) return true;  // the goal: nothing left to carry
   const Vec2 agent = state.configuration.agent;
   const MovingShape disc = MovingShape::agent(scene_.agent.radius);
-  const auto can_get_to = [&](const Vec2& point) { return agent_can_get_to(agent, point); };
   bool any_free = false;
   for (const Vec2& home : {home_, scene_.agent.position}) {
     if (!is_free(world_, disc, home, params_.komo.penetration_tolerance)) continue;
     any_free = true;
-    if (can_get_to(home)) return true;
+    if (agent_can_get_to(agent, home)) return true;
   }
   if (!any_free) return true;  // both covered (by the object, say): no evidence of a trap
   // Cut off from home, the agent is not shut in if it can still get behind the object and push
@@ -325,7 +329,7 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
   // into a one-cell corridor leaves the way home plugged by the object itself until the object
   // is out at the far end.
   for (const Vec2& grasp : push_grasps(agent, onward))
-    if (can_get_to(grasp)) return true;
+    if (agent_can_get_to(agent, grasp)) return true;
   return false;
 }
 
@@ -348,8 +352,7 @@ bool HybridManipulation::make_room(ManipulationState& state) {
   // The way the object came; when it did not move on the last path, the way the agent pushes it.
   const Vec2 along = stuck_incoming_.norm() > 1e-9 ? stuck_incoming_ : Vec2(object - agent);
   if (along.norm() < 1e-9) return false;
-  // Along the main axis: every wall of a corridor is axis-aligned.
-  const int axis = std::abs(along.x()) >= std::abs(along.y()) ? 0 : 1;
+  const int axis = main_axis(along);
   Vec2 direction = Vec2::Zero();
   direction[axis] = along[axis] > 0.0 ? 1.0 : -1.0;
   if (can_reach_turn_side(agent, axis)) return false;  // the object is not what stops the turn
@@ -380,7 +383,7 @@ bool HybridManipulation::make_room(ManipulationState& state) {
 
 std::vector<Vec2> HybridManipulation::push_grasps(const Vec2& agent, const Vec2& onward) const {
   const BodyBounds bounds = body_bounds(world_, goal_object_);
-  const int axis = std::abs(onward.x()) >= std::abs(onward.y()) ? 0 : 1;
+  const int axis = main_axis(onward);
   const double behind = onward[axis] > 0.0 ? -1.0 : 1.0;
   std::vector<Vec2> grasps = grasp_candidates(world_, goal_object_, scene_.agent.radius, agent,
                                               params_.komo.penetration_tolerance);
