@@ -190,6 +190,7 @@ void check_parameters(const RrtParameters& p) {
   require(p.endpoint_tolerance >= 0, "endpoint_tolerance must not be negative");
   require(!p.lattice_fallback || (p.lattice_cell > 0 && p.lattice_max_points >= 1),
           "lattice_cell and lattice_max_points must be positive");
+  require(!p.disproof_after_first_try || p.disproof_cell > 0, "disproof_cell must be positive");
 }
 
 PathResult make_result(PathResult::Status status, std::vector<Vec2> waypoints,
@@ -234,12 +235,16 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
   int tries = 0;
   std::vector<Vec2> waypoints;
   const auto stopped = [&] { return parameters.stop && parameters.stop(); };
-  while (waypoints.empty() && tries < parameters.tries && !stopped())
+  bool disproved = false;
+  while (waypoints.empty() && tries < parameters.tries && !stopped() && !disproved) {
     waypoints = run_try(space, start, goal, parameters, tries++, drawn);
+    if (waypoints.empty() && tries == 1 && parameters.disproof_after_first_try)
+      disproved = lattice_disproves_path(space, start, goal, parameters).disproved;
+  }
 
   long lattice_expanded = 0;
   bool lattice = false;
-  if (waypoints.empty() && parameters.lattice_fallback && !stopped()) {
+  if (waypoints.empty() && parameters.lattice_fallback && !stopped() && !disproved) {
     LatticePath fallback = plan_lattice_path(space, start, goal, parameters);
     lattice_expanded = fallback.expanded;
     lattice = fallback.found;
@@ -253,6 +258,7 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
   result.samples = drawn;
   result.lattice = lattice;
   result.lattice_expanded = lattice_expanded;
+  result.disproved = disproved;
   return result;
 }
 

@@ -39,6 +39,7 @@ struct PathResult {
   int tries = 0;                  ///< tries run (<= RrtParameters::tries)
   bool lattice = false;           ///< found by the lattice fallback (lattice_path.hpp)
   long lattice_expanded = 0;      ///< lattice points the fallback expanded (0: not run)
+  bool disproved = false;         ///< a lattice test proved there is no path (lattice_path.hpp)
   long samples = 0;               ///< uniform samples drawn over all tries
 };
 

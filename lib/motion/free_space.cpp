@@ -86,6 +86,18 @@ bool ObjectFreeSpace::is_free(const Vec2& q, double margin, double tolerance) co
   });
 }
 
+bool ObjectFreeSpace::may_be_free_within(const Vec2& q, double radius, double tolerance) const {
+  if (!parts_.empty()) return is_free(q, 0.0, tolerance + radius);
+  const double reach = own_zone_radius_ + radius;
+  const bool near_zone = (start_zone_ && (q - start_).norm() < reach) ||
+                         (goal_zone_ && (q - goal_).norm() < reach);
+  RoundedBox box = near_zone ? own_ : inflated_;
+  box.center += q;
+  for (const RoundedBox& blocker : blockers_)
+    if (rounded_box_distance(box, blocker) < -(tolerance + radius)) return false;
+  return !world_.box_collides(box, ignore_, tolerance + radius);
+}
+
 double rounded_box_distance(const RoundedBox& a, const RoundedBox& b) {
   // Core rectangles (size - 2r): the rounded boxes are their Minkowski sums with discs.
   const Vec2 half_cores = (a.size + b.size) / 2 - Vec2::Constant(a.corner_radius + b.corner_radius);

@@ -29,6 +29,14 @@ class FreeSpace {
   /// of that radius) penetrates no obstacle by more than `tolerance`. Touching is free.
   virtual bool is_free(const Vec2& q, double margin = 0.0, double tolerance = 0.0) const = 0;
 
+  /// A conservative test for path disproofs: false only when no position within `radius` of q
+  /// is free at `tolerance`. By default the shape at q with `radius` more tolerance: a rigid shape
+  /// moved by d penetrates at most d deeper, so this holds for any space whose shape does not
+  /// change with q.
+  virtual bool may_be_free_within(const Vec2& q, double radius, double tolerance) const {
+    return is_free(q, 0.0, tolerance + radius);
+  }
+
   /// The box the configuration ranges over: the arena floor.
   const Vec2& lower() const { return lower_; }
   const Vec2& upper() const { return upper_; }
@@ -73,6 +81,8 @@ class ObjectFreeSpace final : public FreeSpace {
   ObjectFreeSpace(const World& world, int body, const Vec2& goal,
                   const ObjectSpaceOptions& options, const RrtParameters& parameters);
   bool is_free(const Vec2& q, double margin = 0.0, double tolerance = 0.0) const override;
+  /// The footprint changes at the own-footprint zones' edges: near a zone, the own one is tested.
+  bool may_be_free_within(const Vec2& q, double radius, double tolerance) const override;
 
   /// The footprint used with the body origin at q, grown by `margin`, in world coordinates. A
   /// body of several parts is tested part by part instead (see parts_), not with this box.

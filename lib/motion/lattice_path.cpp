@@ -139,4 +139,66 @@ LatticePath plan_lattice_path(const FreeSpace& space, const Vec2& start, const V
   return result;
 }
 
+PathDisproof lattice_disproves_path(const FreeSpace& space, const Vec2& start, const Vec2& goal,
+                                    const RrtParameters& parameters) {
+  PathDisproof result;
+  const Vec2 lower = space.lower();
+  const Vec2 extent = space.upper() - lower;
+  // Points lower + (i, j) h, i = 0..nx, j = 0..ny, reaching exactly the upper bound: every point
+  // of the space then has a lattice point within h / 2 per axis.
+  const int nx = std::max(1, static_cast<int>(std::ceil(extent.x() / parameters.disproof_cell)));
+  const int ny = std::max(1, static_cast<int>(std::ceil(extent.y() / parameters.disproof_cell)));
+  const long points = static_cast<long>(nx + 1) * (ny + 1);
+  if (points > parameters.lattice_max_points) return result;
+  const Vec2 h(extent.x() / nx, extent.y() / ny);
+  const double radius = 0.5 * h.norm() * (1.0 + 1e-9);
+  const auto nearest = [&](const Vec2& q) {
+    const int i = std::clamp(static_cast<int>(std::lround((q.x() - lower.x()) / h.x())), 0, nx);
+    const int j = std::clamp(static_cast<int>(std::lround((q.y() - lower.y()) / h.y())), 0, ny);
+    return i + j * (nx + 1);
+  };
+  const auto position = [&](int n) {
+    return Vec2(lower.x() + (n % (nx + 1)) * h.x(), lower.y() + (n / (nx + 1)) * h.y());
+  };
+  const int source = nearest(start), target = nearest(goal);
+  // 0 unseen, 1 queued or expanded, 2 closed by the test.
+  std::vector<std::uint8_t> state(static_cast<std::size_t>(points), 0);
+  const auto open_point = [&](int n) {
+    ++result.checked;
+    return space.may_be_free_within(position(n), radius, parameters.endpoint_tolerance);
+  };
+  // Best-first towards the goal: where a path exists the search usually ends after a few points.
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  const Vec2 target_position = position(target);
+  // The start's and the goal's nearest points are open by construction (the caller checked both
+  // ends): not testing them also spares a space whose bounds take no tolerance.
+  state[static_cast<std::size_t>(source)] = 1;
+  state[static_cast<std::size_t>(target)] = 1;
+  queue.push({(position(source) - target_position).norm(), source});
+  while (!queue.empty()) {
+    const int n = queue.top().second;
+    queue.pop();
+    if (n == target) return result;
+    if (parameters.stop && parameters.stop()) return result;
+    const int ci = n % (nx + 1), cj = n / (nx + 1);
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        const int i = ci + di, j = cj + dj;
+        if ((di == 0 && dj == 0) || i < 0 || j < 0 || i > nx || j > ny) continue;
+        const int m = i + j * (nx + 1);
+        std::uint8_t& s = state[static_cast<std::size_t>(m)];
+        if (m == target) {
+          queue.push({0.0, m});
+          continue;
+        }
+        if (s != 0) continue;
+        s = open_point(m) ? 1 : 2;
+        if (s == 1) queue.push({(position(m) - target_position).norm(), m});
+      }
+  }
+  result.disproved = true;
+  return result;
+}
+
 }  // namespace segman

@@ -26,6 +26,24 @@ struct LatticePath {
   bool exhausted = false;       ///< not found because every reachable point was expanded
 };
 
+/// The outcome of a path disproof (lattice_disproves_path).
+struct PathDisproof {
+  bool disproved = false;  ///< no path of the validity rule exists
+  long checked = 0;        ///< lattice points tested
+};
+
+/// A cheap proof that no path from `start` to `goal` exists under the validity rule of the
+/// Bi-RRT and of plan_lattice_path (every point of their paths penetrates by at most
+/// parameters.endpoint_tolerance). A lattice of spacing <= parameters.disproof_cell spanning the
+/// space's bounds, 8-connected; a lattice point is open when FreeSpace::may_be_free_within says a
+/// position within half a cell diagonal of it may be free. Along any valid path the nearest
+/// lattice point moves to an 8-neighbour at a time and always is open, so when the start's
+/// nearest point cannot reach the goal's, there is no path. `start` and `goal` must be valid
+/// (plan_path checks them first). Never disproved when the search is
+/// stopped (parameters.stop) or a point count exceeds parameters.lattice_max_points.
+PathDisproof lattice_disproves_path(const FreeSpace& space, const Vec2& start, const Vec2& goal,
+                                    const RrtParameters& parameters);
+
 /// A path from `start` to `goal` (both already checked valid by the caller) on the lattice of
 /// spacing parameters.lattice_cell over the space's bounds, 8-connected, at most
 /// parameters.lattice_max_points expansions. The lattice path is shortcut greedily (a straight

@@ -1,8 +1,11 @@
 // The lattice fallback of the Bi-RRT (lattice_path.hpp): it threads a band a few centimetres wide
 // and metres long, an L-shaped one, whose path must turn; its path obeys the free space between
-// its points; it proves a closed band has no path by exhausting it; plan_path falls back to it.
+// its points; it proves a closed band has no path by exhausting it; plan_path falls back to it;
+// the coarse disproof rejects closed passages and never an open one.
 #include "motion/bi_rrt.hpp"
 #include "motion/lattice_path.hpp"
+#include "motion_scenes.hpp"
+#include "world/world.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -128,4 +131,88 @@ TEST_CASE("the caller's stop condition ends the Bi-RRT tries and the lattice sea
     CHECK(with.waypoints == without.waypoints);
     CHECK(with.samples == without.samples);
   }
+}
+
+// ---- The path disproof (lattice_disproves_path): cheap "no path" proofs that never reject a
+// path the Bi-RRT or the lattice fallback could find.
+
+TEST_CASE("path disproof: an open 3 cm band is never disproved, a cut one is",
+          "[motion][lattice][disproof]") {
+  RrtParameters params;  // disproof_cell 4 cm: wider than the band itself
+  const Vec2 start(-1.9, 0.0), goal(1.8, 1.9);
+  const PathDisproof open = lattice_disproves_path(LBand(0.015, false), start, goal, params);
+  CHECK_FALSE(open.disproved);
+  CHECK(open.checked > 0);
+  const PathDisproof cut = lattice_disproves_path(LBand(0.015, true), start, goal, params);
+  CHECK(cut.disproved);
+  // Exhausting the left part of the band costs far fewer tests than the 101 x 101 lattice.
+  CHECK(cut.checked < 2000);
+}
+
+TEST_CASE("path disproof: the agent through gaps 1 mm and 5 cm wider than it, and 10 cm narrower",
+          "[motion][lattice][disproof]") {
+  // The divider of blocked_corridor leaves a passage at the top; obj1 (0.6 m tall) narrows it to
+  // `gap` below the top wall's inner face (y = 1.95). Agent r = 0.2.
+  Scene scene = test::blocked_corridor();
+  const auto narrow_to = [&scene](double gap) { scene.bodies[1].position.y() = 1.65 - gap; };
+  const Vec2 start(-1.0, 0.0), goal(1.0, 0.0);
+  RrtParameters params;
+  params.seed = 3;
+  SECTION("0.401 m: a continuous path exists, so no disproof") {
+    narrow_to(0.401);
+    const World world(scene);
+    CHECK_FALSE(lattice_disproves_path(AgentFreeSpace(world, 0), start, goal, params).disproved);
+  }
+  SECTION("0.45 m: the planner's path, not disproved") {
+    narrow_to(0.45);
+    const World world(scene);
+    const PathResult path = plan_agent_path(world, start, goal, 0, params);
+    CHECK(path.found);
+    CHECK_FALSE(path.disproved);
+  }
+  SECTION("0.3 m: disproved, after one Bi-RRT try and without the fallback lattice") {
+    narrow_to(0.3);
+    const World world(scene);
+    CHECK(lattice_disproves_path(AgentFreeSpace(world, 0), start, goal, params).disproved);
+    const PathResult path = plan_agent_path(world, start, goal, 0, params);
+    CHECK_FALSE(path.found);
+    CHECK(path.disproved);
+    CHECK(path.tries == 1);
+    CHECK(path.lattice_expanded == 0);
+    params.disproof_after_first_try = false;
+    const PathResult full = plan_agent_path(world, start, goal, 0, params);
+    CHECK_FALSE(full.found);
+    CHECK_FALSE(full.disproved);
+    CHECK(full.tries == 3);
+    CHECK(full.lattice_expanded > 0);
+  }
+}
+
+TEST_CASE("path disproof: the object's own footprint near its goal keeps a path open",
+          "[motion][lattice][disproof]") {
+  // empty_arena: obj 0.3 x 0.3 at (1.5, -1.5), agent r = 0.2, so the inflated footprint is
+  // 0.36 m (0.9 agent diameters). A goal 0.155 m below the top wall's inner face: only the
+  // object's own footprint fits there, inside the zone around the goal.
+  const Scene scene = test::empty_arena();
+  const World world(scene);
+  const Vec2 goal(1.0, 1.795);
+  const ObjectFreeSpace space(world, 0, goal, {}, RrtParameters{});
+  REQUIRE(space.is_free(goal));
+  CHECK_FALSE(lattice_disproves_path(space, Vec2(1.5, -1.5), goal, RrtParameters{}).disproved);
+  CHECK(plan_object_path(world, 0, goal, {}, RrtParameters{}).found);
+}
+
+TEST_CASE("path disproof: with a failing first try, the same path as without it",
+          "[motion][lattice][disproof]") {
+  const LBand band(0.015, false);
+  RrtParameters params;
+  params.max_samples_per_try = 200;  // every try fails; the fallback lattice finds the path
+  params.seed = 11;
+  const PathResult with = plan_path(band, Vec2(-1.9, 0.0), Vec2(1.8, 1.9), params);
+  params.disproof_after_first_try = false;
+  const PathResult without = plan_path(band, Vec2(-1.9, 0.0), Vec2(1.8, 1.9), params);
+  REQUIRE(with.found);
+  CHECK_FALSE(with.disproved);
+  CHECK(with.waypoints == without.waypoints);
+  CHECK(with.tries == without.tries);
 }
