@@ -150,6 +150,9 @@ class ForwardSearch {
   /// children keep the subset), and Phase I carries it on from where it is put. Returns the kept
   /// children's count (0 also when the goal object is not what is in the way).
   int set_goal_object_aside(SearchNode& node, int expansion);
+  /// The termination test (IV-B.1) of a node not tested before: does its configuration have the
+  /// blocked path? Roots are the configuration Phase I found blocked and are never clear.
+  bool clears_path(SearchNode& node);
   /// One pick-and-place of `body` from `base` towards `subgoal`, soft positionDiff, committed
   /// through the validator on a copy of `base`; the attempt is recorded in `record`.
   std::optional<ManipulationState> try_relocation(const ManipulationState& base, int body,
@@ -209,23 +212,11 @@ ObstacleRemovalOutcome ForwardSearch::run() {
         node.id, names_of(scene_, tree.subset), node.depth, node.visits, node.configuration_score,
         s.reachable_objects + 1, s.subset_weight, node.score);
 
-    world_.set_configuration(node.state.configuration);
     // Termination (IV-B.1). A root's configuration is the one Phase I just found blocked.
-    if (!node.checked) {
-      node.checked = true;
-      bool clear = false;
-      if (node.depth > 0) {
-        ScopedTimer timer(record_.effort.termination_s);
-        ++record_.effort.termination_checks;
-        clear = query_.is_clear(node.state.configuration.agent, rng_, deadline_);
-      }
-      if (clear) {
-        spdlog::debug("phase II: node {} clears the path ({} PnP)", node.id,
-                      node.state.plan.pnp_count() - start_.plan.pnp_count());
-        return finish(Status::Cleared, "", &node);
-      }
-    }
+    if (clears_path(node)) return finish(Status::Cleared, "", &node);
     if (deadline_.expired()) return finish(Status::Timeout, "deadline expired in Phase II", nullptr);
+    const std::size_t first_child = nodes_.size();
+    world_.set_configuration(node.state.configuration);
     expand(node, expansion);
     ++expansion;
     record_.expansions = expansion;
@@ -233,9 +224,40 @@ ObstacleRemovalOutcome ForwardSearch::run() {
     // the weight of prev_node's pair *= 0.8).
     ++node.visits;
     selection_.discount(tree.survivor);
+    // The paper ends the search "when a node is found" whose configuration has the path: a new
+    // child is checked now, not only once it wins a selection, best configuration score first.
+    if (p2_.check_new_children) {
+      std::vector<std::size_t> children;
+      for (std::size_t id = first_child; id < nodes_.size(); ++id) children.push_back(id);
+      std::stable_sort(children.begin(), children.end(), [&](std::size_t a, std::size_t b) {
+        return nodes_[a].configuration_score > nodes_[b].configuration_score;
+      });
+      for (std::size_t id : children) {
+        if (deadline_.expired()) break;
+        if (clears_path(nodes_[id])) return finish(Status::Cleared, "", &nodes_[id]);
+      }
+    }
   }
   return finish(Status::Failed,
                 "expansion limit (" + std::to_string(p2_.max_expansions) + ") reached", nullptr);
+}
+
+bool ForwardSearch::clears_path(SearchNode& node) {
+  if (node.checked) return false;
+  node.checked = true;
+  if (node.depth == 0) return false;
+  world_.set_configuration(node.state.configuration);
+  bool clear = false;
+  {
+    ScopedTimer timer(record_.effort.termination_s);
+    ++record_.effort.termination_checks;
+    clear = query_.is_clear(node.state.configuration.agent, rng_, deadline_);
+  }
+  if (clear) {
+    spdlog::debug("phase II: node {} clears the path ({} PnP)", node.id,
+                  node.state.plan.pnp_count() - start_.plan.pnp_count());
+  }
+  return clear;
 }
 
 ObstacleRemovalOutcome ForwardSearch::finish(Status status, std::string reason,

@@ -37,6 +37,11 @@ struct Phase2Parameters {
   int subsets_per_batch = 2;
   /// Node expansions before Phase II gives up (*ref* remove_obstacle max_iter = 50).
   int max_expansions = 50;
+  /// Test every new child for termination as soon as it is made (the paper: the search ends
+  /// "when a node is found" with the path), rather than only once it wins a selection (*ref*
+  /// tests the selected node). This project's choice: a clearing child may otherwise wait many
+  /// expansions behind its parent's re-selections.
+  bool check_new_children = true;
   /// Children kept per expanded object, best scores first (*ref* generate_subnode sample_count=3).
   int children_kept = 3;
   /// Weight of the soft positionDiff objective of a relocation (*ref* scale 1e1, ry.OT.sos).

@@ -131,7 +131,7 @@ struct SearchEffort {
   double pick_plan_s = 0.0;
   int relocations = 0;         ///< relocation pick-and-place problems solved
   double relocation_s = 0.0;
-  int termination_checks = 0;  ///< blocked-path checks of selected nodes
+  int termination_checks = 0;  ///< blocked-path checks of nodes (selected or new)
   double termination_s = 0.0;
   double log_s = 0.0;          ///< local occupancy grids and candidate sampling
 };
