@@ -39,9 +39,16 @@ PlanningOutcome solve_in_blockage_rounds(const Scene& scene, HybridManipulation&
       outcome.retry_may_help = false;  // the path searches end in the lattice's exhaustive search
       return outcome;
     }
-    if (round >= max_rounds)
-      return not_solved(Status::Failed, result.reason + " (obstacle removal round limit " +
-                                            std::to_string(max_rounds) + " reached)");
+    if (round >= max_rounds) {
+      if (!result.phase_one_could_go_on)
+        return not_solved(Status::Failed, result.reason + " (obstacle removal round limit " +
+                                              std::to_string(max_rounds) + " reached)");
+      // No round left for a stuck carry: Phase I goes on alone, as after a failed clearing.
+      spdlog::debug("{}: {}; round limit reached, Phase I goes on without handing it over",
+                    planner, result.reason);
+      phase_one.keep_stuck_carries(/*for_good=*/true);
+      continue;
+    }
     const Blockage blocked{result.kind == Kind::AgentCannotReachGoalObject ? BlockedPath::AgentToGoalObject
                            : result.kind == Kind::AgentCannotReachCarrySide
                                ? BlockedPath::AgentToCarrySide

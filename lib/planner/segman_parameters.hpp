@@ -51,6 +51,12 @@ struct SegmanParameters {
   /// as it saved (docs/design.md, Phase I parameters).
   int max_stalled_iterations = 0;
   double stall_diameters = 0.25;
+  /// After the obstacle removal failed to clear a stuck carry Phase I handed over, Phase I goes
+  /// on alone; once an outer iteration starts with the goal object more than this many agent
+  /// diameters from where it was then, stuck carries are handed over again: a blockage there is
+  /// not the one the removal failed on. This project's choice: two diameters are about two cells
+  /// of a generated grid, beyond the few centimetres a failed carry moves the object.
+  double hand_over_again_diameters = 2.0;
   /// Grasps tried for the pick plan, each connected to the agent by Bi-RRT (paper IV-A.1 "trial
   /// limit"; *ref* K = 3-4 grasp tries).
   int pick_plan_trials = 4;

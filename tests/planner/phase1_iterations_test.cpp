@@ -104,3 +104,46 @@ TEST_CASE("Phase I: a goal object that plugs the mouth of a corridor is carried 
     CHECK(outcome(SegmanParameters{}.room_max_diameters, seed) == PhaseOneOutcome::Kind::Reached);
   for (const std::uint64_t seed : {1, 3, 5}) CHECK(outcome(0.0, seed) == PhaseOneOutcome::Kind::Failed);
 }
+
+TEST_CASE("Phase I: after an uncleared blockage, stuck carries are handed over again elsewhere",
+          "[planner][phase1]") {
+  // The tube scene with a movable box out of the way: stuck in the tube, Phase I hands the stuck
+  // carry over (the blocker ahead of the object closes every route, and an obstacle might be
+  // moved). Once the removal failed (keep_stuck_carries), a run from the same place keeps to its
+  // own iterations; a run from a state whose goal object is elsewhere hands over again, unless
+  // no removal round is left (for good).
+  Scene scene = tube_scene();
+  scene.bodies.push_back(
+      Body{"box", Vec2(1.5, 1.5), {NamedBox{"box", RoundedBox{Vec2::Zero(), Vec2(0.2, 0.2), 0.02}}}});
+  scene.movable_obstacles = {"box"};
+  SegmanParameters params;
+  params.max_outer_iterations = 1;  // a run that does not hand over fails after one iteration
+  World world(scene);
+  std::mt19937_64 rng(1);
+  const Deadline deadline(120.0);
+  HybridManipulation phase1(scene, world, params, rng, deadline);
+  ManipulationState stuck = ManipulationState::initial(scene);
+  const PhaseOneOutcome first = phase1.run(stuck);
+  INFO(first.reason);
+  REQUIRE(first.kind == PhaseOneOutcome::Kind::NoObjectPath);
+  REQUIRE(first.phase_one_could_go_on);
+  const Vec2 in_tube = world.body_position(scene.goal_object_index());
+  REQUIRE(in_tube.x() < -0.5);  // pushed into the tube, far from its start (1.6, -1.6)
+
+  phase1.keep_stuck_carries();
+  ManipulationState again = stuck;
+  CHECK(phase1.run(again).kind == PhaseOneOutcome::Kind::Failed);  // the iteration limit
+
+  ManipulationState elsewhere = ManipulationState::initial(scene);
+  world.set_configuration(elsewhere.configuration);
+  const PhaseOneOutcome handed = phase1.run(elsewhere);
+  CHECK(handed.kind == PhaseOneOutcome::Kind::NoObjectPath);
+  CHECK(handed.phase_one_could_go_on);
+
+  phase1.keep_stuck_carries(/*for_good=*/true);
+  ManipulationState for_good = ManipulationState::initial(scene);
+  world.set_configuration(for_good.configuration);
+  const PhaseOneOutcome kept = phase1.run(for_good);
+  INFO(kept.reason);
+  CHECK(kept.kind == PhaseOneOutcome::Kind::Failed);
+}

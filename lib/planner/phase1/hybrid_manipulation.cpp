@@ -35,6 +35,13 @@ HybridManipulation::HybridManipulation(const Scene& scene, World& world,
       policy_(policy),
       goal_object_(scene.goal_object_index()) {}
 
+void HybridManipulation::keep_stuck_carries(bool for_good) {
+  hand_over_stuck_carries_ = false;
+  stuck_carries_kept_for_good_ = stuck_carries_kept_for_good_ || for_good;
+  kept_stuck_carries_at_ = world_.body_position(goal_object_);
+  avoid_.clear();
+}
+
 PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
   using Kind = PhaseOneOutcome::Kind;
   home_ = state.configuration.agent;
@@ -44,6 +51,13 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
   int stalled = 0;
   for (int iteration = 0; iteration < params_.max_outer_iterations; ++iteration) {
     if (deadline_.expired()) return {Kind::Timeout, "deadline expired in Phase I"};
+    if (!hand_over_stuck_carries_ && !stuck_carries_kept_for_good_ &&
+        (world_.body_position(goal_object_) - kept_stuck_carries_at_).norm() >
+            params_.hand_over_again_diameters * 2.0 * scene_.agent.radius) {
+      spdlog::debug("phase I: the goal object left the place of the last uncleared blockage; "
+                    "stuck carries are handed over again");
+      hand_over_stuck_carries_ = true;
+    }
     // 1. Pick plan (IV-A.1).
     const PickPlan pick = find_pick_plan(world_, state.configuration.agent, goal_object_, 0,
                                          params_, rng_, deadline_, &reachability());

@@ -72,13 +72,13 @@ class HybridManipulation {
   /// Extends `state` until the goal object is at the goal, or says why it cannot.
   PhaseOneOutcome run(ManipulationState& state);
 
-  /// From now on a stuck carry is not handed over as a blockage: Phase I keeps to its own outer
-  /// iterations (new pick plans, stuck-place blockers), as when the scene has no movable obstacles.
-  /// For a blockage the obstacle removal could not clear.
-  void keep_stuck_carries() {
-    hand_over_stuck_carries_ = false;
-    avoid_.clear();
-  }
+  /// A stuck carry is not handed over as a blockage again until the goal object has left the
+  /// place it is at now (SegmanParameters::hand_over_again_diameters): Phase I keeps to its own
+  /// outer iterations (new pick plans, stuck-place blockers), as when the scene has no movable
+  /// obstacles. For a blockage the obstacle removal could not clear: asking again from the same
+  /// place would repeat the same search, but a stuck carry elsewhere is another blockage.
+  /// `for_good`: never hand one over again (no obstacle removal round is left).
+  void keep_stuck_carries(bool for_good = false);
 
   /// Subgoals tried and reached so far, over every run().
   const SubgoalCounts& subgoal_counts() const { return counts_; }
@@ -155,6 +155,8 @@ class HybridManipulation {
   /// them, since the obstacle removal opened a route that does.
   std::vector<RoundedBox> avoid_;
   bool hand_over_stuck_carries_ = true;
+  Vec2 kept_stuck_carries_at_ = Vec2::Zero();  ///< the goal object when they were last kept
+  bool stuck_carries_kept_for_good_ = false;
   std::optional<ReachabilityGrid> grid_;
   std::vector<Vec2> grid_bodies_;    ///< the body positions grid_ was built for
 };
