@@ -10,6 +10,7 @@ target_compile_definitions(segman_test_main PUBLIC
 
 # One test executable per concern: tests/<concern>/*.cpp -> build/test_<concern>, linked to the
 # library of that concern (and, through it, everything below it).
+set(test_links_profile segman_profile)
 set(test_links_scene segman_scene)
 set(test_links_world segman_world)
 # The generator's tests also build each scene's collision world.
@@ -22,7 +23,7 @@ set(test_links_planner segman_planner segman_generator)
 set(test_links_benchmark segman_benchmark)
 set(test_links_app segman_scene)
 set(test_links_plot segman_plot_lib)
-foreach(concern scene generator world plan motion optimization planner benchmark app plot)
+foreach(concern profile scene generator world plan motion optimization planner benchmark app plot)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/*.cpp)
   list(GET test_links_${concern} 0 concern_library)
   if(sources AND TARGET ${concern_library})

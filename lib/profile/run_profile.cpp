@@ -1,0 +1,35 @@
+#include "profile/run_profile.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace segman {
+
+namespace {
+
+thread_local RunProfile profile;
+/// The clocks with a timer open on this thread (at most one per clock).
+thread_local std::vector<double RunProfile::*> open_clocks;
+
+}  // namespace
+
+RunProfile& run_profile() { return profile; }
+
+void reset_run_profile() { profile = RunProfile{}; }
+
+ScopedTimer::ScopedTimer(double RunProfile::*clock) : clock_(clock) {
+  if (std::find(open_clocks.begin(), open_clocks.end(), clock) != open_clocks.end()) {
+    clock_ = nullptr;
+    return;
+  }
+  open_clocks.push_back(clock);
+  start_ = std::chrono::steady_clock::now();
+}
+
+ScopedTimer::~ScopedTimer() {
+  if (!clock_) return;
+  profile.*clock_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  open_clocks.erase(std::find(open_clocks.begin(), open_clocks.end(), clock_));
+}
+
+}  // namespace segman

@@ -1,0 +1,53 @@
+// Where a planning run's time went, the way OMPL benchmark logs carry per-run properties: the
+// clocks and counters the optimizer, the Bi-RRT and the dense check add to while a run plans.
+// benchmark::plan_once resets the profile when a run starts and reads it when it ends.
+//
+// One profile per thread: every run of the protocol plans in its own process
+// (benchmark/child_process.hpp) on one thread, so a thread_local instance reset at the start of
+// a run holds exactly that run's figures, with nothing passed through the planners' interfaces.
+#pragma once
+
+#include <chrono>
+
+namespace segman {
+
+struct RunProfile {
+  /// Wall time inside KOrderProgram::optimize, whole calls (seconds).
+  double optimizer_s = 0.0;
+  /// Wall time inside the Bi-RRT entry points (motion/bi_rrt.hpp: plan_path, plan_agent_path,
+  /// plan_object_path), the lattice fallback and the free-space set-up included (seconds).
+  double rrt_s = 0.0;
+  /// Wall time of the dense checks that judge optimizer results (motion_penetrations,
+  /// optimization/dense_refinement.hpp), seconds.
+  double validation_s = 0.0;
+  /// Wall time of the final plan validator on the claimed plan(s), after the planning clock
+  /// stopped (benchmark::plan_once), seconds: not part of the planning time.
+  double validator_s = 0.0;
+  /// KOrderProgram::optimize calls, and those that ended within the constraint tolerance
+  /// (Outcome::violation <= KomoParameters::resolve_violation: the refinement's own test for a
+  /// run that need not be run again). A feasible run may still fail the dense check.
+  int solver_runs = 0;
+  int feasible_solver_runs = 0;
+};
+
+/// The calling thread's profile.
+RunProfile& run_profile();
+/// Zeroes the calling thread's profile: a run starts.
+void reset_run_profile();
+
+/// Adds the wall time of its scope to one clock of the calling thread's profile. A timer opened
+/// while another one of the same clock is open adds nothing, so an entry point calling another
+/// (plan_agent_path calls plan_path) is counted once.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double RunProfile::*clock);
+  ~ScopedTimer();
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double RunProfile::*clock_;  ///< null: an inner timer of an open clock
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace segman
