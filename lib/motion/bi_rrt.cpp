@@ -2,6 +2,7 @@
 
 #include "motion/lattice_path.hpp"
 #include "plan/polyline.hpp"
+#include "profile/run_profile.hpp"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -217,6 +218,7 @@ const char* to_string(PathResult::Status status) {
 
 PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal,
                      const RrtParameters& parameters) {
+  const ScopedTimer timer(&RunProfile::rrt_s);
   const auto begin = Clock::now();
   check_parameters(parameters);
   quiet_ompl_console();
@@ -258,11 +260,14 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
 
 PathResult plan_agent_path(const World& world, const Vec2& start, const Vec2& goal,
                            BodyMask passable, const RrtParameters& parameters) {
+  // Timed here as well: the free space is built before plan_path opens its timer.
+  const ScopedTimer timer(&RunProfile::rrt_s);
   return plan_path(AgentFreeSpace(world, passable), start, goal, parameters);
 }
 
 PathResult plan_object_path(const World& world, int body, const Vec2& goal,
                             const ObjectSpaceOptions& options, const RrtParameters& parameters) {
+  const ScopedTimer timer(&RunProfile::rrt_s);
   return plan_path(ObjectFreeSpace(world, body, goal, options, parameters),
                    world.body_position(body), goal, parameters);
 }

@@ -15,6 +15,9 @@
 // Smoothing the waypoints by a short k-order optimization (*ref*) is the caller's
 // step; motion does not depend on optimization. A planner re-checks a modified path with
 // path_is_free (free_space.hpp) on the same FreeSpace.
+//
+// Each entry point adds its wall time to the run's RunProfile::rrt_s (profile/run_profile.hpp),
+// once even when one calls another, so that a run report says how much of it went to paths.
 #pragma once
 
 #include "motion/free_space.hpp"

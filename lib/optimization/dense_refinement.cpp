@@ -1,5 +1,8 @@
 #include "optimization/dense_refinement.hpp"
 
+#include "optimization/profiled_optimize.hpp"
+#include "profile/run_profile.hpp"
+
 #include <algorithm>
 
 namespace segman {
@@ -24,6 +27,7 @@ std::vector<PenetrationSite> motion_penetrations(const KOrderProgram& program,
                                                  const std::vector<Vec2>& trajectory,
                                                  const TrajectoryMotion& motion,
                                                  const World& world, const KomoParameters& params) {
+  const ScopedTimer timer(&RunProfile::validation_s);
   const int id = motion.check_shape >= 0 ? motion.check_shape : motion.shape;
   MovingShape shape = program.shape(id);
   shape.body_offset = program.shape_offset(id, trajectory);
@@ -37,7 +41,7 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
   RefinementOutcome outcome;
   const std::vector<Vec2> initial = trajectory;
   for (int round = 0;; ++round) {
-    const KOrderProgram::Outcome run = program.optimize(trajectory);
+    const KOrderProgram::Outcome run = profiled_optimize(program, trajectory, params);
     ++outcome.solver_runs;
     outcome.evaluations += run.evaluations;
     outcome.last_nlopt_code = run.nlopt_code;

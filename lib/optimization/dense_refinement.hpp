@@ -54,7 +54,9 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
                                            const std::vector<TrajectoryMotion>& motions,
                                            const World& world, const KomoParameters& params);
 
-/// The dense check of one motion of `program`'s trajectory (see find_penetrations).
+/// The dense check of one motion of `program`'s trajectory (see find_penetrations). Its wall time
+/// is the run's RunProfile::validation_s (profile/run_profile.hpp); the optimizer runs above go
+/// through profiled_optimize.
 std::vector<PenetrationSite> motion_penetrations(const KOrderProgram& program,
                                                  const std::vector<Vec2>& trajectory,
                                                  const TrajectoryMotion& motion,

@@ -3,6 +3,7 @@
 #include "optimization/clearance.hpp"
 #include "optimization/grasp.hpp"
 #include "optimization/k_order_program.hpp"
+#include "optimization/profiled_optimize.hpp"
 #include "scene/input_error.hpp"
 
 #include <cmath>
@@ -33,7 +34,7 @@ PickResult solve_pick(const World& world, int body, const Vec2& initial_guess,
   program.add_checkpoint(0, 1.0, shape);
   std::vector<Vec2> trajectory = {initial_guess,
                                   project_to_touch(world, body, radius, initial_guess)};
-  program.optimize(trajectory);
+  profiled_optimize(program, trajectory, params);
 
   PickResult result;
   result.body = body;

@@ -1,0 +1,21 @@
+#include "optimization/profiled_optimize.hpp"
+
+#include "profile/run_profile.hpp"
+
+namespace segman {
+
+KOrderProgram::Outcome profiled_optimize(const KOrderProgram& program,
+                                         std::vector<Vec2>& trajectory,
+                                         const KomoParameters& params) {
+  KOrderProgram::Outcome outcome;
+  {
+    const ScopedTimer timer(&RunProfile::optimizer_s);
+    outcome = program.optimize(trajectory);
+  }
+  RunProfile& profile = run_profile();
+  ++profile.solver_runs;
+  if (outcome.violation <= params.resolve_violation) ++profile.feasible_solver_runs;
+  return outcome;
+}
+
+}  // namespace segman
