@@ -92,6 +92,10 @@ std::string number(double value, const char* format) {
 /// The value of each property of ompl_run_properties() for one run, in that order.
 std::vector<std::string> run_values(const OmplRun& run) {
   const RunRecord& r = run.record;
+  const auto& p = r.profile;
+  const auto seconds = [&p](double RunProfile::*clock) {
+    return p ? number((*p).*clock, "{:.6f}") : "";
+  };
   return {number(r.time_s, "{:.6f}"),
           r.status == RunStatus::Solved ? "1" : "0",
           std::to_string(static_cast<int>(r.status)),
@@ -104,7 +108,13 @@ std::vector<std::string> run_values(const OmplRun& run) {
           r.object_path_m ? number(*r.object_path_m, "{:.4f}") : "",
           r.obstacle_path_m ? number(*r.obstacle_path_m, "{:.4f}") : "",
           r.agent_path_ratio ? number(*r.agent_path_ratio, "{:.4f}") : "",
-          r.shortening_s ? number(*r.shortening_s, "{:.6f}") : ""};
+          r.shortening_s ? number(*r.shortening_s, "{:.6f}") : "",
+          seconds(&RunProfile::optimizer_s),
+          seconds(&RunProfile::rrt_s),
+          seconds(&RunProfile::validation_s),
+          seconds(&RunProfile::validator_s),
+          p ? std::to_string(p->solver_runs) : "",
+          p ? std::to_string(p->feasible_solver_runs) : ""};
 }
 
 /// The "common properties" of a planner: how its runs were made, the same in every log.
@@ -166,7 +176,10 @@ const std::vector<OmplRunProperty>& ompl_run_properties() {
       {"pnp", "INTEGER"},       {"memory", "REAL"},           {"solution length", "REAL"},
       {"wall time", "REAL"},    {"seed", "INTEGER"},          {"repeat", "INTEGER"},
       {"object path length", "REAL"},  {"obstacle path length", "REAL"},
-      {"path length ratio", "REAL"},   {"simplification time", "REAL"}};
+      {"path length ratio", "REAL"},   {"simplification time", "REAL"},
+      {"optimizer time", "REAL"},      {"rrt time", "REAL"},
+      {"validation time", "REAL"},     {"validator time", "REAL"},
+      {"solver runs", "INTEGER"},      {"feasible solver runs", "INTEGER"}};
   return properties;
 }
 

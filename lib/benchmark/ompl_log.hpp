@@ -84,7 +84,10 @@ struct OmplRunProperty {
 /// seed INTEGER, repeat INTEGER, object path length REAL (the goal object's, m), obstacle path
 /// length REAL (the relocated obstacles' together, m), path length ratio REAL (the agent's path
 /// over its lower bound), simplification time REAL (OMPL's name: the part of the planning time
-/// spent shortening the plan, s).
+/// spent shortening the plan, s), then the run's time breakdown (runs.csv's optimizer_s, rrt_s,
+/// validation_s, validator_s, solver_runs, feasible_solver_runs; run_record.hpp): optimizer time
+/// REAL, rrt time REAL, validation time REAL, validator time REAL (s), solver runs INTEGER,
+/// feasible solver runs INTEGER.
 const std::vector<OmplRunProperty>& ompl_run_properties();
 
 /// A run of one log: the record and, when solved, its agent path length (runs.csv's

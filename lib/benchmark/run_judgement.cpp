@@ -76,6 +76,8 @@ RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& fi
   }
   record.time_s = report.planning_time_s;
   if (report.status == RunStatus::Solved) record.shortening_s = report.shortening_s;
+  // Where the time went is known for every run that reported, solved or not.
+  record.profile = report.profile;
   record.pnp = report.pnp;
   record.status = report.status;
   record.reason = report.reason;

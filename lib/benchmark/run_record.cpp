@@ -16,7 +16,8 @@ const std::vector<std::string>& runs_csv_columns() {
       "task",   "paper_name", "category",     "planner",   "repeat", "seed", "status",
       "time_s", "wall_s",     "pnp",          "peak_rss_mib", "plan_file", "reason",
       "agent_path_m", "object_path_m", "obstacle_path_m", "agent_path_bound_m", "agent_path_ratio",
-      "shortening_s"};
+      "shortening_s", "optimizer_s", "rrt_s", "validation_s", "validator_s", "solver_runs",
+      "feasible_solver_runs"};
   return columns;
 }
 
@@ -26,7 +27,9 @@ namespace {
 bool optional_column(const std::string& column) {
   static const std::vector<std::string> added{"agent_path_m", "object_path_m", "obstacle_path_m",
                                               "agent_path_bound_m", "agent_path_ratio",
-                                              "shortening_s"};
+                                              "shortening_s", "optimizer_s", "rrt_s",
+                                              "validation_s", "validator_s", "solver_runs",
+                                              "feasible_solver_runs"};
   return std::find(added.begin(), added.end(), column) != added.end();
 }
 
@@ -86,18 +89,28 @@ std::string optional_number(const std::optional<double>& value) {
   return value ? fmt::format("{:.4f}", *value) : "";
 }
 
+/// The time-breakdown columns of a run, empty when it has none.
+std::vector<std::string> profile_fields(const std::optional<RunProfile>& p) {
+  if (!p) return std::vector<std::string>(6);
+  return {fmt::format("{:.6f}", p->optimizer_s), fmt::format("{:.6f}", p->rrt_s),
+          fmt::format("{:.6f}", p->validation_s), fmt::format("{:.6f}", p->validator_s),
+          std::to_string(p->solver_runs), std::to_string(p->feasible_solver_runs)};
+}
+
 }  // namespace
 
 std::string runs_csv_line(const RunRecord& r) {
-  return csv_line({r.run.task, r.paper_name, r.category, r.run.planner,
-                   std::to_string(r.run.repeat), std::to_string(r.run.seed),
-                   std::string(to_string(r.status)), fmt::format("{:.6f}", r.time_s),
-                   fmt::format("{:.6f}", r.wall_s), r.pnp ? std::to_string(*r.pnp) : "",
-                   fmt::format("{:.1f}", r.peak_rss_mib), r.plan_file, one_line(r.reason),
-                   optional_number(r.agent_path_m), optional_number(r.object_path_m),
-                   optional_number(r.obstacle_path_m), optional_number(r.agent_path_bound_m),
-                   optional_number(r.agent_path_ratio),
-                   r.shortening_s ? fmt::format("{:.6f}", *r.shortening_s) : ""});
+  std::vector<std::string> fields{
+      r.run.task, r.paper_name, r.category, r.run.planner, std::to_string(r.run.repeat),
+      std::to_string(r.run.seed), std::string(to_string(r.status)), fmt::format("{:.6f}", r.time_s),
+      fmt::format("{:.6f}", r.wall_s), r.pnp ? std::to_string(*r.pnp) : "",
+      fmt::format("{:.1f}", r.peak_rss_mib), r.plan_file, one_line(r.reason),
+      optional_number(r.agent_path_m), optional_number(r.object_path_m),
+      optional_number(r.obstacle_path_m), optional_number(r.agent_path_bound_m),
+      optional_number(r.agent_path_ratio),
+      r.shortening_s ? fmt::format("{:.6f}", *r.shortening_s) : ""};
+  for (auto& f : profile_fields(r.profile)) fields.push_back(std::move(f));
+  return csv_line(fields);
 }
 
 RunsCsvContents read_runs_csv(const std::filesystem::path& path) {
@@ -134,6 +147,17 @@ RunsCsvContents read_runs_csv(const std::filesystem::path& path) {
     r.agent_path_bound_m = field.optional_real(row, "agent_path_bound_m");
     r.agent_path_ratio = field.optional_real(row, "agent_path_ratio");
     r.shortening_s = field.optional_real(row, "shortening_s");
+    // The six are written together: a run with optimizer_s has them all.
+    if (field.optional_real(row, "optimizer_s")) {
+      RunProfile p;
+      p.optimizer_s = field.real(row, "optimizer_s");
+      p.rrt_s = field.real(row, "rrt_s");
+      p.validation_s = field.real(row, "validation_s");
+      p.validator_s = field.real(row, "validator_s");
+      p.solver_runs = field.integer<int>(row, "solver_runs");
+      p.feasible_solver_runs = field.integer<int>(row, "feasible_solver_runs");
+      r.profile = p;
+    }
     contents.records.push_back(std::move(r));
   }
   return contents;

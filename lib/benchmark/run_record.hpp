@@ -3,7 +3,8 @@
 // Columns, in order:
 //   task, paper_name, category, planner, repeat, seed, status, time_s, wall_s, pnp, peak_rss_mib,
 //   plan_file, reason, agent_path_m, object_path_m, obstacle_path_m, agent_path_bound_m,
-//   agent_path_ratio, shortening_s
+//   agent_path_ratio, shortening_s, optimizer_s, rrt_s, validation_s, validator_s, solver_runs,
+//   feasible_solver_runs
 // time_s is the planning time the run reported (the paper's "computation time"); for a run that
 // reported nothing (timeout cut by the runner, crash) it is the runner's wall time. wall_s is the
 // runner's own clock from the start of the run's process to its end (process start and scene
@@ -15,12 +16,18 @@
 // same endpoints of every segment (motion/shortest_path.hpp, agent_path_lower_bound) and
 // agent_path_ratio the agent's path over it (>= 1; empty for a plan that does not move the
 // agent). shortening_s is the part of time_s the run spent shortening its plan
-// (planner/plan_shortening.hpp), as the run reported it. Folders written before these columns
-// existed read with them empty.
+// (planner/plan_shortening.hpp), as the run reported it. The last six are the run's time
+// breakdown as the child reported it (profile/run_profile.hpp), for every run with a report
+// (empty for a run cut off or crashed): optimizer_s, rrt_s and validation_s are the parts of
+// time_s spent inside KOrderProgram::optimize, the Bi-RRT and the dense checks of the optimizer's
+// results; validator_s is the final validator's time, after time_s stopped; solver_runs counts the
+// optimize calls and feasible_solver_runs those that ended within KomoParameters::
+// resolve_violation. Folders written before these columns existed read with them empty.
 #pragma once
 
 #include "benchmark/run_list.hpp"
 #include "benchmark/run_status.hpp"
+#include "profile/run_profile.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -47,6 +54,8 @@ struct RunRecord {
   std::optional<double> agent_path_bound_m;
   std::optional<double> agent_path_ratio;
   std::optional<double> shortening_s;
+  /// The time-breakdown columns, all or none.
+  std::optional<RunProfile> profile;
 };
 
 /// The header line of runs.csv.
@@ -61,8 +70,8 @@ struct RunsCsvContents {
 };
 /// Reads runs.csv. A missing file reads as empty; a file without the header line or one of its
 /// columns, and malformed rows, are an InputError naming the file (and the line and column).
-/// Columns are found by name, so extra columns are ignored; the path columns may be missing (an
-/// older runs.csv), and read as empty then.
+/// Columns are found by name, so extra columns are ignored; the path and the time-breakdown
+/// columns may be missing (an older runs.csv), and read as empty then.
 RunsCsvContents read_runs_csv(const std::filesystem::path& path);
 /// Rewrites runs.csv with exactly `records` (atomically).
 void write_runs_csv(const std::filesystem::path& path, const std::vector<RunRecord>& records);

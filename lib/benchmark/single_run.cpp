@@ -61,6 +61,7 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
                           const PlanShorteningParameters& shortening) {
   using Clock = std::chrono::steady_clock;
   const Deadline deadline(timeout_s);
+  reset_run_profile();
   const auto start = Clock::now();
   PlanningOutcome outcome = planner.solve(scene, seed, deadline);
   SingleRunResult result;
@@ -73,6 +74,7 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
   }
   const std::chrono::duration<double> elapsed = Clock::now() - start;
   result.planning_time_s = elapsed.count();
+  result.profile = run_profile();
   switch (outcome.status) {
     case PlanningOutcome::Status::Failed:
       result.status = RunStatus::Failed;
@@ -94,18 +96,24 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
     plan.seed = seed;
     plan.planning_time_s = result.planning_time_s;
   };
+  // The final validator's time is the profile's too, outside the planning time.
+  const auto judge = [&](const Plan& claim) {
+    const ScopedTimer timer(&RunProfile::validator_s);
+    return judge_claimed_plan(scene, claim);
+  };
   Plan& plan = outcome.plan;
   stamp(plan);
   PlanVerdict verdict;
   if (claimed) {
     stamp(*claimed);
-    verdict = judge_claimed_plan(scene, *claimed);
+    verdict = judge(*claimed);
     if (verdict.status != RunStatus::Solved) {
       plan = std::move(*claimed);
       result.shortening.reset();
     }
   }
-  if (!claimed || verdict.status == RunStatus::Solved) verdict = judge_claimed_plan(scene, plan);
+  if (!claimed || verdict.status == RunStatus::Solved) verdict = judge(plan);
+  result.profile->validator_s = run_profile().validator_s;
   result.pnp = verdict.pnp;
   result.plan = std::move(plan);
   if (timeout_s > 0.0 && result.planning_time_s > timeout_s) {
@@ -126,6 +134,14 @@ void save_run_report(const SingleRunResult& result, const std::filesystem::path&
   j["planning_time_s"] = result.planning_time_s;
   j["pnp"] = result.pnp ? nlohmann::json(*result.pnp) : nlohmann::json(nullptr);
   j["shortening_s"] = result.shortening_s;
+  if (const auto& p = result.profile) {
+    j["optimizer_s"] = p->optimizer_s;
+    j["rrt_s"] = p->rrt_s;
+    j["validation_s"] = p->validation_s;
+    j["validator_s"] = p->validator_s;
+    j["solver_runs"] = p->solver_runs;
+    j["feasible_solver_runs"] = p->feasible_solver_runs;
+  }
   write_file_atomically(file, j.dump() + "\n");
 }
 
@@ -142,6 +158,16 @@ SingleRunResult load_run_report(const std::filesystem::path& file) {
     result.planning_time_s = j.at("planning_time_s").get<double>();
     if (!j.at("pnp").is_null()) result.pnp = j.at("pnp").get<int>();
     result.shortening_s = j.value("shortening_s", 0.0);
+    if (j.contains("optimizer_s")) {
+      RunProfile p;
+      p.optimizer_s = j.at("optimizer_s").get<double>();
+      p.rrt_s = j.at("rrt_s").get<double>();
+      p.validation_s = j.at("validation_s").get<double>();
+      p.validator_s = j.at("validator_s").get<double>();
+      p.solver_runs = j.at("solver_runs").get<int>();
+      p.feasible_solver_runs = j.at("feasible_solver_runs").get<int>();
+      result.profile = p;
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string(), "", std::string("malformed run report: ") + e.what());
   }

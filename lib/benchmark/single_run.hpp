@@ -11,6 +11,7 @@
 #include "plan/plan.hpp"
 #include "planner/plan_shortening.hpp"
 #include "planner/planner.hpp"
+#include "profile/run_profile.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
@@ -57,20 +58,27 @@ struct SingleRunResult {
   std::optional<ShorteningCounts> shortening;
   std::optional<PlanMeasures> measures;  ///< its measures, when solved (not in the run report:
                                          ///< see save_run_report)
+  /// Where the time went (profile/run_profile.hpp): the clocks and counters of the planning and
+  /// the shortening, and the final validator's time. None in a report of an older build.
+  std::optional<RunProfile> profile;
 };
 
 /// Runs `planner` once on `scene` with `seed` and a deadline of `timeout_s` (<= 0: none), shortens
 /// a solved plan (plan_shortening.hpp; the planning time includes it), then judges the outcome: a
 /// claimed plan is validated (judge_claimed_plan); a claimed plan delivered after the deadline is
-/// a timeout (the protocol counts runs past the cutoff as failures).
+/// a timeout (the protocol counts runs past the cutoff as failures). The thread's RunProfile is
+/// reset when the run starts and copied into the result when it ends.
 SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::string& planner_name,
                           std::uint64_t seed, double timeout_s,
                           const PlanShorteningParameters& shortening = {});
 
 /// The run report: how a child process hands its SingleRunResult (without the plan, which goes to
 /// its own file) to the protocol runner. JSON:
-///   {"status": "solved", "reason": "", "planning_time_s": 0.53, "pnp": 3, "shortening_s": 0.002}
-/// (pnp may be null; shortening_s is missing in reports of older builds: 0).
+///   {"status": "solved", "reason": "", "planning_time_s": 0.53, "pnp": 3, "shortening_s": 0.002,
+///    "optimizer_s": 0.31, "rrt_s": 0.12, "validation_s": 0.02, "validator_s": 0.004,
+///    "solver_runs": 9, "feasible_solver_runs": 7}
+/// (pnp may be null; shortening_s is missing in reports of older builds: 0; the profile's fields
+/// are missing in reports of older builds: no profile).
 /// The runner measures the plan itself (measure_plan), on the plan file it re-validates.
 void save_run_report(const SingleRunResult& result, const std::filesystem::path& file);
 /// Reads a run report; InputError when missing or malformed. `plan` is left empty.

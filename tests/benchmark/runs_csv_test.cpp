@@ -25,6 +25,8 @@ RunRecord sample(int repeat, RunStatus status, std::string reason) {
   r.wall_s = 0.5 * (repeat + 1);
   if (status == RunStatus::Solved) r.pnp = 3;
   r.peak_rss_mib = 12.5;
+  if (status == RunStatus::Solved)
+    r.profile = segman::RunProfile{0.125, 0.0625, 0.03125, 0.004, 9, 7};
   r.reason = std::move(reason);
   return r;
 }
@@ -52,6 +54,16 @@ TEST_CASE("runs.csv: rows written one by one read back equal", "[benchmark]") {
   CHECK_FALSE(failed.pnp);
   CHECK(contents.records[0].pnp == 3);
   CHECK(contents.records[0].peak_rss_mib == Approx(12.5));
+  // The time breakdown: kept where there is one, empty where there is none.
+  REQUIRE(contents.records[0].profile);
+  const segman::RunProfile& solved = *contents.records[0].profile;
+  CHECK(solved.optimizer_s == Approx(0.125));
+  CHECK(solved.rrt_s == Approx(0.0625));
+  CHECK(solved.validation_s == Approx(0.03125));
+  CHECK(solved.validator_s == Approx(0.004));
+  CHECK(solved.solver_runs == 9);
+  CHECK(solved.feasible_solver_runs == 7);
+  CHECK_FALSE(failed.profile);
 }
 
 TEST_CASE("runs.csv: a last row cut short is dropped, a malformed one is an error", "[benchmark]") {
@@ -63,9 +75,9 @@ TEST_CASE("runs.csv: a last row cut short is dropped, a malformed one is an erro
   CHECK(contents.dropped_truncated_row);
   CHECK(contents.records.size() == 1);
 
-  { std::ofstream(dir / "bad.csv") << complete << "corner,Corner,no-obstacle,segman,x,2,solved,1,1,3,1,,,,,,,,\n"; }
+  { std::ofstream(dir / "bad.csv") << complete << "corner,Corner,no-obstacle,segman,x,2,solved,1,1,3,1,,,,,,,,,,,,,,\n"; }
   CHECK_THROWS_WITH(read_runs_csv(dir / "bad.csv"), Catch::Contains("line 3 repeat"));
-  { std::ofstream(dir / "status.csv") << complete << "corner,Corner,no-obstacle,segman,1,2,great,1,1,3,1,,,,,,,,\n"; }
+  { std::ofstream(dir / "status.csv") << complete << "corner,Corner,no-obstacle,segman,1,2,great,1,1,3,1,,,,,,,,,,,,,,\n"; }
   CHECK_THROWS_AS(read_runs_csv(dir / "status.csv"), segman::InputError);
   CHECK(read_runs_csv(dir / "missing.csv").records.empty());
 }
@@ -89,7 +101,7 @@ TEST_CASE("csv: an unterminated last row is dropped, or kept when asked and comp
   CHECK(short_row.truncated_last_row);
 }
 
-TEST_CASE("runs.csv: a committed one from before the path columns reads, without them",
+TEST_CASE("runs.csv: a committed one from before the path and time columns reads, without them",
           "[benchmark]") {
   const auto results = std::filesystem::path(SEGMAN_SCENES_DIR).parent_path() / "results";
   const auto contents = read_runs_csv(results / "2026-12-18-full-protocol" / "runs.csv");
@@ -99,6 +111,7 @@ TEST_CASE("runs.csv: a committed one from before the path columns reads, without
     CHECK_FALSE(r.agent_path_m);
     CHECK_FALSE(r.agent_path_ratio);
     CHECK_FALSE(r.shortening_s);
+    CHECK_FALSE(r.profile);
   }
   // Written again, it gets the columns, empty.
   TempDir dir;
