@@ -40,7 +40,7 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
   for (const auto& task : tasks) {
     for (const auto& planner : planners) {
       TableRow row;
-      std::vector<double> times, pnps, agent_paths, object_paths, obstacle_paths, ratios;
+      std::vector<double> times, pnps, agent_paths, object_paths, obstacle_paths, ratios, shares;
       for (const auto& r : records) {
         if (r.run.task != task || r.run.planner != planner) continue;
         row.task = task;
@@ -56,6 +56,7 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
         if (r.object_path_m) object_paths.push_back(*r.object_path_m);
         if (r.obstacle_path_m) obstacle_paths.push_back(*r.obstacle_path_m);
         if (r.agent_path_ratio) ratios.push_back(*r.agent_path_ratio);
+        if (r.profile && r.time_s > 0.0) shares.push_back(r.profile->optimizer_s / r.time_s);
       }
       if (row.runs == 0) continue;
       if (const auto t = sample_statistics(times)) {
@@ -71,6 +72,7 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
       row.object_path_m = mean(object_paths);
       row.obstacle_path_m = mean(obstacle_paths);
       row.agent_path_ratio = mean(ratios);
+      row.optimizer_share = mean(shares);
       row.solved_pct = 100.0 * static_cast<double>(times.size()) / row.runs;
       rows.push_back(std::move(row));
     }
@@ -82,9 +84,10 @@ namespace {
 
 const std::vector<std::string> kColumns{"task",  "paper_name", "category",   "planner",
                                         "mean_s", "std_s",     "solved_pct", "pnp_count"};
-/// After the paper's columns; the paper's table1.csv has none of them.
-const std::vector<std::string> kPathColumns{"agent_path_m", "object_path_m", "obstacle_path_m",
-                                            "agent_path_ratio"};
+/// After the paper's columns; the paper's table1.csv has none of them, and tables written before
+/// the time breakdown have no optimizer_share.
+const std::vector<std::string> kOwnColumns{"agent_path_m", "object_path_m", "obstacle_path_m",
+                                           "agent_path_ratio", "optimizer_share"};
 
 std::string optional_number(const std::optional<double>& v, const char* format) {
   return v ? fmt::format(fmt::runtime(format), *v) : "";
@@ -115,7 +118,7 @@ std::string percent_cell(double pct) {
 
 std::string table_csv(const std::vector<TableRow>& rows) {
   std::vector<std::string> header = kColumns;
-  header.insert(header.end(), kPathColumns.begin(), kPathColumns.end());
+  header.insert(header.end(), kOwnColumns.begin(), kOwnColumns.end());
   std::string text = csv_line(header);
   for (const auto& r : rows)
     text += csv_line({r.task, r.paper_name, r.category, r.planner, optional_number(r.mean_s, "{:.4f}"),
@@ -124,7 +127,8 @@ std::string table_csv(const std::vector<TableRow>& rows) {
                       optional_number(r.agent_path_m, "{:.4f}"),
                       optional_number(r.object_path_m, "{:.4f}"),
                       optional_number(r.obstacle_path_m, "{:.4f}"),
-                      optional_number(r.agent_path_ratio, "{:.4f}")});
+                      optional_number(r.agent_path_ratio, "{:.4f}"),
+                      optional_number(r.optimizer_share, "{:.4f}")});
   return text;
 }
 
@@ -148,12 +152,12 @@ std::vector<TableRow> read_table_csv(const std::filesystem::path& path) {
     if (!pct) throw InputError(file, fmt::format("line {} solved_pct", line), "missing");
     r.solved_pct = *pct;
     r.pnp_count = read_optional(f[column[7]], file, line, kColumns[7]);
-    std::optional<double>* path_fields[] = {&r.agent_path_m, &r.object_path_m, &r.obstacle_path_m,
-                                            &r.agent_path_ratio};
-    for (std::size_t k = 0; k < kPathColumns.size(); ++k)
-      if (csv_has_column(doc, kPathColumns[k]))
-        *path_fields[k] = read_optional(f[csv_column(doc, kPathColumns[k], file)], file, line,
-                                        kPathColumns[k]);
+    std::optional<double>* own_fields[] = {&r.agent_path_m, &r.object_path_m, &r.obstacle_path_m,
+                                           &r.agent_path_ratio, &r.optimizer_share};
+    for (std::size_t k = 0; k < kOwnColumns.size(); ++k)
+      if (csv_has_column(doc, kOwnColumns[k]))
+        *own_fields[k] = read_optional(f[csv_column(doc, kOwnColumns[k], file)], file, line,
+                                       kOwnColumns[k]);
     rows.push_back(std::move(r));
   }
   return rows;
@@ -175,13 +179,14 @@ std::string table_markdown(const std::vector<TableRow>& ours, const std::vector<
         "PnP: mean pick-and-place count over solved runs; Agent, Object, Obstacles: mean path "
         "length over solved runs (m) of the agent, the goal object and the relocated obstacles "
         "together; Ratio: mean of the agent's path over its lower bound (the shortest paths "
-        "between the same endpoints, 1 = nothing to gain); — : no run solved (or a folder older "
-        "than the path columns).\n\n";
+        "between the same endpoints, 1 = nothing to gain); Optimizer %: mean share of the planning "
+        "time spent in the k-order optimizer; — : no run solved (or a folder older than the "
+        "column).\n\n";
   const bool with_paper = !paper.empty();
   md += "| Task | Category | Planner | Runs | Solved % | Time (s) | PnP | Agent (m) | Object (m) | "
-        "Obstacles (m) | Ratio |";
+        "Obstacles (m) | Ratio | Optimizer % |";
   md += with_paper ? " Paper planner | Paper solved % | Paper time (s) | Paper PnP |\n" : "\n";
-  md += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|";
+  md += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
   md += with_paper ? "---|---:|---:|---:|\n" : "\n";
   std::map<RunStatus, int> totals;
   int runs = 0;
@@ -195,6 +200,7 @@ std::string table_markdown(const std::vector<TableRow>& ours, const std::vector<
     for (const auto& length : {r.agent_path_m, r.object_path_m, r.obstacle_path_m})
       md += " " + (length ? fmt::format("{:.2f}", *length) : std::string("—")) + " |";
     md += " " + (r.agent_path_ratio ? fmt::format("{:.3f}", *r.agent_path_ratio) : std::string("—")) + " |";
+    md += r.optimizer_share ? fmt::format(" {:.0f} |", 100.0 * *r.optimizer_share) : " — |";
     if (with_paper) {
       if (const TableRow* p = paper_row(r))
         md += fmt::format(" {} | {} | {} | {} |", p->planner, percent_cell(p->solved_pct),

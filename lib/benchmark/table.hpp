@@ -1,7 +1,7 @@
 // The results table in the layout of the paper's Table I: one row per task and planner with the
 // mean and standard deviation of the planning time over solved runs, the solved percentage and
 // the mean PnP count over solved runs, then what the paper does not report: the mean path
-// lengths of the solved plans. Written as table.csv (the columns of the paper's table1.csv first,
+// lengths of the solved plans and the share of their planning time the optimizer took. Written as table.csv (the columns of the paper's table1.csv first,
 // so the two can be joined) and table.md (ours beside the paper's figures).
 #pragma once
 
@@ -27,6 +27,9 @@ struct TableRow {
   /// Mean over the same runs of the agent's path over its lower bound (runs.csv's
   /// agent_path_ratio).
   std::optional<double> agent_path_ratio;
+  /// Mean over the solved runs with a time breakdown of optimizer_s / time_s (0..1): how much of
+  /// the planning the k-order optimizer took. Empty when none has one (an older folder).
+  std::optional<double> optimizer_share;
   // Not in table.csv (0 / empty when read back from a file):
   int runs = 0;
   std::map<RunStatus, int> statuses;
@@ -48,9 +51,10 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
                                  const std::vector<std::string>& planner_order = {});
 
 /// The CSV text: header task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count,
-/// agent_path_m,object_path_m,obstacle_path_m,agent_path_ratio.
+/// agent_path_m,object_path_m,obstacle_path_m,agent_path_ratio,optimizer_share.
 std::string table_csv(const std::vector<TableRow>& rows);
-/// Reads a table in that layout (the paper's table1.csv, without the path columns); InputError on
+/// Reads a table in that layout (the paper's table1.csv, without the columns after pnp_count, and
+/// tables written before optimizer_share read with those empty); InputError on
 /// malformed input.
 std::vector<TableRow> read_table_csv(const std::filesystem::path& path);
 

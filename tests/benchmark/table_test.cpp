@@ -87,25 +87,30 @@ TEST_CASE("table: mean, sample std, solved %, mean PnP of a hand-made runs.csv",
   CHECK_FALSE(corner.agent_path_ratio);
   CHECK(table_csv(rows) ==
         "task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count,agent_path_m,"
-        "object_path_m,obstacle_path_m,agent_path_ratio\n"
-        "pcg-1,PCG 1,no-obstacle,segman,,,0,,,,,\n"
-        "wall,Wall,no-obstacle,segman,6.0000,0.0000,25,2,,,,\n"
-        "corner,Corner,no-obstacle,segman,2.3333,1.5275,60,5,,,,\n");
+        "object_path_m,obstacle_path_m,agent_path_ratio,optimizer_share\n"
+        "pcg-1,PCG 1,no-obstacle,segman,,,0,,,,,,\n"
+        "wall,Wall,no-obstacle,segman,6.0000,0.0000,25,2,,,,,\n"
+        "corner,Corner,no-obstacle,segman,2.3333,1.5275,60,5,,,,,\n");
 }
 
 TEST_CASE("table: mean path lengths and ratio over the solved runs that have them", "[benchmark]") {
   // corner/segman: solved with agent paths 6 and 9 m (ratios 1.2 and 1.5), goal object 2 and
   // 3 m, obstacles 0 and 1 m; a failed run's lengths (never written, but if they were) do not
-  // count. Means: 7.5 m, 2.5 m, 0.5 m, 1.35.
+  // count. Means: 7.5 m, 2.5 m, 0.5 m, 1.35. The optimizer took 0.5 of 1 s and 0.6 of 2 s: a
+  // mean share of (0.5 + 0.3) / 2 = 40 %.
   TempDir dir;
   {
     std::ofstream(dir / "runs.csv")
         << "task,paper_name,category,planner,repeat,seed,status,time_s,wall_s,pnp,peak_rss_mib,"
            "plan_file,reason,agent_path_m,object_path_m,obstacle_path_m,agent_path_bound_m,"
-           "agent_path_ratio,shortening_s\n"
-           "corner,Corner,no-obstacle,segman,0,1,solved,1.0,1.1,3,10.0,p0.json,,6.0,2.0,0.0,5.0,1.2,0.001\n"
-           "corner,Corner,no-obstacle,segman,1,2,solved,2.0,2.1,4,10.0,p1.json,,9.0,3.0,1.0,6.0,1.5,0.002\n"
-           "corner,Corner,no-obstacle,segman,2,3,failed,0.5,0.6,,10.0,,stuck,100,100,100,1,100,\n";
+           "agent_path_ratio,shortening_s,optimizer_s,rrt_s,validation_s,validator_s,solver_runs,"
+           "feasible_solver_runs\n"
+           "corner,Corner,no-obstacle,segman,0,1,solved,1.0,1.1,3,10.0,p0.json,,6.0,2.0,0.0,5.0,1.2,0.001,"
+           "0.5,0.2,0.1,0.01,4,3\n"
+           "corner,Corner,no-obstacle,segman,1,2,solved,2.0,2.1,4,10.0,p1.json,,9.0,3.0,1.0,6.0,1.5,0.002,"
+           "0.6,0.3,0.1,0.01,5,5\n"
+           "corner,Corner,no-obstacle,segman,2,3,failed,0.5,0.6,,10.0,,stuck,100,100,100,1,100,,"
+           "0.5,0,0,0,2,0\n";
   }
   const auto contents = read_runs_csv(dir / "runs.csv");
   REQUIRE(contents.records.size() == 3);
@@ -118,13 +123,15 @@ TEST_CASE("table: mean path lengths and ratio over the solved runs that have the
   CHECK(*rows[0].object_path_m == Approx(2.5));
   CHECK(*rows[0].obstacle_path_m == Approx(0.5));
   CHECK(*rows[0].agent_path_ratio == Approx(1.35));
+  CHECK(*rows[0].optimizer_share == Approx(0.4));
   CHECK_THAT(table_markdown(rows, {}, "t"),
              Catch::Contains("| Corner | no-obstacle | segman | 3 | 66.7 | 1.500 ± 0.707 | 3.5 | "
-                             "7.50 | 2.50 | 0.50 | 1.350 |"));
+                             "7.50 | 2.50 | 0.50 | 1.350 | 40 |"));
   // Written and read back, the table keeps them.
   write_file_atomically(dir / "table.csv", table_csv(rows));
   const auto back = read_table_csv(dir / "table.csv");
   CHECK(*back[0].agent_path_ratio == Approx(1.35));
+  CHECK(*back[0].optimizer_share == Approx(0.4));
   // ... and runs.csv too.
   write_runs_csv(dir / "again.csv", contents.records);
   CHECK(*read_runs_csv(dir / "again.csv").records[0].agent_path_m == Approx(6.0));
