@@ -47,7 +47,10 @@ std::vector<SuiteSummaryRow> suite_summary(const std::vector<RunRecord>& records
   const auto add = [&](const std::string& grouping, const std::string& group,
                        const auto& member) {
     for (const std::string& planner : planners) {
-      SuiteSummaryRow row{grouping, group, planner};
+      SuiteSummaryRow row;
+      row.grouping = grouping;
+      row.group = group;
+      row.planner = planner;
       std::vector<double> all, solved, pnp;
       std::vector<std::string> seen;
       for (const RunRecord& r : records) {
