@@ -17,19 +17,20 @@ RunProfile& run_profile() { return profile; }
 
 void reset_run_profile() { profile = RunProfile{}; }
 
-ScopedTimer::ScopedTimer(double RunProfile::*clock) : clock_(clock) {
-  if (std::find(open_clocks.begin(), open_clocks.end(), clock) != open_clocks.end()) {
-    clock_ = nullptr;
-    return;
-  }
+ScopedTimer::ScopedTimer(double RunProfile::*clock) : start_(std::chrono::steady_clock::now()) {
+  if (std::find(open_clocks.begin(), open_clocks.end(), clock) != open_clocks.end()) return;
   open_clocks.push_back(clock);
-  start_ = std::chrono::steady_clock::now();
+  clock_ = clock;
+  total_ = &(profile.*clock);
 }
 
+ScopedTimer::ScopedTimer(double& total)
+    : total_(&total), start_(std::chrono::steady_clock::now()) {}
+
 ScopedTimer::~ScopedTimer() {
-  if (!clock_) return;
-  profile.*clock_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  open_clocks.erase(std::find(open_clocks.begin(), open_clocks.end(), clock_));
+  if (!total_) return;
+  *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (clock_) open_clocks.erase(std::find(open_clocks.begin(), open_clocks.end(), clock_));
 }
 
 }  // namespace segman

@@ -35,18 +35,21 @@ RunProfile& run_profile();
 /// Zeroes the calling thread's profile: a run starts.
 void reset_run_profile();
 
-/// Adds the wall time of its scope to one clock of the calling thread's profile. A timer opened
-/// while another one of the same clock is open adds nothing, so an entry point calling another
-/// (plan_agent_path calls plan_path) is counted once.
+/// Adds the wall time of its scope to one clock of the calling thread's profile, or to any
+/// other total (e.g. Phase II's search effort). A profile timer opened while another one of the
+/// same clock is open adds nothing, so an entry point calling another (plan_agent_path calls
+/// plan_path) is counted once.
 class ScopedTimer {
  public:
   explicit ScopedTimer(double RunProfile::*clock);
+  explicit ScopedTimer(double& total);
   ~ScopedTimer();
   ScopedTimer(const ScopedTimer&) = delete;
   ScopedTimer& operator=(const ScopedTimer&) = delete;
 
  private:
-  double RunProfile::*clock_;  ///< null: an inner timer of an open clock
+  double RunProfile::*clock_ = nullptr;  ///< the profile clock, if it is one
+  double* total_ = nullptr;              ///< what the time is added to; null: an inner timer
   std::chrono::steady_clock::time_point start_;
 };
 

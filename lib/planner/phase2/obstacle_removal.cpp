@@ -9,6 +9,7 @@
 #include "planner/phase2/node_score.hpp"
 #include "planner/phase2/object_set_selection.hpp"
 #include "planner/relocation.hpp"
+#include "profile/run_profile.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -62,21 +63,6 @@ struct SearchNode {
   double score = 0.0;          ///< at the last selection
   double subset_weight = 0.0;  ///< S_o at the last selection
   std::vector<RelocationRecord> relocations;
-};
-
-/// Adds the wall time of its scope to a SearchEffort total.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-  ScopedTimer(const ScopedTimer&) = delete;
-  ScopedTimer& operator=(const ScopedTimer&) = delete;
-
- private:
-  double& total_;
-  std::chrono::steady_clock::time_point start_;
 };
 
 std::string names_of(const Scene& scene, const ObjectSet& subset) {
