@@ -20,6 +20,11 @@ bool inside_arena(const World& world, const std::vector<Vec2>& trajectory) {
 
 }  // namespace
 
+std::string last_run_summary(const RefinementOutcome& outcome) {
+  if (outcome.last_nlopt_code != 0) return "NLopt code " + std::to_string(outcome.last_nlopt_code);
+  return std::string("solver ") + to_string(outcome.last_status);
+}
+
 std::vector<PenetrationSite> motion_penetrations(const KOrderProgram& program,
                                                  const std::vector<Vec2>& trajectory,
                                                  const TrajectoryMotion& motion,
@@ -41,6 +46,7 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
     ++outcome.solver_runs;
     outcome.evaluations += run.evaluations;
     outcome.last_nlopt_code = run.nlopt_code;
+    outcome.last_status = run.status;
     outcome.last_violation = run.violation;
     if (run.violation > params.abandon_violation) {
       outcome.abandoned = true;

@@ -10,6 +10,7 @@
 
 #include "optimization/k_order_program.hpp"
 
+#include <string>
 #include <vector>
 
 namespace segman {
@@ -36,6 +37,7 @@ struct RefinementOutcome {
   int solver_runs = 0;
   int evaluations = 0;
   int last_nlopt_code = 0;
+  SolverStatus last_status = SolverStatus::Converged;
   double last_violation = 0.0;  ///< largest constraint violation after the last run, metres
 };
 
@@ -53,6 +55,9 @@ struct RefinementOutcome {
 RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<Vec2>& trajectory,
                                            const std::vector<TrajectoryMotion>& motions,
                                            const World& world, const KomoParameters& params);
+
+/// How the last run stopped, for reasons: "NLopt code N" for SLSQP, else the solver status.
+std::string last_run_summary(const RefinementOutcome& outcome);
 
 /// The dense check of one motion of `program`'s trajectory (see find_penetrations).
 std::vector<PenetrationSite> motion_penetrations(const KOrderProgram& program,

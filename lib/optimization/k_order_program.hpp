@@ -25,6 +25,9 @@
 // success rate on the reference scenes.) The price of the global metric is that SQP steps can be
 // long; a run that diverges is caught by the dense check (dense_refinement.hpp). SLSQP's dense QP
 // subproblem dominates the run time (~90 %), which is why far-away checkpoints are pruned.
+// Alternative solver (KomoParameters::solver): the augmented Lagrangian KOMO itself uses, with
+// sparse Gauss-Newton steps in v (augmented_lagrangian.hpp); both share KOrderEvaluation
+// (k_order_evaluation.hpp), the evaluation of the terms and their sparse gradient rows.
 // The gradients are analytic: the cost's exactly, the constraints' from the World's
 // signed-distance normals (d distance / d position = normal). The program keeps references to
 // the World and the KomoParameters: both must outlive it.
@@ -37,6 +40,18 @@
 #include <vector>
 
 namespace segman {
+
+class KOrderEvaluation;
+
+/// Why a solver run stopped. The verdict never rests on it (the dense check decides); it tells
+/// the run reports apart.
+enum class SolverStatus {
+  Converged,  ///< the solver's own tolerances were met
+  Budget,     ///< the evaluation budget ran out
+  Stalled,    ///< no more progress: SLSQP's line search, or an augmented Lagrangian given up early
+  Failed,     ///< the solver failed (NLopt's generic failure, a singular Newton system)
+};
+const char* to_string(SolverStatus status);
 
 class KOrderProgram {
  public:
@@ -86,18 +101,24 @@ class KOrderProgram {
   const MovingShape& shape(int id) const { return shapes_[id].shape; }
 
   struct Outcome {
-    int nlopt_code = 0;  ///< NLopt's result code (informative only: the verdict is dense)
+    SolverStatus status = SolverStatus::Converged;  ///< why the solver stopped (informative only)
+    int nlopt_code = 0;  ///< SLSQP: NLopt's result code; the augmented Lagrangian: 0
+    /// Constraint evaluations (each: every equality and inequality at one point, with gradients).
     int evaluations = 0;
+    /// Newton steps of the augmented Lagrangian (SLSQP: 0; NLopt does not report its iterations).
+    int iterations = 0;
     double cost = 0.0;
     /// Largest constraint violation at the result (metres): NLopt 2.7's SLSQP can report
     /// convergence (FTOL_REACHED) at a point that violates its constraints.
     double violation = 0.0;
   };
-  /// Runs SLSQP from `trajectory` (T + 1 points, x_0 and a fixed x_T kept) and writes the best
-  /// point the solver found back into it.
+  /// Runs the solver chosen by KomoParameters::solver from `trajectory` (T + 1 points, x_0 and a
+  /// fixed x_T kept) and writes the best point the solver found back into it.
   Outcome optimize(std::vector<Vec2>& trajectory) const;
 
  private:
+  Outcome optimize_slsqp(KOrderEvaluation& terms, std::vector<Vec2>& trajectory) const;
+
   struct Shape {
     MovingShape shape;
     int grasp_step = -1;  ///< >= 0: offset = body_start - x_grasp

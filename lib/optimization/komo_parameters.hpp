@@ -41,7 +41,16 @@ struct KomoParameters {
   /// ln(n)/beta: 3.5 mm for two equally close shapes.
   double softmin_sharpness = 200.0;
 
-  // ---- The solver: NLopt SLSQP (see k_order_program.hpp for why). ----
+  // ---- The solver. ----
+  enum class Solver {
+    Slsqp,                ///< NLopt LD_SLSQP on preconditioned variables (k_order_program.hpp)
+    AugmentedLagrangian,  ///< KOMO's aula with sparse Gauss-Newton steps (augmented_lagrangian.hpp)
+  };
+  /// SLSQP stays the default: the augmented Lagrangian is 4-40x faster per pick-and-place on the
+  /// micro-benchmark but fails one carry around a wall that SLSQP solves (docs/design.md).
+  Solver solver = Solver::Slsqp;
+
+  // ---- SLSQP (see k_order_program.hpp for why) and the tolerances both solvers meet. ----
   /// Absolute tolerance of the equality constraints (touch, hard positionDiff), metres.
   double equality_tolerance = 1e-6;
   /// Absolute tolerance of the collision inequalities, metres.
@@ -68,6 +77,54 @@ struct KomoParameters {
     const int scaled = max_evaluations * budget_steps / steps;
     return scaled > min_evaluations ? scaled : min_evaluations;
   }
+  // ---- The augmented Lagrangian (augmented_lagrangian.hpp); this project's choices. ----
+  /// Initial penalty mu (1/m^2 of cost units): 2 mu = 200 is ~1000x the cost Hessian's diagonal
+  /// (~0.16), so the first Newton step already lands near the linearised constraints.
+  double al_initial_penalty = 1e2;
+  /// mu is multiplied by this when an outer iteration did not shrink the violation enough ...
+  double al_penalty_growth = 10.0;
+  /// ... i.e. to below this fraction of the previous one (the multiplier update alone then
+  /// converges too slowly) ...
+  double al_stall_ratio = 0.25;
+  /// ... up to this: beyond, H = H_f + 2 mu J^T J is too ill-conditioned for the line search.
+  double al_max_penalty = 1e6;
+  /// Give up (status Stalled) when, after the first outer iteration, the violation is above
+  /// abandon_violation and above this fraction of the previous outer iteration's: the caller
+  /// abandons such runs anyway, and infeasible problems are the common case in Phase I.
+  double al_abandon_ratio = 0.5;
+  /// Constraint evaluations of one run (each trial point of the line search is one). The Newton
+  /// system costs O(T), so unlike SLSQP's the budget does not shrink with the program's length.
+  int al_max_evaluations = 40;
+  /// Outer (multiplier) iterations of one run, a bound for runs that stop moving.
+  int al_outer_iterations = 20;
+  /// Gauss-Newton steps per outer iteration, at most ...
+  int al_newton_steps = 4;
+  /// ... ended early by a step shorter than this (metres, the largest coordinate): the
+  /// equalities must hold to 1e-6 m, so the multipliers have to be updated from steps this fine.
+  double al_step_tolerance = 1e-7;
+  /// Rounds of the Newton step that add the collision rows the step would violate to its model
+  /// (augmented_lagrangian.cpp, newton_direction); each costs one sparse factorisation only.
+  int al_model_rounds = 5;
+  /// An inner minimisation ends when the undamped Newton step promises to lower L by less than
+  /// this fraction: the promise is ~2 (L - L*), and along the cost's flattest directions a
+  /// looser value (1e-6, or SLSQP's cost_tolerance 1e-4) leaves steps ~1e-4 m off the optimum.
+  double al_decrease_tolerance = 1e-8;
+  /// Levenberg-Marquardt damping of the Newton matrix's diagonal (cost units per m^2): the
+  /// smallest, which only keeps H positive definite where rows are degenerate ...
+  double al_damping = 1e-6;
+  /// ... the first step's: along the cost's flattest directions (eigenvalues ~1e-5) the undamped
+  /// step of a 20-slice pick-and-place is ~1 m, far beyond where the linearised touch holds ...
+  double al_initial_damping = 1e-2;
+  /// ... multiplied by this after a rejected step (the next trial is shorter) ...
+  double al_damping_increase = 10.0;
+  /// ... and by this after an accepted one (the next step may be longer).
+  double al_damping_decrease = 0.2;
+  /// Armijo constant of the sufficient-decrease test of a step on L (the usual 1e-2: accept
+  /// nearly any decrease that the Gauss-Newton model predicts).
+  double al_armijo = 1e-2;
+  /// Trials (each one constraint evaluation) of one Newton step before its outer iteration stops.
+  int al_line_search_steps = 6;
+
   /// A run that ends with a constraint violated by more than this (metres) is run again from its
   /// result (counted as a refinement round) ...
   double resolve_violation = 1e-4;

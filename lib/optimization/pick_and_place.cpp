@@ -266,16 +266,15 @@ class PickAndPlaceSolver {
     const double touch =
         world_.disc_body_distance(result.trajectory[slices_], radius_, problem_.body).distance;
     if (refinement.left_arena) {
-      reason << "the optimizer diverged out of the arena (NLopt code " << refinement.last_nlopt_code
-             << ")";
+      reason << "the optimizer diverged out of the arena (" << last_run_summary(refinement) << ")";
     } else if (refinement.abandoned) {
       reason << "the solver stopped " << refinement.last_violation
-             << " m from feasibility (NLopt code " << refinement.last_nlopt_code << ")";
+             << " m from feasibility (" << last_run_summary(refinement) << ")";
     } else if (std::abs(touch) > params_.touch_tolerance) {
       reason << "no touch at the grasp: agent-object distance " << touch << " m";
     } else if (!refinement.collision_free) {
       reason << "penetration between steps after " << refinement.solver_runs
-             << " solver runs (NLopt code " << refinement.last_nlopt_code << ")";
+             << " solver runs (" << last_run_summary(refinement) << ")";
     } else if (problem_.placement == Placement::Hard &&
                result.placement_error > params_.placement_tolerance) {
       reason << "object ends " << result.placement_error << " m from the subgoal";
