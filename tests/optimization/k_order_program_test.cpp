@@ -16,7 +16,7 @@ TEST_CASE("soft target: the optimum of the k = 2 cost solved by hand", "[optimiz
   // (acceleration with x_{-1} = x_0, then velocity). df/dx1 = 0 gives x1 = 3/7 x2, and
   // df/dx2 = 0 then x2 = 200 / (200 + .04 - .18 / 7).
   const World world(test::corner());
-  const KomoParameters params;
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   KOrderProgram program(world, params, 2);
   program.add_relative_target(2, 0, Vec2(1.0, 0.0), false, 10.0);
   std::vector<Vec2> x = {Vec2::Zero(), Vec2(0.3, 0.2), Vec2(-0.5, 0.4)};
@@ -27,7 +27,8 @@ TEST_CASE("soft target: the optimum of the k = 2 cost solved by hand", "[optimiz
   CHECK(x[1].x() == Approx(3.0 / 7.0 * x2).epsilon(1e-6));
   CHECK(x[1].y() == Approx(0.0).margin(1e-6));
   CHECK(x[2].y() == Approx(0.0).margin(1e-6));
-  // Preconditioned by the Cholesky factor, a pure quadratic is solved in a couple of evaluations.
+  // Preconditioned by the Cholesky factor (SLSQP), or by Newton steps on the exact Hessian (the
+  // augmented Lagrangian), a pure quadratic is solved in a couple of evaluations.
   CHECK(outcome.evaluations <= 5);
 }
 
@@ -35,7 +36,7 @@ TEST_CASE("hard target with fixed start: evenly spaced straight steps", "[optimi
   // Velocity and acceleration costs with x_T - x_0 = (0.6, -0.3) as an equality: by symmetry
   // of the order-1 term the steps are as even as the at-rest start allows, and the end is exact.
   const World world(test::corner());
-  const KomoParameters params;
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   KOrderProgram program(world, params, 6);
   program.add_relative_target(6, 0, Vec2(0.6, -0.3), true);
   std::vector<Vec2> x(7, Vec2(-0.5, 0.5));

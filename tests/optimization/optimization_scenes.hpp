@@ -6,6 +6,7 @@
 // x = 1.6 - 0.15 - 0.2 = 1.25) or from above (agent at y = -1.25).
 #pragma once
 
+#include "optimization/komo_parameters.hpp"
 #include "plan/plan.hpp"
 #include "plan/validator.hpp"
 #include "scene/scene.hpp"
@@ -14,6 +15,12 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+/// A Catch2 generator over both solvers of the k-order programs (a macro: GENERATE must be
+/// expanded inside the test case).
+#define SEGMAN_EACH_SOLVER \
+  GENERATE(::segman::KomoParameters::Solver::Slsqp, \
+           ::segman::KomoParameters::Solver::AugmentedLagrangian)
 
 namespace segman::test {
 
@@ -25,6 +32,14 @@ inline Scene corner_with_divider() {
   Scene scene = corner();
   scene.walls.push_back(NamedBox{"divider", RoundedBox{Vec2(0.3, -0.75), Vec2(0.1, 2.4), 0.02}});
   return scene;
+}
+
+/// The default parameters with `solver`; the tests that are cheap run once per solver:
+///   const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
+inline KomoParameters with_solver(KomoParameters::Solver solver) {
+  KomoParameters params;
+  params.solver = solver;
+  return params;
 }
 
 /// The plan made of `segments` on `scene` with the agent starting at `agent_start` and the goal

@@ -16,12 +16,13 @@ double length(const std::vector<Vec2>& path) { return path_length(path); }
 
 TEST_CASE("a short zig-zag in free space is smoothed into the straight line",
           "[optimization][smoothing]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const World world(test::corner());
   // 0.86 m long: 18 steps of 5 cm, one window (the second pass splits it at its straight middle).
   const std::vector<Vec2> zigzag = {Vec2(-0.5, 0.0),  Vec2(-0.35, 0.05), Vec2(-0.2, -0.05),
                                     Vec2(-0.05, 0.05), Vec2(0.1, -0.05), Vec2(0.25, 0.0)};
   const SmoothingResult result =
-      smooth_path(world, zigzag, MovingShape::agent(0.2), KomoParameters{});
+      smooth_path(world, zigzag, MovingShape::agent(0.2), params);
   INFO(result.reason);
   REQUIRE(result.smoothed);
   CHECK(result.windows == 3);
@@ -34,12 +35,13 @@ TEST_CASE("a short zig-zag in free space is smoothed into the straight line",
 }
 
 TEST_CASE("a long zig-zag is smoothed window by window", "[optimization][smoothing]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const World world(test::corner());
   // 2.2 m: 44 steps, three windows per pass whose ends stay on the zig-zag in the first pass.
   const std::vector<Vec2> zigzag = {Vec2(-1.0, 0.0), Vec2(-0.7, 0.2), Vec2(-0.4, -0.2),
                                     Vec2(-0.1, 0.2), Vec2(0.2, -0.2), Vec2(0.5, 0.0)};
   const SmoothingResult result =
-      smooth_path(world, zigzag, MovingShape::agent(0.2), KomoParameters{});
+      smooth_path(world, zigzag, MovingShape::agent(0.2), params);
   INFO(result.reason);
   REQUIRE(result.smoothed);
   CHECK(result.windows >= 5);  // 3, then 2 or 3 over the shorter first result, shifted
@@ -52,6 +54,7 @@ TEST_CASE("a long zig-zag is smoothed window by window", "[optimization][smoothi
 
 TEST_CASE("a path around the divider stays collision-free when smoothed",
           "[optimization][smoothing]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const World world(test::corner_with_divider());
   // Agent (r = 0.2) from the right of the divider (x = 0.25..0.35, top at y = 0.45) to its left,
   // over the top with a 0.1 m detour margin.
@@ -59,7 +62,7 @@ TEST_CASE("a path around the divider stays collision-free when smoothed",
                                        Vec2(0.3, 1.05), Vec2(-0.1, 1.0), Vec2(-0.15, 0.3),
                                        Vec2(-0.3, -0.5)};
   const MovingShape agent = MovingShape::agent(0.2);
-  const SmoothingResult result = smooth_path(world, waypoints, agent, KomoParameters{});
+  const SmoothingResult result = smooth_path(world, waypoints, agent, params);
   INFO(result.reason);
   REQUIRE(result.smoothed);
   CHECK(result.path.front() == waypoints.front());
@@ -76,13 +79,14 @@ TEST_CASE("a path around the divider stays collision-free when smoothed",
 
 TEST_CASE("a window that cannot be made collision-free keeps the input",
           "[optimization][smoothing]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const World world(test::corner());
   // 0.82 m (17 steps): its end (1.9, 0) puts the agent 0.15 m deep into the right wall (x = 1.95),
   // so every window ending there fails its dense check and keeps the input's polyline, while the
   // second pass's free first half is smoothed.
   const std::vector<Vec2> into_wall = {Vec2(1.1, 0.0), Vec2(1.5, 0.1), Vec2(1.9, 0.0)};
   const SmoothingResult result =
-      smooth_path(world, into_wall, MovingShape::agent(0.2), KomoParameters{});
+      smooth_path(world, into_wall, MovingShape::agent(0.2), params);
   CHECK(result.windows == 3);
   CHECK(result.windows_smoothed == 1);
   CHECK_FALSE(result.reason.empty());
@@ -96,6 +100,7 @@ TEST_CASE("a window that cannot be made collision-free keeps the input",
 
 TEST_CASE("smoothing an object-as-agent path keeps the body and its clearance free",
           "[optimization][smoothing]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner_with_divider();
   const World world(scene);
   const int obj = scene.goal_object_index();
@@ -103,7 +108,7 @@ TEST_CASE("smoothing an object-as-agent path keeps the body and its clearance fr
   const MovingShape object = MovingShape::object(obj, 0.05);
   const std::vector<Vec2> waypoints = {Vec2(1.6, -1.6), Vec2(0.8, -0.3), Vec2(0.6, 0.8),
                                        Vec2(0.0, 0.8), Vec2(-0.3, -0.3)};
-  const SmoothingResult result = smooth_path(world, waypoints, object, KomoParameters{});
+  const SmoothingResult result = smooth_path(world, waypoints, object, params);
   INFO(result.reason);
   REQUIRE(result.smoothed);
   CHECK(length(result.path) < length(waypoints));

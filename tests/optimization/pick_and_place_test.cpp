@@ -42,13 +42,14 @@ void require_dense_feasibility(const World& world, const PickAndPlaceResult& res
 
 TEST_CASE("pick-and-place moves the Corner object 0.5 m to a free subgoal and validates",
           "[optimization][pick_and_place]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner();
   const World world(scene);
   // The subgoal is 0.5 m left of (1.6, -1.6), along the bottom wall.
   const PickAndPlaceProblem problem =
       goal_object_problem(scene, scene.agent.position, Vec2(1.1, -1.6));
 
-  const PickAndPlaceResult result = solve_pick_and_place(world, problem, KomoParameters{});
+  const PickAndPlaceResult result = solve_pick_and_place(world, problem, params);
   INFO(result.reason);
   REQUIRE(result.feasible);
   REQUIRE(result.trajectory.size() == 41u);
@@ -79,13 +80,14 @@ TEST_CASE("pick-and-place moves the Corner object 0.5 m to a free subgoal and va
 
 TEST_CASE("pick-and-place from a held grasp moves diagonally and validates",
           "[optimization][pick_and_place]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner();
   const World world(scene);
   // The agent starts touching the object's left face.
   PickAndPlaceProblem problem = goal_object_problem(scene, Vec2(1.25, -1.6), Vec2(1.2, -1.2));
   problem.slices = 30;
 
-  const PickAndPlaceResult result = solve_pick_and_place(world, problem, KomoParameters{});
+  const PickAndPlaceResult result = solve_pick_and_place(world, problem, params);
   INFO(result.reason);
   REQUIRE(result.feasible);
   CHECK(result.trajectory.size() == 61u);
@@ -101,6 +103,7 @@ TEST_CASE("pick-and-place from a held grasp moves diagonally and validates",
 
 TEST_CASE("soft placement toward a subgoal inside a wall stops next to the wall",
           "[optimization][pick_and_place]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner();
   const World world(scene);
   // The subgoal puts the object's centre on the bottom wall's axis.
@@ -108,7 +111,7 @@ TEST_CASE("soft placement toward a subgoal inside a wall stops next to the wall"
       goal_object_problem(scene, scene.agent.position, Vec2(1.0, -2.0));
   problem.placement = Placement::Soft;
 
-  const PickAndPlaceResult result = solve_pick_and_place(world, problem, KomoParameters{});
+  const PickAndPlaceResult result = solve_pick_and_place(world, problem, params);
   INFO(result.reason);
   REQUIRE(result.feasible);
   // Nearest feasible position: the object's bottom face on the wall's inner face y = -1.95 (plus
@@ -125,12 +128,13 @@ TEST_CASE("soft placement toward a subgoal inside a wall stops next to the wall"
 
 TEST_CASE("hard placement inside a wall is infeasible with a reason",
           "[optimization][pick_and_place]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner();
   const World world(scene);
   const PickAndPlaceProblem problem =
       goal_object_problem(scene, scene.agent.position, Vec2(1.0, -2.0));
   std::mt19937_64 rng(7);
-  const PickAndPlaceResult result = solve_pick_and_place(world, problem, rng, KomoParameters{});
+  const PickAndPlaceResult result = solve_pick_and_place(world, problem, rng, params);
   CHECK_FALSE(result.feasible);
   // The object's centre at y = -2.0 is inside the bottom wall: no touch point keeps the carried
   // compound free at the end, so no solver attempt is spent.
@@ -141,6 +145,9 @@ TEST_CASE("hard placement inside a wall is infeasible with a reason",
 
 TEST_CASE("pick-and-place carries the object around a wall along an object path guess",
           "[optimization][pick_and_place]") {
+  // SLSQP only: the augmented Lagrangian's result still cuts the divider's end between its
+  // checkpoints after the refinement rounds (a known weakness, docs/design.md).
+  const KomoParameters params;
   const Scene scene = test::corner_with_divider();
   const World world(scene);
   PickAndPlaceProblem problem = goal_object_problem(scene, Vec2(1.25, -1.6), Vec2(-0.3, -0.2));
@@ -149,7 +156,7 @@ TEST_CASE("pick-and-place carries the object around a wall along an object path 
                                Vec2(0.05, 0.75), Vec2(-0.3, -0.2)};
   problem.slices = 30;
   std::mt19937_64 rng(1);
-  const PickAndPlaceResult result = solve_pick_and_place(world, problem, rng, KomoParameters{});
+  const PickAndPlaceResult result = solve_pick_and_place(world, problem, rng, params);
   INFO(result.reason);
   REQUIRE(result.feasible);
   CHECK(result.placement_error <= 1e-3);
@@ -163,6 +170,9 @@ TEST_CASE("pick-and-place carries the object around a wall along an object path 
 
 TEST_CASE("a carry whose initial guess runs through a wall is not started",
           "[optimization][pick_and_place]") {
+  // SLSQP only: the augmented Lagrangian's result still cuts the divider's end between its
+  // checkpoints after the refinement rounds (a known weakness, docs/design.md).
+  const KomoParameters params;
   const Scene scene = test::corner_with_divider();
   const World world(scene);
   // No object path guess: the initial carry is the straight line from (1.6, -1.6) to
@@ -172,7 +182,7 @@ TEST_CASE("a carry whose initial guess runs through a wall is not started",
   const PickAndPlaceProblem problem =
       goal_object_problem(scene, Vec2(1.25, -1.6), Vec2(-0.3, -0.2));
   std::mt19937_64 rng(1);
-  const PickAndPlaceResult result = solve_pick_and_place(world, problem, rng, KomoParameters{});
+  const PickAndPlaceResult result = solve_pick_and_place(world, problem, rng, params);
   CHECK_FALSE(result.feasible);
   INFO(result.reason);
   CHECK(result.reason.rfind("the initial carry penetrates by ", 0) == 0);
@@ -181,14 +191,14 @@ TEST_CASE("a carry whose initial guess runs through a wall is not started",
   // (KomoParameters::pick_and_place_retries = 1); a random restart only when asked for and
   // given a generator.
   CHECK(result.attempts == 2);
-  KomoParameters with_restart;
+  KomoParameters with_restart = params;
   with_restart.random_restart = true;
   std::mt19937_64 rng_r(1);
   CHECK(solve_pick_and_place(world, problem, rng_r, with_restart).attempts == 3);
   CHECK(solve_pick_and_place(world, problem, with_restart).attempts == 2);
   // With the limit raised the same problem is optimized (and still fails: a rigid straight-ish
   // carry cannot get 1.1 m round the divider's end).
-  KomoParameters patient;
+  KomoParameters patient = params;
   patient.max_initial_penetration = 10.0;
   std::mt19937_64 rng_b(1);
   const PickAndPlaceResult optimized = solve_pick_and_place(world, problem, rng_b, patient);
@@ -197,14 +207,15 @@ TEST_CASE("a carry whose initial guess runs through a wall is not started",
 }
 
 TEST_CASE("pick-and-place is deterministic", "[optimization][pick_and_place]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner();
   const World world(scene);
   const PickAndPlaceProblem problem =
       goal_object_problem(scene, scene.agent.position, Vec2(1.0, -1.0));
   std::mt19937_64 rng_a(42);
   std::mt19937_64 rng_b(42);
-  const PickAndPlaceResult a = solve_pick_and_place(world, problem, rng_a, KomoParameters{});
-  const PickAndPlaceResult b = solve_pick_and_place(world, problem, rng_b, KomoParameters{});
+  const PickAndPlaceResult a = solve_pick_and_place(world, problem, rng_a, params);
+  const PickAndPlaceResult b = solve_pick_and_place(world, problem, rng_b, params);
   CHECK(a.feasible == b.feasible);
   CHECK(a.trajectory == b.trajectory);
   CHECK(a.offset == b.offset);

@@ -27,24 +27,26 @@ void require_grasp(const World& world, const PickResult& result) {
 }  // namespace
 
 TEST_CASE("pick finds the grasp on the face nearest the guess", "[optimization][pick]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner();
   const World world(scene);
   const int obj = scene.goal_object_index();
   // Guess left of the object: the nearest touching position is on the left face's normal,
   // x = 1.6 - 0.15 - 0.2 = 1.25 (the cost |x - guess|^2 is minimal there).
-  const PickResult left = solve_pick(world, obj, Vec2(0.9, -1.6), KomoParameters{});
+  const PickResult left = solve_pick(world, obj, Vec2(0.9, -1.6), params);
   require_grasp(world, left);
   CHECK(left.grasp.x() == Approx(1.25).margin(1e-4));
   CHECK(left.grasp.y() == Approx(-1.6).margin(1e-4));
   CHECK(left.offset.x() == Approx(0.35).margin(1e-4));
   // Guess above: y = -1.6 + 0.35 = -1.25.
-  const PickResult above = solve_pick(world, obj, Vec2(1.55, -0.8), KomoParameters{});
+  const PickResult above = solve_pick(world, obj, Vec2(1.55, -0.8), params);
   require_grasp(world, above);
   CHECK(above.grasp.x() == Approx(1.55).margin(1e-4));
   CHECK(above.grasp.y() == Approx(-1.25).margin(1e-4));
 }
 
 TEST_CASE("pick from a guess in the wall gap slides to a free face", "[optimization][pick]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner();
   const World world(scene);
   const int obj = scene.goal_object_index();
@@ -52,21 +54,22 @@ TEST_CASE("pick from a guess in the wall gap slides to a free face", "[optimizat
   // point nearest the guess is inside the wall, so the solution must leave that face.
   std::mt19937_64 rng(3);
   const PickResult result = solve_pick(world, PickProblem{obj, Vec2(1.85, -1.6)}, rng,
-                                       KomoParameters{});
+                                       params);
   require_grasp(world, result);
   CHECK(result.tries >= 1);
-  CHECK(result.tries <= KomoParameters{}.pick_tries);
+  CHECK(result.tries <= params.pick_tries);
   CHECK((result.grasp.x() <= 1.25 + 1e-3 || result.grasp.y() >= -1.25 - 1e-3));
 }
 
 TEST_CASE("pick with restarts is deterministic for a seed", "[optimization][pick]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner();
   const World world(scene);
   const PickProblem problem{scene.goal_object_index(), Vec2(1.9, -1.9)};
   std::mt19937_64 a(11);
   std::mt19937_64 b(11);
-  const PickResult first = solve_pick(world, problem, a, KomoParameters{});
-  const PickResult second = solve_pick(world, problem, b, KomoParameters{});
+  const PickResult first = solve_pick(world, problem, a, params);
+  const PickResult second = solve_pick(world, problem, b, params);
   CHECK(first.feasible == second.feasible);
   CHECK(first.grasp == second.grasp);
   CHECK(first.tries == second.tries);
