@@ -3,6 +3,8 @@
 // Bi-RRT object paths subgoal by subgoal as Phase I (Algorithm 1) does.
 //
 //   build/bench_pick_and_place [runs=25] [scenes-dir=scenes] [slices=20] [path-seeds=2]
+//   SEGMAN_KOMO_SOLVER=slsqp|al build/bench_pick_and_place ...   (the solver; see
+//                                                             komo_solver_choice.hpp)
 //
 // 1. Timing on Corner (goal object `obj` 0.3 x 0.3 at (1.6, -1.6) in the arena's corner, agent
 //    r = 0.2 at (0, 0)), hard placement, the deterministic solver, `runs` runs of each problem
@@ -19,6 +21,7 @@
 //    randomised retry of seed 0). After a failure the object is put on the subgoal and picked
 //    again (pick problem), so every stride sees every part of the path. Reported: successes,
 //    median and max wall time; every feasible result is also checked by validate_plan.
+#include "bench/komo_solver_choice.hpp"
 #include "motion/bi_rrt.hpp"
 #include "optimization/pick.hpp"
 #include "optimization/pick_and_place.hpp"
@@ -63,7 +66,7 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
 
 void time_problem(const char* name, const World& world, const PickAndPlaceProblem& problem,
                   int runs) {
-  const KomoParameters params;
+  const KomoParameters params = bench::with_solver_from_environment({});
   std::vector<double> ms;
   PickAndPlaceResult result;
   for (int i = 0; i < runs; ++i) {
@@ -83,7 +86,7 @@ void time_problem(const char* name, const World& world, const PickAndPlaceProble
 /// Section 2 for one scene, one RRT seed and one stride.
 void follow_path(const Scene& scene, const std::vector<Vec2>& path, int stride, int slices,
                  std::uint64_t seed) {
-  const KomoParameters params;
+  const KomoParameters params = bench::with_solver_from_environment({});
   World world(scene);
   const int obj = scene.goal_object_index();
   const int last = static_cast<int>(path.size()) - 1;
@@ -157,7 +160,8 @@ int main(int argc, char** argv) {
   holding.agent_start = world.body_position(body) + Vec2(-0.35, 0.0);
   holding.subgoal = world.body_position(body) + Vec2(-0.35, 0.35);
 
-  std::printf("1. pick-and-place on Corner, %d slices per phase, %d runs each\n", slices, runs);
+  std::printf("1. pick-and-place on Corner, %d slices per phase, %d runs each, solver %s\n",
+              slices, runs, bench::solver_name(bench::with_solver_from_environment({})));
   time_problem("from-start", world, from_start, runs);
   time_problem("holding", world, holding, runs);
 

@@ -5,9 +5,11 @@
 //                            [--dump-search FILE]   (FILE: with a single task and seed)
 //                            [--no-merge]   (the plans as Phase I/II made them, see
 //                                            SegmanParameters::merge_pick_and_places)
+//   SEGMAN_KOMO_SOLVER=slsqp|al: the k-order programs' solver (komo_solver_choice.hpp)
 //
 // Default: the 7 with-obstacle tasks, seeds 1-10, 120 s per run. Wall time, one run
 // at a time; the shared 2-core machine makes the absolute figures noisy.
+#include "bench/komo_solver_choice.hpp"
 #include "plan/validator.hpp"
 #include "planner/segman_planner.hpp"
 #include "scene/scene_json.hpp"
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
   double timeout = 120.0;
   std::string dump;
   SegmanParameters params;
+  params.komo = bench::with_solver_from_environment(params.komo);
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto value = [&]() -> std::string {
