@@ -15,7 +15,9 @@ import argparse
 import asyncio
 import base64
 import json
+import os
 import re
+import signal
 import subprocess
 import sys
 import tempfile
@@ -78,11 +80,13 @@ def main():
     parser.add_argument("screenshot", nargs="?", help="PNG written once the plot is there")
     parser.add_argument("--wait", type=float, default=300.0, help="seconds to wait for the plot")
     args = parser.parse_args()
-    with tempfile.TemporaryDirectory() as profile:
+    # Chromium's helper processes outlive a killed parent for a moment and may still write into
+    # the profile: they are killed as one process group, and a leftover file there is no error.
+    with tempfile.TemporaryDirectory(ignore_cleanup_errors=True) as profile:
         browser = subprocess.Popen(
             [args.chromium, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
              f"--user-data-dir={profile}", "--remote-debugging-port=0", "about:blank"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True)
         try:
             ws_url = None
             for line in browser.stderr:  # the address is among its first lines
@@ -98,7 +102,10 @@ def main():
             ready = asyncio.run(drive(ws_url, args.url, args.dom, args.screenshot, args.wait))
             return 0 if ready else 1
         finally:
-            browser.kill()
+            try:
+                os.killpg(browser.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
             browser.wait()
 
 
