@@ -11,7 +11,7 @@
 //      reference variant by default), S_x from the LOGs around the initial positions of the
 //      subset's objects (IV-B.3), S_r from pick plans; each expansion discounts the subset (0.8);
 //   3. termination: a node's configuration has the blocked path (BlockedPathQuery), tested when
-//      it is selected and, by default, as soon as it is made;
+//      it is selected (and, with Phase2Parameters::check_new_children, as soon as it is made);
 //   4. expansion (IV-B.5): every object of o_set the agent can reach (a pick plan in x, whose
 //      transit is committed) is relocated by a pick-and-place with a soft positionDiff to
 //      Phase2Parameters::relocation_candidates subgoals drawn from the green region of the LOG

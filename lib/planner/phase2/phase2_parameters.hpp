@@ -38,10 +38,12 @@ struct Phase2Parameters {
   /// Node expansions before Phase II gives up (*ref* remove_obstacle max_iter = 50).
   int max_expansions = 50;
   /// Test every new child for termination as soon as it is made (the paper: the search ends
-  /// "when a node is found" with the path), rather than only once it wins a selection (*ref*
-  /// tests the selected node). This project's choice: a clearing child may otherwise wait many
-  /// expansions behind its parent's re-selections.
-  bool check_new_children = true;
+  /// "when a node is found" with the path), rather than only once it wins a selection, as *ref*
+  /// does. Off (*ref*): a clearing child may wait expansions behind its parent's re-selections
+  /// (rooms-016, seed 1: 4.7 s, 1.9 s with the test), but the eager tests cost a pick plan per
+  /// child on type 0 and change the random draws after them: Four Blocks, seeds 1-10, median
+  /// 1.21 s -> 2.33 s (35 termination tests instead of 3 on seed 4).
+  bool check_new_children = false;
   /// Children kept per expanded object, best scores first (*ref* generate_subnode sample_count=3).
   int children_kept = 3;
   /// Weight of the soft positionDiff objective of a relocation (*ref* scale 1e1, ry.OT.sos).
