@@ -49,11 +49,12 @@ PlanningOutcome solve_in_blockage_rounds(const Scene& scene, HybridManipulation&
       phase_one.keep_stuck_carries(/*for_good=*/true);
       continue;
     }
-    const Blockage blocked{result.kind == Kind::AgentCannotReachGoalObject ? BlockedPath::AgentToGoalObject
+    Blockage blocked{result.kind == Kind::AgentCannotReachGoalObject ? BlockedPath::AgentToGoalObject
                            : result.kind == Kind::AgentCannotReachCarrySide
                                ? BlockedPath::AgentToCarrySide
                                : BlockedPath::GoalObjectToGoal,
                            result.avoid, result.sides};
+    blocked.phase_one_could_go_on = result.phase_one_could_go_on;
     spdlog::debug("{}: {}; obstacle removal round {}", planner, result.reason, round);
     if (const std::optional<ClearingFailure> failure = clear(state, blocked, round)) {
       if (failure->status == Status::Timeout) return not_solved(Status::Timeout, failure->reason);

@@ -214,3 +214,28 @@ TEST_CASE("an expired deadline stops Phase II and leaves the World as it found i
   for (int b = 0; b < world.body_count(); ++b)
     CHECK(world.body_position(b) == scene.initial_configuration().bodies[b]);
 }
+
+TEST_CASE("a stuck carry Phase I could go on without gets the smaller expansion budget",
+          "[phase2][search]") {
+  // Four Blocks' type-0 blockage, which the search clears with the full budget: handed over as
+  // a stuck carry (phase_one_could_go_on) with stuck_carry_expansions = 0, the search expands
+  // nothing and gives the carry back to Phase I.
+  const Scene scene = task("four-blocks");
+  SegmanParameters params;
+  params.phase2.stuck_carry_expansions = 0;
+  const ManipulationState start = ManipulationState::initial(scene);
+  const auto run = [&](bool could_go_on) {
+    World world(scene);
+    std::mt19937_64 rng(kSeed);
+    const Deadline deadline(kGenerousTimeout);
+    ObstacleRemoval removal(scene, world, params, rng, deadline);
+    Blockage blocked(BlockedPath::AgentToGoalObject);
+    blocked.phase_one_could_go_on = could_go_on;
+    return removal.run(start, blocked);
+  };
+  const ObstacleRemovalOutcome stuck = run(true);
+  CHECK(stuck.status == ObstacleRemovalOutcome::Status::Failed);
+  CHECK(stuck.expansions == 0);
+  CHECK(stuck.reason == "expansion limit (0) reached");
+  CHECK(run(false).status == ObstacleRemovalOutcome::Status::Cleared);
+}

@@ -40,6 +40,9 @@ struct Blockage {
   BlockedPath path;
   std::vector<RoundedBox> avoid;  ///< object-as-agent blockers (GoalObjectToGoal)
   std::vector<Vec2> sides;        ///< agent positions to reach (AgentToCarrySide)
+  /// A stuck carry Phase I handed over while it could still go on alone: the search gets
+  /// Phase2Parameters::stuck_carry_expansions, not max_expansions.
+  bool phase_one_could_go_on = false;
 };
 
 /// "type 0: agent cannot reach the goal object" / "type 1: ...", for logs and dumps.

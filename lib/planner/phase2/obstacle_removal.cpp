@@ -102,7 +102,9 @@ class ForwardSearch {
         selection_(query_, scene.movable_obstacle_indices(), start.configuration, params.phase2),
         reach_params_(reachability_parameters(params)),
         relocation_komo_(params.komo),
-        record_(record) {
+        record_(record),
+        max_expansions_(blocked.phase_one_could_go_on ? params.phase2.stuck_carry_expansions
+                                                      : params.phase2.max_expansions) {
     relocation_komo_.pick_and_place_retries = p2_.relocation_retries;
   }
 
@@ -165,6 +167,7 @@ class ForwardSearch {
   SearchRoundRecord& record_;
   std::vector<SearchTree> trees_;
   std::deque<SearchNode> nodes_;  ///< by id; a deque so that references survive new nodes
+  int max_expansions_;
 };
 
 ObstacleRemovalOutcome ForwardSearch::run() {
@@ -177,7 +180,7 @@ ObstacleRemovalOutcome ForwardSearch::run() {
     return finish(Status::Failed, "no obstacle subset clears the path when removed", nullptr);
   }
   int expansion = 0;
-  while (expansion < p2_.max_expansions) {
+  while (expansion < max_expansions_) {
     if (deadline_.expired()) return finish(Status::Timeout, "deadline expired in Phase II", nullptr);
     if (batch_due() && !selection_.exhausted()) add_batch();
     const std::optional<int> selected = select();
@@ -225,7 +228,7 @@ ObstacleRemovalOutcome ForwardSearch::run() {
     }
   }
   return finish(Status::Failed,
-                "expansion limit (" + std::to_string(p2_.max_expansions) + ") reached", nullptr);
+                "expansion limit (" + std::to_string(max_expansions_) + ") reached", nullptr);
 }
 
 bool ForwardSearch::clears_path(SearchNode& node) {

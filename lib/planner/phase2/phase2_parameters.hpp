@@ -37,6 +37,11 @@ struct Phase2Parameters {
   int subsets_per_batch = 2;
   /// Node expansions before Phase II gives up (*ref* remove_obstacle max_iter = 50).
   int max_expansions = 50;
+  /// ... for a stuck carry Phase I handed over while it could still go on alone (its own outer
+  /// iterations, new object paths). This project's choice: over the generated suite at seed 1,
+  /// carry-side rounds that cleared took 1, 2, 5, 13 and 36 expansions; one that failed took
+  /// 50 (21 s), and grid-032 spent 54 s in a failed one before Phase I solved it alone in 0.1 s.
+  int stuck_carry_expansions = 20;
   /// Test every new child for termination as soon as it is made (the paper: the search ends
   /// "when a node is found" with the path), rather than only once it wins a selection, as *ref*
   /// does. Off (*ref*): a clearing child may wait expansions behind its parent's re-selections
@@ -173,6 +178,7 @@ struct Phase2Parameters {
     };
     require(subsets_per_batch >= 1, "subsets_per_batch must be >= 1");
     require(max_expansions >= 0, "max_expansions must be >= 0");
+    require(stuck_carry_expansions >= 0, "stuck_carry_expansions must be >= 0");
     require(children_kept >= 1, "children_kept must be >= 1");
     require(tree_depth_threshold >= 1, "tree_depth_threshold must be >= 1");
     require(relocation_candidates >= 1, "relocation_candidates must be >= 1");
