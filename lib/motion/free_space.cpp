@@ -62,40 +62,38 @@ ObjectFreeSpace::ObjectFreeSpace(const World& world, int body, const Vec2& goal,
   goal_zone_ = !inflated_fits(goal_);
 }
 
+bool ObjectFreeSpace::near_own_zone(const Vec2& q, double reach) const {
+  return (start_zone_ && (q - start_).norm() < reach) || (goal_zone_ && (q - goal_).norm() < reach);
+}
+
 RoundedBox ObjectFreeSpace::footprint_at(const Vec2& q, double margin) const {
-  const bool in_own_zone = (start_zone_ && (q - start_).norm() < own_zone_radius_) ||
-                           (goal_zone_ && (q - goal_).norm() < own_zone_radius_);
-  RoundedBox box = grown(in_own_zone ? own_ : inflated_, margin);
+  RoundedBox box = grown(near_own_zone(q, own_zone_radius_) ? own_ : inflated_, margin);
   box.center += q;
   return box;
 }
 
+bool ObjectFreeSpace::box_is_free(const RoundedBox& box, double tolerance) const {
+  // The blockers are few plain boxes outside the World: an exact analytic test is cheaper and
+  // simpler than a second Box2D world built from a modified Scene copy.
+  for (const RoundedBox& blocker : blockers_)
+    if (rounded_box_distance(box, blocker) < -tolerance) return false;
+  return !world_.box_collides(box, ignore_, tolerance);
+}
+
 bool ObjectFreeSpace::is_free(const Vec2& q, double margin, double tolerance) const {
-  const auto box_is_free = [&](const RoundedBox& box) {
-    // The blockers are few plain boxes outside the World: an exact analytic test is cheaper and
-    // simpler than a second Box2D world built from a modified Scene copy.
-    for (const RoundedBox& blocker : blockers_)
-      if (rounded_box_distance(box, blocker) < -tolerance) return false;
-    return !world_.box_collides(box, ignore_, tolerance);
-  };
-  if (parts_.empty()) return box_is_free(footprint_at(q, margin));
+  if (parts_.empty()) return box_is_free(footprint_at(q, margin), tolerance);
   return std::all_of(parts_.begin(), parts_.end(), [&](const RoundedBox& part) {
     RoundedBox box = grown(part, margin);
     box.center += q;
-    return box_is_free(box);
+    return box_is_free(box, tolerance);
   });
 }
 
 bool ObjectFreeSpace::may_be_free_within(const Vec2& q, double radius, double tolerance) const {
   if (!parts_.empty()) return is_free(q, 0.0, tolerance + radius);
-  const double reach = own_zone_radius_ + radius;
-  const bool near_zone = (start_zone_ && (q - start_).norm() < reach) ||
-                         (goal_zone_ && (q - goal_).norm() < reach);
-  RoundedBox box = near_zone ? own_ : inflated_;
+  RoundedBox box = near_own_zone(q, own_zone_radius_ + radius) ? own_ : inflated_;
   box.center += q;
-  for (const RoundedBox& blocker : blockers_)
-    if (rounded_box_distance(box, blocker) < -(tolerance + radius)) return false;
-  return !world_.box_collides(box, ignore_, tolerance + radius);
+  return box_is_free(box, tolerance + radius);
 }
 
 double rounded_box_distance(const RoundedBox& a, const RoundedBox& b) {

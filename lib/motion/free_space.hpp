@@ -90,6 +90,12 @@ class ObjectFreeSpace final : public FreeSpace {
   int body() const { return body_; }
 
  private:
+  /// True when q is within `reach` of an end whose own-footprint zone applies.
+  bool near_own_zone(const Vec2& q, double reach) const;
+  /// `box` (world coordinates) penetrates no blocker and nothing of the World by more than
+  /// `tolerance`.
+  bool box_is_free(const RoundedBox& box, double tolerance) const;
+
   const World& world_;
   int body_;
   Vec2 start_, goal_;

@@ -161,6 +161,10 @@ PathDisproof lattice_disproves_path(const FreeSpace& space, const Vec2& start, c
     return Vec2(lower.x() + (n % (nx + 1)) * h.x(), lower.y() + (n / (nx + 1)) * h.y());
   };
   const int source = nearest(start), target = nearest(goal);
+  // The start's and the goal's nearest points are open by construction (the caller checked both
+  // ends): reaching the goal's is the answer, and not testing them spares a space whose bounds
+  // take no tolerance.
+  if (source == target) return result;
   // 0 unseen, 1 queued or expanded, 2 closed by the test.
   std::vector<std::uint8_t> state(static_cast<std::size_t>(points), 0);
   const auto open_point = [&](int n) {
@@ -171,15 +175,11 @@ PathDisproof lattice_disproves_path(const FreeSpace& space, const Vec2& start, c
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   const Vec2 target_position = position(target);
-  // The start's and the goal's nearest points are open by construction (the caller checked both
-  // ends): not testing them also spares a space whose bounds take no tolerance.
   state[static_cast<std::size_t>(source)] = 1;
-  state[static_cast<std::size_t>(target)] = 1;
   queue.push({(position(source) - target_position).norm(), source});
   while (!queue.empty()) {
     const int n = queue.top().second;
     queue.pop();
-    if (n == target) return result;
     if (parameters.stop && parameters.stop()) return result;
     const int ci = n % (nx + 1), cj = n / (nx + 1);
     for (int dj = -1; dj <= 1; ++dj)
@@ -187,11 +187,8 @@ PathDisproof lattice_disproves_path(const FreeSpace& space, const Vec2& start, c
         const int i = ci + di, j = cj + dj;
         if ((di == 0 && dj == 0) || i < 0 || j < 0 || i > nx || j > ny) continue;
         const int m = i + j * (nx + 1);
+        if (m == target) return result;
         std::uint8_t& s = state[static_cast<std::size_t>(m)];
-        if (m == target) {
-          queue.push({0.0, m});
-          continue;
-        }
         if (s != 0) continue;
         s = open_point(m) ? 1 : 2;
         if (s == 1) queue.push({(position(m) - target_position).norm(), m});
