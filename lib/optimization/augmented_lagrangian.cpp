@@ -33,6 +33,12 @@ class AugmentedLagrangian {
     lambda_.assign(static_cast<std::size_t>(terms.equality_count()), 0.0);
     kappa_.assign(static_cast<std::size_t>(terms.inequality_count()), 0.0);
     mu_ = params.al_initial_penalty;
+    // H_f is constant: its lower triangle, the same for both coordinates, once per run.
+    for (const Eigen::Triplet<double>& e : terms.cost_hessian_entries()) {
+      if (e.row() < e.col()) continue;
+      cost_triplets_.emplace_back(2 * e.row(), 2 * e.col(), e.value());
+      cost_triplets_.emplace_back(2 * e.row() + 1, 2 * e.col() + 1, e.value());
+    }
   }
 
   KOrderProgram::Outcome run(std::vector<Vec2>& trajectory) {
@@ -111,12 +117,7 @@ class AugmentedLagrangian {
     return l;
   }
 
-  double violation(const Point& p) const {
-    double worst = 0.0;
-    for (double h : p.h) worst = std::max(worst, std::abs(h));
-    for (double g : p.g) worst = std::max(worst, g);
-    return worst;
-  }
+  double violation(const Point& p) const { return largest_violation(p.h, p.g); }
 
   void update_multipliers(const Point& p) {
     for (std::size_t i = 0; i < p.h.size(); ++i) lambda_[i] += 2.0 * mu_ * p.h[i];
@@ -144,22 +145,7 @@ class AugmentedLagrangian {
   }
 
   void assemble(const Point& p) {
-    triplets_.clear();
-    // H_f: each residual |w r|^2 contributes 2 w^2 coef_a coef_b to both coordinates alike.
-    for (const Residual& r : terms_.residuals()) {
-      const double w2 = 2.0 * r.weight * r.weight;
-      for (int a = 0; a < r.count; ++a) {
-        if (terms_.variable(r.step[a]) < 0) continue;
-        for (int b = 0; b < r.count; ++b) {
-          if (terms_.variable(r.step[b]) < 0) continue;
-          const int i = index(r.step[a]);
-          const int j = index(r.step[b]);
-          if (i < j) continue;
-          triplets_.emplace_back(i, j, w2 * r.coef[a] * r.coef[b]);
-          triplets_.emplace_back(i + 1, j + 1, w2 * r.coef[a] * r.coef[b]);
-        }
-      }
-    }
+    triplets_ = cost_triplets_;
     for (int i = 0; i < n_; ++i) triplets_.emplace_back(i, i, damping_);
     for (const SparseRow& r : p.h_rows) add_row_outer_product(r, 2.0 * mu_);
     for (std::size_t j = 0; j < p.g_rows.size(); ++j) {
@@ -287,6 +273,7 @@ class AugmentedLagrangian {
   int evaluations_ = 0;
   Point trial_;
   std::vector<char> model_active_;  ///< the inequalities in the Newton model
+  std::vector<Eigen::Triplet<double>> cost_triplets_;  ///< H_f, lower triangle
   std::vector<Eigen::Triplet<double>> triplets_;
   Eigen::SparseMatrix<double> hessian_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;

@@ -68,9 +68,8 @@ double KOrderEvaluation::cost(const std::vector<Vec2>& x, std::vector<Vec2>* ste
   return total;
 }
 
-Eigen::MatrixXd KOrderEvaluation::cost_hessian() const {
-  const int n = variables_;
-  Eigen::MatrixXd hessian = Eigen::MatrixXd::Zero(n, n);
+std::vector<Eigen::Triplet<double>> KOrderEvaluation::cost_hessian_entries() const {
+  std::vector<Eigen::Triplet<double>> entries;
   for (const Residual& r : residuals_) {
     const double w2 = 2.0 * r.weight * r.weight;
     for (int i = 0; i < r.count; ++i) {
@@ -78,10 +77,16 @@ Eigen::MatrixXd KOrderEvaluation::cost_hessian() const {
       if (vi < 0) continue;
       for (int j = 0; j < r.count; ++j) {
         const int vj = variable(r.step[j]);
-        if (vj >= 0) hessian(vi, vj) += w2 * r.coef[i] * r.coef[j];
+        if (vj >= 0) entries.emplace_back(vi, vj, w2 * r.coef[i] * r.coef[j]);
       }
     }
   }
+  return entries;
+}
+
+Eigen::MatrixXd KOrderEvaluation::cost_hessian() const {
+  Eigen::MatrixXd hessian = Eigen::MatrixXd::Zero(variables_, variables_);
+  for (const Eigen::Triplet<double>& e : cost_hessian_entries()) hessian(e.row(), e.col()) += e.value();
   return hessian;
 }
 
@@ -132,15 +137,19 @@ void KOrderEvaluation::inequalities(const std::vector<Vec2>& x, double* values, 
   }
 }
 
-double KOrderEvaluation::violation(const std::vector<Vec2>& x) {
+double largest_violation(const std::vector<double>& h, const std::vector<double>& c) {
   double worst = 0.0;
-  std::vector<double> values(static_cast<std::size_t>(equality_count()));
-  equalities(x, values.data(), nullptr);
-  for (double h : values) worst = std::max(worst, std::abs(h));
-  values.resize(static_cast<std::size_t>(inequality_count()));
-  inequalities(x, values.data(), nullptr);
-  for (double c : values) worst = std::max(worst, c);
+  for (double value : h) worst = std::max(worst, std::abs(value));
+  for (double value : c) worst = std::max(worst, value);
   return worst;
+}
+
+double KOrderEvaluation::violation(const std::vector<Vec2>& x) {
+  std::vector<double> h(static_cast<std::size_t>(equality_count()));
+  equalities(x, h.data(), nullptr);
+  std::vector<double> c(static_cast<std::size_t>(inequality_count()));
+  inequalities(x, c.data(), nullptr);
+  return largest_violation(h, c);
 }
 
 }  // namespace segman

@@ -6,6 +6,8 @@
 
 #include "optimization/k_order_program.hpp"
 
+#include <Eigen/SparseCore>
+
 #include <vector>
 
 namespace segman {
@@ -36,6 +38,10 @@ struct Residual {
   void add(int step_index, double coefficient);
 };
 
+/// Largest violation of equality values h and inequality values c (feasible where c <= 0):
+/// max |h|, max(c, 0).
+double largest_violation(const std::vector<double>& h, const std::vector<double>& c);
+
 /// Not thread-safe (it owns a ClearanceModel). The program must outlive it.
 class KOrderEvaluation {
  public:
@@ -47,13 +53,15 @@ class KOrderEvaluation {
   int variable(int step) const { return step >= 1 && step <= variables_ ? step - 1 : -1; }
   int equality_count() const { return equality_count_; }
   int inequality_count() const { return static_cast<int>(active_.size()); }
-  const std::vector<Residual>& residuals() const { return residuals_; }
 
   /// The cost at `x`; with `step_gradient`, also d cost / d x_t for every t (size T + 1).
   double cost(const std::vector<Vec2>& x, std::vector<Vec2>* step_gradient) const;
   /// The constant cost Hessian over the free steps, the same for the x and the y coordinates
   /// (the residuals are linear and act on both alike): variables() x variables(), dense.
   Eigen::MatrixXd cost_hessian() const;
+  /// Its entries (free-step row, free-step column, value) residual by residual, both triangles;
+  /// entries of one pair are to be summed.
+  std::vector<Eigen::Triplet<double>> cost_hessian_entries() const;
 
   /// Touches (signed distance), then the hard positionDiffs (x, y): equality_count() values.
   void equalities(const std::vector<Vec2>& x, double* values, SparseRow* rows);
