@@ -63,6 +63,7 @@ PlanningOutcome SegmanPlanner::plan_once(const Scene& scene, std::uint64_t seed,
     spdlog::debug("segman: round {} cleared the path with {} relocations in {} expansions", round,
                   removal.relocations, removal.expansions);
     state = removal.state;  // the World is already in its configuration
+    if (removal.room_at_stuck_places) phase_one.forget_stuck_places();
     return std::nullopt;
   };
   PlanningOutcome outcome = solve_in_blockage_rounds(

@@ -79,6 +79,10 @@ class HybridManipulation {
   /// place would repeat the same search, but a stuck carry elsewhere is another blockage.
   /// `for_good`: never hand one over again (no obstacle removal round is left).
   void keep_stuck_carries(bool for_good = false);
+  /// The next run's first object path need not avoid the stuck places of the last blockage
+  /// handed over: the obstacle removal made room there (ObstacleRemovalOutcome::
+  /// room_at_stuck_places) instead of opening a route around them.
+  void forget_stuck_places() { avoid_.clear(); }
 
   /// Subgoals tried and reached so far, over every run().
   const SubgoalCounts& subgoal_counts() const { return counts_; }

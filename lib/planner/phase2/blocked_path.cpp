@@ -47,7 +47,20 @@ BlockedPathQuery::BlockedPathQuery(const World& world, const Blockage& blockage,
       sides_(blockage.sides),
       params_(params),
       reach_params_(reachability_parameters(params)),
-      goal_object_(world.scene().goal_object_index()) {}
+      goal_object_(world.scene().goal_object_index()) {
+  initially_crowding_ = bodies_crowding_stuck_places();
+}
+
+BodyMask BlockedPathQuery::bodies_crowding_stuck_places() const {
+  BodyMask crowding = 0;
+  const double room = params_.phase2.stuck_room_diameters * 2.0 * world_.scene().agent.radius;
+  for (const RoundedBox& place : avoid_)
+    for (const int body : world_.scene().movable_obstacle_indices())
+      if (world_.disc_body_distance(place.center, 0.5 * place.size.minCoeff(), body).distance <
+          room)
+        crowding |= body_bit(body);
+  return crowding;
+}
 
 PathResult BlockedPathQuery::path_with_removed(const Vec2& agent, const ObjectSet& removed,
                                                std::mt19937_64& rng,
@@ -69,6 +82,12 @@ PathResult BlockedPathQuery::path_with_removed(const Vec2& agent, const ObjectSe
   rrt.tries = params_.phase2.elimination_rrt_tries;
   rrt.seed = rng();
   rrt.stop = deadline.stop_condition();
+  PathResult path = plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt);
+  if (path.found || initially_crowding_ == 0 || (initially_crowding_ & ~passable) != 0)
+    return path;
+  // Every obstacle crowding a stuck place removed: the route through it may be followed now.
+  space.blockers.clear();
+  rrt.seed = rng();
   return plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt);
 }
 
@@ -88,15 +107,19 @@ PathResult BlockedPathQuery::path_to_a_side(const Vec2& agent, BodyMask passable
   return result;
 }
 
-bool BlockedPathQuery::is_clear(const Vec2& agent, std::mt19937_64& rng,
-                                const Deadline& deadline) const {
-  if (deadline.expired()) return false;
+PathClearance BlockedPathQuery::clearance(const Vec2& agent, std::mt19937_64& rng,
+                                          const Deadline& deadline) const {
+  const auto clear_if = [](bool found) {
+    return found ? PathClearance::Clear : PathClearance::Blocked;
+  };
+  if (deadline.expired()) return PathClearance::Blocked;
   if (path_ == BlockedPath::AgentToCarrySide)
-    return path_to_a_side(agent, 0, params_.phase2.termination_rrt_tries, rng, deadline).found;
+    return clear_if(
+        path_to_a_side(agent, 0, params_.phase2.termination_rrt_tries, rng, deadline).found);
   if (path_ == BlockedPath::AgentToGoalObject) {
-    return find_pick_plan_if_approachable(world_, agent, goal_object_, reach_params_, rng,
-                                          deadline)
-        .found;
+    return clear_if(find_pick_plan_if_approachable(world_, agent, goal_object_, reach_params_,
+                                                   rng, deadline)
+                        .found);
   }
   RrtParameters rrt = RrtParameters::object_path(0);
   rrt.tries = params_.phase2.termination_rrt_tries;
@@ -104,7 +127,15 @@ bool BlockedPathQuery::is_clear(const Vec2& agent, std::mt19937_64& rng,
   rrt.stop = deadline.stop_condition();
   ObjectSpaceOptions space;
   space.blockers = avoid_;
-  return plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt).found;
+  if (plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt).found)
+    return PathClearance::Clear;
+  if (initially_crowding_ == 0 || bodies_crowding_stuck_places() != 0)
+    return PathClearance::Blocked;
+  space.blockers.clear();
+  rrt.seed = rng();
+  return plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt).found
+             ? PathClearance::RoomAtStuckPlaces
+             : PathClearance::Blocked;
 }
 
 }  // namespace segman

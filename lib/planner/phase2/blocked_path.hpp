@@ -45,6 +45,16 @@ struct Blockage {
   bool phase_one_could_go_on = false;
 };
 
+/// How a configuration has the blocked path (BlockedPathQuery::clearance).
+enum class PathClearance {
+  Blocked,
+  Clear,  ///< the path exists (type 1: avoiding the stuck places)
+  /// Type 1 only: no object path avoids the stuck places, but no movable obstacle crowds them any
+  /// more, and an object path through them exists: the obstacles that kept the agent from
+  /// following the object there have been moved away (Phase2Parameters::stuck_room_diameters).
+  RoomAtStuckPlaces,
+};
+
 /// "type 0: agent cannot reach the goal object" / "type 1: ...", for logs and dumps.
 const char* to_string(BlockedPath path);
 /// The paper's number of the blockage: 0 or 1.
@@ -54,6 +64,8 @@ int blockage_type(BlockedPath path);
 /// World in the configuration asked about). Every random choice comes from the caller's rng.
 class BlockedPathQuery {
  public:
+  /// The World must be in the configuration Phase I handed over (the crowding of the stuck
+  /// places is taken from it).
   BlockedPathQuery(const World& world, const Blockage& blockage, const SegmanParameters& params);
 
   BlockedPath path() const { return path_; }
@@ -65,7 +77,9 @@ class BlockedPathQuery {
   ///           ending at its centre (*ref* find_collision_pairs sets the goal object's contact
   ///           off and plans to its centre; here the disc may also not fit at the centre);
   ///           for a carry side, an agent path to one of the sides.
-  ///   type 1: an object-as-agent path of the goal object to the goal, avoiding avoid().
+  ///   type 1: an object-as-agent path of the goal object to the goal, avoiding avoid(); or,
+  ///           when `removed` holds every movable obstacle that crowded a stuck place at the
+  ///           start, one through the stuck places (room made there, see PathClearance).
   /// Bi-RRT with Phase2Parameters::elimination_rrt_tries restarts, stopped (no path) when
   /// `deadline` expires.
   PathResult path_with_removed(const Vec2& agent, const ObjectSet& removed, std::mt19937_64& rng,
@@ -75,12 +89,25 @@ class BlockedPathQuery {
   PathResult path_to_a_side(const Vec2& agent, BodyMask passable, int tries,
                             std::mt19937_64& rng, const Deadline& deadline) const;
 
-  /// Termination: the blocked path exists in the current configuration.
+  /// Termination: whether the blocked path exists in the current configuration.
   ///   type 0: a pick plan for the goal object (find_pick_plan_if_approachable with
   ///           reach_grasp_trials grasps of reach_rrt_tries Bi-RRT restarts); for a carry side,
   ///           an agent path to one of the sides (termination_rrt_tries restarts);
-  ///   type 1: an object path to the goal avoiding avoid() (termination_rrt_tries restarts).
-  bool is_clear(const Vec2& agent, std::mt19937_64& rng, const Deadline& deadline) const;
+  ///   type 1: an object path to the goal avoiding avoid() (termination_rrt_tries restarts);
+  ///           failing that, RoomAtStuckPlaces if stuck places were crowded at the start, none
+  ///           is now, and an object path through them exists.
+  PathClearance clearance(const Vec2& agent, std::mt19937_64& rng, const Deadline& deadline) const;
+  bool is_clear(const Vec2& agent, std::mt19937_64& rng, const Deadline& deadline) const {
+    return clearance(agent, rng, deadline) != PathClearance::Blocked;
+  }
+
+  /// The movable obstacles closer to a stuck place than Phase2Parameters::stuck_room_diameters
+  /// agent diameters, in the World's current configuration (the place taken as the disc
+  /// inscribed in its blocker): between such an obstacle and the goal object stuck there, the
+  /// agent cannot pass to get round the object.
+  BodyMask bodies_crowding_stuck_places() const;
+  /// Those of the configuration the query was made in.
+  BodyMask initially_crowding() const { return initially_crowding_; }
 
  private:
   const World& world_;
@@ -88,6 +115,7 @@ class BlockedPathQuery {
   std::vector<RoundedBox> avoid_;
   std::vector<Vec2> sides_;
   const SegmanParameters& params_;
+  BodyMask initially_crowding_ = 0;
   SegmanParameters reach_params_;  ///< reachability_parameters(params_)
   int goal_object_;
 };

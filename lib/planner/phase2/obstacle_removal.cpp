@@ -59,6 +59,7 @@ struct SearchNode {
   std::vector<std::optional<Reach>> reach;  ///< per object of o_set, computed on demand
   bool open = true;      ///< still selectable (not dropped)
   bool checked = false;  ///< termination already tested in this configuration
+  PathClearance clearance = PathClearance::Blocked;  ///< the test's answer
   std::string status = "open";
   double score = 0.0;          ///< at the last selection
   double subset_weight = 0.0;  ///< S_o at the last selection
@@ -236,17 +237,18 @@ bool ForwardSearch::clears_path(SearchNode& node) {
   node.checked = true;
   if (node.depth == 0) return false;
   world_.set_configuration(node.state.configuration);
-  bool clear = false;
   {
     ScopedTimer timer(record_.effort.termination_s);
     ++record_.effort.termination_checks;
-    clear = query_.is_clear(node.state.configuration.agent, rng_, deadline_);
+    node.clearance = query_.clearance(node.state.configuration.agent, rng_, deadline_);
   }
-  if (clear) {
-    spdlog::debug("phase II: node {} clears the path ({} PnP)", node.id,
-                  node.state.plan.pnp_count() - start_.plan.pnp_count());
-  }
-  return clear;
+  if (node.clearance == PathClearance::Blocked) return false;
+  spdlog::debug("phase II: node {} clears the path{} ({} PnP)", node.id,
+                node.clearance == PathClearance::RoomAtStuckPlaces
+                    ? " through the stuck places, no obstacle crowding them"
+                    : "",
+                node.state.plan.pnp_count() - start_.plan.pnp_count());
+  return true;
 }
 
 ObstacleRemovalOutcome ForwardSearch::finish(Status status, std::string reason,
@@ -259,6 +261,7 @@ ObstacleRemovalOutcome ForwardSearch::finish(Status status, std::string reason,
     nodes_[solution->id].status = "solution";
     outcome.state = solution->state;
     outcome.relocations = solution->state.plan.pnp_count() - start_.plan.pnp_count();
+    outcome.room_at_stuck_places = solution->clearance == PathClearance::RoomAtStuckPlaces;
     record_.solution_node = solution->id;
   } else {
     outcome.state = start_;
@@ -412,10 +415,16 @@ NodeStats ForwardSearch::stats(const SearchNode& node) const {
   s.object_set_size = static_cast<int>(tree.subset.size());
   s.visits = node.visits;
   s.configuration_score = node.configuration_score;
+  // The reference multiplier counts the objects a relocation of o_set left reachable besides
+  // the one moved. A node that set the goal object aside has moved none of o_set yet: it counts
+  // as a root (multiplier 1), or it would outrank, by the objects it made reachable, every
+  // child that then relocates one of them, and be re-selected instead of them.
+  const bool moved_one_of_subset =
+      std::find(tree.subset.begin(), tree.subset.end(), node.moved_object) != tree.subset.end();
   for (std::size_t k = 0; k < tree.subset.size(); ++k) {
     if (!node.reach[k] || !node.reach[k]->reachable) continue;
     ++s.reachable_objects;
-    if (node.moved_object >= 0 && tree.subset[k] != node.moved_object) ++s.reachable_other_objects;
+    if (moved_one_of_subset && tree.subset[k] != node.moved_object) ++s.reachable_other_objects;
   }
   s.cluster_ratio = selection_.scores().cluster_ratio(tree.survivor);
   s.subset_weight = selection_.scores().weight(tree.survivor);

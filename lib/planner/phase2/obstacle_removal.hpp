@@ -48,6 +48,9 @@ struct ObstacleRemovalOutcome {
   std::string reason;  ///< why not cleared
   int expansions = 0;
   int relocations = 0;  ///< pick-and-places added to `start` (Cleared only)
+  /// Cleared by making room at the blockage's stuck places rather than by opening a route
+  /// around them (PathClearance::RoomAtStuckPlaces): Phase I need not avoid them any more.
+  bool room_at_stuck_places = false;
 };
 
 class ObstacleRemoval {

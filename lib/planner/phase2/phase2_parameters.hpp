@@ -42,6 +42,14 @@ struct Phase2Parameters {
   /// carry-side rounds that cleared took 1, 2, 5, 13 and 36 expansions; one that failed took
   /// 50 (21 s), and grid-032 spent 54 s in a failed one before Phase I solved it alone in 0.1 s.
   int stuck_carry_expansions = 20;
+  /// A type-1 blockage handed over with stuck places (Blockage::avoid) is also cleared by making
+  /// room there: a movable obstacle closer to a stuck place than this many agent diameters
+  /// crowds it (the agent cannot pass between the two to get round the goal object), and once
+  /// every such obstacle is moved away, an object path through the stuck places counts
+  /// (PathClearance::RoomAtStuckPlaces). Where the stuck place is the only way on (the exit of
+  /// the one doorway), no route avoids it and only the room can clear it. This project's
+  /// choice: one diameter, the agent's own width.
+  double stuck_room_diameters = 1.0;
   /// Test every new child for termination as soon as it is made (the paper: the search ends
   /// "when a node is found" with the path), rather than only once it wins a selection, as *ref*
   /// does. Off (*ref*): a clearing child may wait expansions behind its parent's re-selections
@@ -179,6 +187,7 @@ struct Phase2Parameters {
     require(subsets_per_batch >= 1, "subsets_per_batch must be >= 1");
     require(max_expansions >= 0, "max_expansions must be >= 0");
     require(stuck_carry_expansions >= 0, "stuck_carry_expansions must be >= 0");
+    require(stuck_room_diameters >= 0.0, "stuck_room_diameters must be >= 0");
     require(children_kept >= 1, "children_kept must be >= 1");
     require(tree_depth_threshold >= 1, "tree_depth_threshold must be >= 1");
     require(relocation_candidates >= 1, "relocation_candidates must be >= 1");
