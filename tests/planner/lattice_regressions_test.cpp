@@ -82,3 +82,24 @@ TEST_CASE("a carry that plugs the way home with the object: the agent pushes it 
                                       ".#.O.#...##.."};
   require_solved_moving_a_box("object-plugs-the-way-home", rows, {1, 2, 3});
 }
+
+TEST_CASE("stuck at the exit of the only doorway, a box above: Phase II makes room there",
+          "[planner][segman][lattice]") {
+  // The generated rooms-019 (drawn below). The goal object goes up through the one doorway into
+  // the goal's room, two boxes out of its way first; at the exit it gets stuck, because the box
+  // right above leaves the agent no way round it. No route avoids the exit, so Phase II found no
+  // subset to move, or re-selected the node that set the goal object aside instead of its
+  // children that moved the box, and every restart repeated that until the deadline
+  // (BlockedPathQuery: PathClearance::RoomAtStuckPlaces).
+  //   ..##.#.......
+  //   .....B.BG....
+  //   ...#......#..
+  //   #####B#######
+  //   ...#.BO..A...
+  //   ...#.........      (and two more rooms below)
+  const Scene scene = test::task("generated/rooms-019");
+  for (const std::uint64_t seed : {1, 2}) {
+    SegmanPlanner planner;
+    CHECK(test::obstacle_transfers(test::solved_plan(planner, scene, seed), scene) >= 1);
+  }
+}

@@ -147,3 +147,47 @@ TEST_CASE("a box just inside a doorway is picked from the doorway, its one reach
     CHECK((pick.agent_path.back() - doorway).norm() < 0.1);
   }
 }
+
+TEST_CASE("a stuck place a box crowds is cleared by moving the box away, not by a route around it",
+          "[phase2][search][lattice]") {
+  // The goal object must go up through the one doorway; Phase I got it stuck at the doorway's
+  // exit, where the box right above left the agent no way round it. The 0.2 m blocker at the exit
+  // (-0.15, 0) seals the doorway (walls at x = -0.3 and 0 up to y = -0.15), so no object path
+  // avoids it. The box's bottom face (y = 0.21) is 0.11 m from the disc inscribed in the blocker
+  // (radius 0.1), closer than the agent's diameter (0.27): it crowds the stuck place.
+  const Scene scene = test::lattice_scene("crowded-stuck-place", {"......",
+                                                                  "..B..G",
+                                                                  "......",
+                                                                  "##.###",
+                                                                  "A.O..."});
+  World world(scene);
+  const int box = scene.body_index(scene.movable_obstacles.front());
+  REQUIRE((world.body_position(box) - Vec2(-0.15, 0.3)).norm() < 1e-9);
+  const SegmanParameters params;
+  const std::vector<RoundedBox> stuck{RoundedBox{Vec2(-0.15, 0.0), Vec2(0.2, 0.2), 0.0}};
+  const BlockedPathQuery query(world, Blockage(BlockedPath::GoalObjectToGoal, stuck), params);
+  CHECK(query.initially_crowding() == body_bit(box));
+  std::mt19937_64 rng(3);
+  const Vec2 agent = scene.agent.position;
+  const Deadline none(0.0);
+  // Elimination: nothing removed, the doorway stays sealed; the crowding box removed, the route
+  // through the stuck place counts.
+  CHECK_FALSE(query.path_with_removed(agent, {}, rng, none).found);
+  CHECK(query.path_with_removed(agent, {box}, rng, none).found);
+  CHECK(query.clearance(agent, rng, none) == PathClearance::Blocked);
+  // One cell to the right, the box still crowds it (0.21 m along both axes from the blocker's
+  // centre: 0.30 - 0.1 = 0.20 m < 0.27 m).
+  world.set_body_position(box, Vec2(0.15, 0.3));
+  CHECK(query.bodies_crowding_stuck_places() == body_bit(box));
+  CHECK(query.clearance(agent, rng, none) == PathClearance::Blocked);
+  // In the top-left corner (0.62 m away) it leaves room: cleared through the stuck place.
+  world.set_body_position(box, Vec2(-0.75, 0.6));
+  CHECK(query.bodies_crowding_stuck_places() == 0);
+  CHECK(query.clearance(agent, rng, none) == PathClearance::RoomAtStuckPlaces);
+
+  // A stuck place no obstacle crowds keeps the old rule: only a route around it clears.
+  const BlockedPathQuery uncrowded(world, Blockage(BlockedPath::GoalObjectToGoal, stuck), params);
+  CHECK(uncrowded.initially_crowding() == 0);
+  CHECK_FALSE(uncrowded.path_with_removed(agent, {box}, rng, none).found);
+  CHECK(uncrowded.clearance(agent, rng, none) == PathClearance::Blocked);
+}
