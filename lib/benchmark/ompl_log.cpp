@@ -92,29 +92,27 @@ std::string number(double value, const char* format) {
 /// The value of each property of ompl_run_properties() for one run, in that order.
 std::vector<std::string> run_values(const OmplRun& run) {
   const RunRecord& r = run.record;
-  const auto& p = r.profile;
-  const auto seconds = [&p](double RunProfile::*clock) {
-    return p ? number((*p).*clock, "{:.6f}") : "";
-  };
-  return {number(r.time_s, "{:.6f}"),
-          r.status == RunStatus::Solved ? "1" : "0",
-          std::to_string(static_cast<int>(r.status)),
-          r.pnp ? std::to_string(*r.pnp) : "",
-          number(r.peak_rss_mib, "{:.1f}"),
-          run.solution_length_m ? number(*run.solution_length_m, "{:.4f}") : "",
-          number(r.wall_s, "{:.6f}"),
-          std::to_string(r.run.seed),
-          std::to_string(r.run.repeat),
-          r.object_path_m ? number(*r.object_path_m, "{:.4f}") : "",
-          r.obstacle_path_m ? number(*r.obstacle_path_m, "{:.4f}") : "",
-          r.agent_path_ratio ? number(*r.agent_path_ratio, "{:.4f}") : "",
-          r.shortening_s ? number(*r.shortening_s, "{:.6f}") : "",
-          seconds(&RunProfile::optimizer_s),
-          seconds(&RunProfile::rrt_s),
-          seconds(&RunProfile::validation_s),
-          seconds(&RunProfile::validator_s),
-          p ? std::to_string(p->solver_runs) : "",
-          p ? std::to_string(p->feasible_solver_runs) : ""};
+  std::vector<std::string> values{
+      number(r.time_s, "{:.6f}"),
+      r.status == RunStatus::Solved ? "1" : "0",
+      std::to_string(static_cast<int>(r.status)),
+      r.pnp ? std::to_string(*r.pnp) : "",
+      number(r.peak_rss_mib, "{:.1f}"),
+      run.solution_length_m ? number(*run.solution_length_m, "{:.4f}") : "",
+      number(r.wall_s, "{:.6f}"),
+      std::to_string(r.run.seed),
+      std::to_string(r.run.repeat),
+      r.object_path_m ? number(*r.object_path_m, "{:.4f}") : "",
+      r.obstacle_path_m ? number(*r.obstacle_path_m, "{:.4f}") : "",
+      r.agent_path_ratio ? number(*r.agent_path_ratio, "{:.4f}") : "",
+      r.shortening_s ? number(*r.shortening_s, "{:.6f}") : ""};
+  for (const RunProfileField& field : run_profile_fields()) {
+    const auto& p = r.profile;
+    if (!p) values.emplace_back();
+    else if (field.clock) values.push_back(number((*p).*field.clock, "{:.6f}"));
+    else values.push_back(std::to_string((*p).*field.count));
+  }
+  return values;
 }
 
 /// The "common properties" of a planner: how its runs were made, the same in every log.
@@ -176,11 +174,14 @@ const std::vector<OmplRunProperty>& ompl_run_properties() {
       {"pnp", "INTEGER"},       {"memory", "REAL"},           {"solution length", "REAL"},
       {"wall time", "REAL"},    {"seed", "INTEGER"},          {"repeat", "INTEGER"},
       {"object path length", "REAL"},  {"obstacle path length", "REAL"},
-      {"path length ratio", "REAL"},   {"simplification time", "REAL"},
-      {"optimizer time", "REAL"},      {"rrt time", "REAL"},
-      {"validation time", "REAL"},     {"validator time", "REAL"},
-      {"solver runs", "INTEGER"},      {"feasible solver runs", "INTEGER"}};
-  return properties;
+      {"path length ratio", "REAL"},   {"simplification time", "REAL"}};
+  static const std::vector<OmplRunProperty> with_profile = [] {
+    std::vector<OmplRunProperty> all = properties;
+    for (const RunProfileField& field : run_profile_fields())
+      all.push_back({field.ompl_property, field.clock ? "REAL" : "INTEGER"});
+    return all;
+  }();
+  return with_profile;
 }
 
 std::string ompl_log_text(const std::string& experiment, const std::vector<OmplRun>& runs,

@@ -12,12 +12,15 @@
 namespace segman::benchmark {
 
 const std::vector<std::string>& runs_csv_columns() {
-  static const std::vector<std::string> columns{
-      "task",   "paper_name", "category",     "planner",   "repeat", "seed", "status",
-      "time_s", "wall_s",     "pnp",          "peak_rss_mib", "plan_file", "reason",
-      "agent_path_m", "object_path_m", "obstacle_path_m", "agent_path_bound_m", "agent_path_ratio",
-      "shortening_s", "optimizer_s", "rrt_s", "validation_s", "validator_s", "solver_runs",
-      "feasible_solver_runs"};
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c{
+        "task",   "paper_name", "category",     "planner",   "repeat", "seed", "status",
+        "time_s", "wall_s",     "pnp",          "peak_rss_mib", "plan_file", "reason",
+        "agent_path_m", "object_path_m", "obstacle_path_m", "agent_path_bound_m",
+        "agent_path_ratio", "shortening_s"};
+    for (const RunProfileField& field : run_profile_fields()) c.emplace_back(field.column);
+    return c;
+  }();
   return columns;
 }
 
@@ -27,10 +30,11 @@ namespace {
 bool optional_column(const std::string& column) {
   static const std::vector<std::string> added{"agent_path_m", "object_path_m", "obstacle_path_m",
                                               "agent_path_bound_m", "agent_path_ratio",
-                                              "shortening_s", "optimizer_s", "rrt_s",
-                                              "validation_s", "validator_s", "solver_runs",
-                                              "feasible_solver_runs"};
-  return std::find(added.begin(), added.end(), column) != added.end();
+                                              "shortening_s"};
+  const auto fields = run_profile_fields();
+  return std::find(added.begin(), added.end(), column) != added.end() ||
+         std::any_of(fields.begin(), fields.end(),
+                     [&](const RunProfileField& field) { return column == field.column; });
 }
 
 }  // namespace
@@ -91,10 +95,13 @@ std::string optional_number(const std::optional<double>& value) {
 
 /// The time-breakdown columns of a run, empty when it has none.
 std::vector<std::string> profile_fields(const std::optional<RunProfile>& p) {
-  if (!p) return std::vector<std::string>(6);
-  return {fmt::format("{:.6f}", p->optimizer_s), fmt::format("{:.6f}", p->rrt_s),
-          fmt::format("{:.6f}", p->validation_s), fmt::format("{:.6f}", p->validator_s),
-          std::to_string(p->solver_runs), std::to_string(p->feasible_solver_runs)};
+  std::vector<std::string> out;
+  for (const RunProfileField& field : run_profile_fields()) {
+    if (!p) out.emplace_back();
+    else if (field.clock) out.push_back(fmt::format("{:.6f}", (*p).*field.clock));
+    else out.push_back(std::to_string((*p).*field.count));
+  }
+  return out;
 }
 
 }  // namespace
@@ -147,15 +154,13 @@ RunsCsvContents read_runs_csv(const std::filesystem::path& path) {
     r.agent_path_bound_m = field.optional_real(row, "agent_path_bound_m");
     r.agent_path_ratio = field.optional_real(row, "agent_path_ratio");
     r.shortening_s = field.optional_real(row, "shortening_s");
-    // The six are written together: a run with optimizer_s has them all.
-    if (field.optional_real(row, "optimizer_s")) {
+    // The profile's fields are written together: a run with the first has them all.
+    if (field.optional_real(row, run_profile_fields().front().column)) {
       RunProfile p;
-      p.optimizer_s = field.real(row, "optimizer_s");
-      p.rrt_s = field.real(row, "rrt_s");
-      p.validation_s = field.real(row, "validation_s");
-      p.validator_s = field.real(row, "validator_s");
-      p.solver_runs = field.integer<int>(row, "solver_runs");
-      p.feasible_solver_runs = field.integer<int>(row, "feasible_solver_runs");
+      for (const RunProfileField& column : run_profile_fields()) {
+        if (column.clock) p.*column.clock = field.real(row, column.column);
+        else p.*column.count = field.integer<int>(row, column.column);
+      }
       r.profile = p;
     }
     contents.records.push_back(std::move(r));

@@ -135,12 +135,10 @@ void save_run_report(const SingleRunResult& result, const std::filesystem::path&
   j["pnp"] = result.pnp ? nlohmann::json(*result.pnp) : nlohmann::json(nullptr);
   j["shortening_s"] = result.shortening_s;
   if (const auto& p = result.profile) {
-    j["optimizer_s"] = p->optimizer_s;
-    j["rrt_s"] = p->rrt_s;
-    j["validation_s"] = p->validation_s;
-    j["validator_s"] = p->validator_s;
-    j["solver_runs"] = p->solver_runs;
-    j["feasible_solver_runs"] = p->feasible_solver_runs;
+    for (const RunProfileField& field : run_profile_fields()) {
+      if (field.clock) j[field.column] = (*p).*field.clock;
+      else j[field.column] = (*p).*field.count;
+    }
   }
   write_file_atomically(file, j.dump() + "\n");
 }
@@ -158,14 +156,12 @@ SingleRunResult load_run_report(const std::filesystem::path& file) {
     result.planning_time_s = j.at("planning_time_s").get<double>();
     if (!j.at("pnp").is_null()) result.pnp = j.at("pnp").get<int>();
     result.shortening_s = j.value("shortening_s", 0.0);
-    if (j.contains("optimizer_s")) {
+    if (j.contains(run_profile_fields().front().column)) {  // written together, or not at all
       RunProfile p;
-      p.optimizer_s = j.at("optimizer_s").get<double>();
-      p.rrt_s = j.at("rrt_s").get<double>();
-      p.validation_s = j.at("validation_s").get<double>();
-      p.validator_s = j.at("validator_s").get<double>();
-      p.solver_runs = j.at("solver_runs").get<int>();
-      p.feasible_solver_runs = j.at("feasible_solver_runs").get<int>();
+      for (const RunProfileField& field : run_profile_fields()) {
+        if (field.clock) p.*field.clock = j.at(field.column).get<double>();
+        else p.*field.count = j.at(field.column).get<int>();
+      }
       result.profile = p;
     }
   } catch (const nlohmann::json::exception& e) {

@@ -7,6 +7,7 @@
 // a run holds exactly that run's figures, with nothing passed through the planners' interfaces.
 #pragma once
 
+#include <array>
 #include <chrono>
 
 namespace segman {
@@ -29,6 +30,26 @@ struct RunProfile {
   int solver_runs = 0;
   int feasible_solver_runs = 0;
 };
+
+/// One field of RunProfile as the run report, runs.csv (`column`) and the OMPL benchmark logs
+/// (`ompl_property`) name it: every writer and reader goes through run_profile_fields(), so a
+/// field added to RunProfile is added in one place.
+struct RunProfileField {
+  const char* column;
+  const char* ompl_property;
+  double RunProfile::*clock = nullptr;  ///< a clock (seconds), or
+  int RunProfile::*count = nullptr;     ///< a counter
+};
+/// The fields in their column order.
+inline constexpr std::array<RunProfileField, 6> run_profile_fields() {
+  return {{{"optimizer_s", "optimizer time", &RunProfile::optimizer_s, nullptr},
+           {"rrt_s", "rrt time", &RunProfile::rrt_s, nullptr},
+           {"validation_s", "validation time", &RunProfile::validation_s, nullptr},
+           {"validator_s", "validator time", &RunProfile::validator_s, nullptr},
+           {"solver_runs", "solver runs", nullptr, &RunProfile::solver_runs},
+           {"feasible_solver_runs", "feasible solver runs", nullptr,
+            &RunProfile::feasible_solver_runs}}};
+}
 
 /// The calling thread's profile.
 RunProfile& run_profile();
