@@ -36,9 +36,8 @@ HybridManipulation::HybridManipulation(const Scene& scene, World& world,
       goal_object_(scene.goal_object_index()) {}
 
 void HybridManipulation::keep_stuck_carries(bool for_good) {
-  hand_over_stuck_carries_ = false;
   stuck_carries_kept_for_good_ = stuck_carries_kept_for_good_ || for_good;
-  kept_stuck_carries_at_ = world_.body_position(goal_object_);
+  stuck_carries_kept_at_ = world_.body_position(goal_object_);
   avoid_.clear();
 }
 
@@ -51,12 +50,12 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
   int stalled = 0;
   for (int iteration = 0; iteration < params_.max_outer_iterations; ++iteration) {
     if (deadline_.expired()) return {Kind::Timeout, "deadline expired in Phase I"};
-    if (!hand_over_stuck_carries_ && !stuck_carries_kept_for_good_ &&
-        (world_.body_position(goal_object_) - kept_stuck_carries_at_).norm() >
+    if (stuck_carries_kept_at_ && !stuck_carries_kept_for_good_ &&
+        (world_.body_position(goal_object_) - *stuck_carries_kept_at_).norm() >
             params_.hand_over_again_diameters * 2.0 * scene_.agent.radius) {
       spdlog::debug("phase I: the goal object left the place of the last uncleared blockage; "
                     "stuck carries are handed over again");
-      hand_over_stuck_carries_ = true;
+      stuck_carries_kept_at_.reset();
     }
     // 1. Pick plan (IV-A.1).
     const PickPlan pick = find_pick_plan(world_, state.configuration.agent, goal_object_, 0,
@@ -96,7 +95,7 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
         case Following::NoPath:
           if (attempt == first_attempt && blockers.empty())
             return {Kind::NoObjectPath, "no object path from the goal object to the goal"};
-          if (hand_over_stuck_carries_ && !scene_.movable_obstacles.empty()) {
+          if (!stuck_carries_kept_at_ && !scene_.movable_obstacles.empty()) {
             // The stuck places closed every route: moving obstacles may open another.
             avoid_ = blockers;
             return {Kind::NoObjectPath,
@@ -108,7 +107,7 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
         case Following::Stuck:
           // Stuck at the finest level: if only movable obstacles keep the agent from the side
           // the carry must be made from, that is a blockage for the obstacle removal.
-          if (level == levels - 1 && hand_over_stuck_carries_) {
+          if (level == levels - 1 && !stuck_carries_kept_at_) {
             std::vector<Vec2> sides = sides_only_obstacles_keep_from(state);
             if (!sides.empty())
               return {Kind::AgentCannotReachCarrySide,

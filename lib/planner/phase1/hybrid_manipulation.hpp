@@ -156,10 +156,12 @@ class HybridManipulation {
   Vec2 stuck_incoming_ = Vec2::Zero();
   Vec2 home_ = Vec2::Zero();         ///< the agent's position when run() started
   /// The stuck places of the last blockage handed over: the next run's first object path avoids
-  /// them, since the obstacle removal opened a route that does.
+  /// them, since the obstacle removal opened a route that does (unless it made room there
+  /// instead: forget_stuck_places).
   std::vector<RoundedBox> avoid_;
-  bool hand_over_stuck_carries_ = true;
-  Vec2 kept_stuck_carries_at_ = Vec2::Zero();  ///< the goal object when they were last kept
+  /// Where the goal object was when stuck carries were last kept (keep_stuck_carries); empty
+  /// while they are handed over as blockages.
+  std::optional<Vec2> stuck_carries_kept_at_;
   bool stuck_carries_kept_for_good_ = false;
   std::optional<ReachabilityGrid> grid_;
   std::vector<Vec2> grid_bodies_;    ///< the body positions grid_ was built for
