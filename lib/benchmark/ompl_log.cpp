@@ -106,12 +106,7 @@ std::vector<std::string> run_values(const OmplRun& run) {
       r.obstacle_path_m ? number(*r.obstacle_path_m, "{:.4f}") : "",
       r.agent_path_ratio ? number(*r.agent_path_ratio, "{:.4f}") : "",
       r.shortening_s ? number(*r.shortening_s, "{:.6f}") : ""};
-  for (const RunProfileField& field : run_profile_fields()) {
-    const auto& p = r.profile;
-    if (!p) values.emplace_back();
-    else if (field.clock) values.push_back(number((*p).*field.clock, "{:.6f}"));
-    else values.push_back(std::to_string((*p).*field.count));
-  }
+  for (std::string& text : run_profile_texts(r.profile)) values.push_back(std::move(text));
   return values;
 }
 

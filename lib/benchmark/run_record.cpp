@@ -93,8 +93,9 @@ std::string optional_number(const std::optional<double>& value) {
   return value ? fmt::format("{:.4f}", *value) : "";
 }
 
-/// The time-breakdown columns of a run, empty when it has none.
-std::vector<std::string> profile_fields(const std::optional<RunProfile>& p) {
+}  // namespace
+
+std::vector<std::string> run_profile_texts(const std::optional<RunProfile>& p) {
   std::vector<std::string> out;
   for (const RunProfileField& field : run_profile_fields()) {
     if (!p) out.emplace_back();
@@ -103,8 +104,6 @@ std::vector<std::string> profile_fields(const std::optional<RunProfile>& p) {
   }
   return out;
 }
-
-}  // namespace
 
 std::string runs_csv_line(const RunRecord& r) {
   std::vector<std::string> fields{
@@ -116,7 +115,7 @@ std::string runs_csv_line(const RunRecord& r) {
       optional_number(r.obstacle_path_m), optional_number(r.agent_path_bound_m),
       optional_number(r.agent_path_ratio),
       r.shortening_s ? fmt::format("{:.6f}", *r.shortening_s) : ""};
-  for (auto& f : profile_fields(r.profile)) fields.push_back(std::move(f));
+  for (auto& f : run_profile_texts(r.profile)) fields.push_back(std::move(f));
   return csv_line(fields);
 }
 

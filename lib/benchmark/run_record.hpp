@@ -58,6 +58,10 @@ struct RunRecord {
   std::optional<RunProfile> profile;
 };
 
+/// The time-breakdown fields of a run as text, in run_profile_fields() order (clocks to the
+/// microsecond): runs.csv's columns and the OMPL logs' values; empty strings when it has none.
+std::vector<std::string> run_profile_texts(const std::optional<RunProfile>& profile);
+
 /// The header line of runs.csv.
 const std::vector<std::string>& runs_csv_columns();
 /// The CSV line of `record` (reason flattened to one line).

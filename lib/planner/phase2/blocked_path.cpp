@@ -54,8 +54,9 @@ BlockedPathQuery::BlockedPathQuery(const World& world, const Blockage& blockage,
 BodyMask BlockedPathQuery::bodies_crowding_stuck_places() const {
   BodyMask crowding = 0;
   const double room = params_.phase2.stuck_room_diameters * 2.0 * world_.scene().agent.radius;
+  const std::vector<int> obstacles = world_.scene().movable_obstacle_indices();
   for (const RoundedBox& place : avoid_)
-    for (const int body : world_.scene().movable_obstacle_indices())
+    for (const int body : obstacles)
       if (world_.disc_body_distance(place.center, 0.5 * place.size.minCoeff(), body).distance <
           room)
         crowding |= body_bit(body);
@@ -75,19 +76,24 @@ PathResult BlockedPathQuery::path_with_removed(const Vec2& agent, const ObjectSe
     rrt.stop = deadline.stop_condition();
     return plan_path_to_grasp_neighbourhood(world_, agent, goal_object_, passable, rrt);
   }
-  ObjectSpaceOptions space;
-  space.passable = passable;
-  space.blockers = avoid_;
-  RrtParameters rrt = RrtParameters::object_path(0);
-  rrt.tries = params_.phase2.elimination_rrt_tries;
-  rrt.seed = rng();
-  rrt.stop = deadline.stop_condition();
-  PathResult path = plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt);
+  const int tries = params_.phase2.elimination_rrt_tries;
+  PathResult path = object_path(passable, /*avoiding_stuck_places=*/true, tries, rng, deadline);
   if (path.found || initially_crowding_ == 0 || (initially_crowding_ & ~passable) != 0)
     return path;
   // Every obstacle crowding a stuck place removed: the route through it may be followed now.
-  space.blockers.clear();
+  return object_path(passable, /*avoiding_stuck_places=*/false, tries, rng, deadline);
+}
+
+PathResult BlockedPathQuery::object_path(BodyMask passable, bool avoiding_stuck_places,
+                                         int tries, std::mt19937_64& rng,
+                                         const Deadline& deadline) const {
+  ObjectSpaceOptions space;
+  space.passable = passable;
+  if (avoiding_stuck_places) space.blockers = avoid_;
+  RrtParameters rrt = RrtParameters::object_path(0);
+  rrt.tries = tries;
   rrt.seed = rng();
+  rrt.stop = deadline.stop_condition();
   return plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt);
 }
 
@@ -121,19 +127,12 @@ PathClearance BlockedPathQuery::clearance(const Vec2& agent, std::mt19937_64& rn
                                                    rng, deadline)
                         .found);
   }
-  RrtParameters rrt = RrtParameters::object_path(0);
-  rrt.tries = params_.phase2.termination_rrt_tries;
-  rrt.seed = rng();
-  rrt.stop = deadline.stop_condition();
-  ObjectSpaceOptions space;
-  space.blockers = avoid_;
-  if (plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt).found)
+  const int tries = params_.phase2.termination_rrt_tries;
+  if (object_path(0, /*avoiding_stuck_places=*/true, tries, rng, deadline).found)
     return PathClearance::Clear;
   if (initially_crowding_ == 0 || bodies_crowding_stuck_places() != 0)
     return PathClearance::Blocked;
-  space.blockers.clear();
-  rrt.seed = rng();
-  return plan_object_path(world_, goal_object_, world_.scene().goal.center, space, rrt).found
+  return object_path(0, /*avoiding_stuck_places=*/false, tries, rng, deadline).found
              ? PathClearance::RoomAtStuckPlaces
              : PathClearance::Blocked;
 }

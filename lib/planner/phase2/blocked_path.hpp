@@ -110,6 +110,11 @@ class BlockedPathQuery {
   BodyMask initially_crowding() const { return initially_crowding_; }
 
  private:
+  /// A Bi-RRT object path of the goal object to the goal with `passable` deleted, avoiding the
+  /// stuck places or not, with `tries` restarts (one seed drawn from rng).
+  PathResult object_path(BodyMask passable, bool avoiding_stuck_places, int tries,
+                         std::mt19937_64& rng, const Deadline& deadline) const;
+
   const World& world_;
   BlockedPath path_;
   std::vector<RoundedBox> avoid_;
