@@ -79,8 +79,13 @@ std::map<std::string, SuiteTask> suite_tasks(const std::map<std::string, fs::pat
   for (const auto& [task, file] : files) {
     try {
       const Scene scene = load_scene(file);
-      if (scene.generator)
-        tasks[task] = SuiteTask{scene.generator->family, static_cast<int>(scene.movable_obstacles.size())};
+      if (scene.generator) {
+        const auto& knobs = scene.generator->parameters;
+        const auto cells = knobs.find("cells");
+        tasks[task] = SuiteTask{scene.generator->family,
+                                static_cast<int>(scene.movable_obstacles.size()),
+                                cells == knobs.end() ? 0 : static_cast<int>(cells->second)};
+      }
     } catch (const InputError& e) {
       spdlog::warn("suite summary: {}", e.what());
     }

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using namespace segman;
 using namespace segman::benchmark;
 
@@ -63,9 +65,68 @@ TEST_CASE("suite summary: by family, by movables and overall, per planner", "[be
   CHECK(*rows[6].median_s == Approx(3.0));  // 1, 3, 7
   CHECK(*rows[6].mean_pnp == Approx(3.5));  // 2 and 5
   const std::string csv = suite_summary_csv(rows);
-  CHECK(csv.rfind("grouping,group,planner,tasks,runs,solved,solved_pct,median_s,median_solved_s,"
+  CHECK(csv.rfind("grouping,group,planner,tasks,runs,solved,solved_pct,median_s,p90_s,median_solved_s,"
                   "mean_pnp\n", 0) == 0);
-  CHECK(csv.find("family,grid,segman,2,2,1,50.0,4.000,1.000,2.00\n") != std::string::npos);
+  CHECK(csv.find("family,grid,segman,2,2,1,50.0,4.000,7.000,1.000,2.00\n") != std::string::npos);
   CHECK(suite_summary_markdown(rows, "t").find("| all | all | segman | 3 | 2/3 (66.7 %) | 3.00 |") !=
         std::string::npos);
+}
+
+TEST_CASE("suite summary: 90th percentile, cells grouping and the growth of the median",
+          "[benchmark][suite]") {
+  // Movables 0, 1, 2, 4 on 13 cells and 2 movables on 17 cells; segman only.
+  const std::map<std::string, SuiteTask> tasks{{"m0", {"grid", 0, 13}}, {"m1", {"grid", 1, 13}},
+                                               {"m2", {"grid", 2, 13}}, {"m4", {"grid", 4, 13}},
+                                               {"c17", {"grid", 2, 17}}};
+  std::vector<RunRecord> records{run("m0", "segman", RunStatus::Solved, 0.5, 1),
+                                 run("m1", "segman", RunStatus::Solved, 1.0, 2),
+                                 run("m4", "segman", RunStatus::Solved, 8.0, 5),
+                                 run("c17", "segman", RunStatus::Solved, 4.0, 3)};
+  // Ten runs of m2: 1, 2, ..., 10 s; the median is 5.5 and the 90th percentile the 9th, 9 s.
+  for (int k = 1; k <= 10; ++k) records.push_back(run("m2", "segman", RunStatus::Solved, k, 2));
+  const auto rows = suite_summary(records, tasks, {"segman"});
+  std::vector<std::string> groups;
+  for (const auto& r : rows) groups.push_back(r.grouping + " " + r.group);
+  CHECK(groups == std::vector<std::string>{"family grid", "movables 0", "movables 1", "movables 2",
+                                           "movables 4", "cells 13", "cells 17", "all all"});
+  // Movables 2: the m2 runs and c17's 4 s: 1, 2, 3, 4, 4, 5, ..., 10 (11 runs): median 5, p90
+  // the ceil(9.9) = 10th, 9 s.
+  CHECK(rows[3].runs == 11);
+  CHECK(*rows[3].median_s == Approx(5.0));
+  CHECK(*rows[3].p90_s == Approx(9.0));
+  CHECK(*rows[2].p90_s == Approx(1.0));  // a single run is its own percentile
+  // Cells 13: 0.5, 1, 1..10, 8 (13 runs): median the 7th smallest, 5; cells 17: 4.
+  CHECK(*rows[5].median_s == Approx(5.0));
+  CHECK(*rows[6].median_s == Approx(4.0));
+
+  const auto steps = growth_steps(rows);
+  // movables 1 -> 2: ln(5 / 1) / ln 2; 2 -> 4: ln(8 / 5) / ln 2; then the fit over 1, 2, 4
+  // (ln x equally spaced: the slope from the first point to the last, ln 8 / ln 4 = 1.5);
+  // cells 13 -> 17: ln(4 / 5) / ln(17 / 13), two points, no fit. Nothing starts at 0 movables.
+  REQUIRE(steps.size() == 4);
+  CHECK(steps[0].grouping == "movables");
+  CHECK(steps[0].from == 1);
+  CHECK(steps[0].to == 2);
+  CHECK(steps[0].slope == Approx(std::log(5.0) / std::log(2.0)));
+  CHECK(steps[1].slope == Approx(std::log(8.0 / 5.0) / std::log(2.0)));
+  CHECK_FALSE(steps[1].fitted);
+  CHECK(steps[2].fitted);
+  CHECK(steps[2].from == 1);
+  CHECK(steps[2].to == 4);
+  CHECK(steps[2].slope == Approx(1.5));
+  CHECK(steps[3].grouping == "cells");
+  CHECK_FALSE(steps[3].fitted);
+  CHECK(steps[3].slope == Approx(std::log(4.0 / 5.0) / std::log(17.0 / 13.0)));
+  const std::string markdown = suite_summary_markdown(rows, "t");
+  CHECK(markdown.find("| movables | 1 | 2 | segman | 2.32 |") != std::string::npos);
+  CHECK(markdown.find("| movables | 1 | 4 | segman | 1.50 (fit) |") != std::string::npos);
+}
+
+TEST_CASE("suite summary: one cell count makes no cells rows", "[benchmark][suite]") {
+  const std::map<std::string, SuiteTask> tasks{{"a", {"grid", 0, 13}}, {"b", {"grid", 1, 13}}};
+  const auto rows = suite_summary({run("a", "segman", RunStatus::Solved, 1.0, 1),
+                                   run("b", "segman", RunStatus::Solved, 2.0, 2)},
+                                  tasks, {"segman"});
+  for (const auto& r : rows) CHECK(r.grouping != "cells");
+  CHECK(rows.size() == 4);  // family, movables 0 and 1, all
 }

@@ -259,3 +259,39 @@ TEST_CASE("time chart: where std > mean, the median of the runs and their min-ma
   CHECK_FALSE(whisker_at(0, 60.0));
   CHECK_FALSE(whisker_at(1, 2.2));
 }
+
+TEST_CASE("scaling charts of a hand-made suite.csv: groups by numeric value, median bars with a "
+          "whisker to the 90th percentile") {
+  segman::plot_test::ScratchDir dir("scaling");
+  // Rows out of numeric order ("16" sorts before "2" as text); the family rows are not scaling
+  // rows; hmap has no median at 16 movables (no run); one cell count only: no cells chart.
+  dir.write("suite.csv",
+            "grouping,group,planner,tasks,runs,solved,solved_pct,median_s,p90_s,median_solved_s,"
+            "mean_pnp\n"
+            "family,grid,segman,3,3,3,100.0,1.000,4.000,1.000,2.00\n"
+            "movables,2,segman,1,1,1,100.0,0.500,0.600,0.500,2.00\n"
+            "movables,16,segman,1,1,0,0.0,30.000,30.000,,\n"
+            "movables,2,hmap,1,1,1,100.0,0.200,0.200,0.200,9.00\n"
+            "movables,0,segman,1,1,1,100.0,0.100,0.100,0.100,1.00\n"
+            "cells,13,segman,3,3,3,100.0,1.000,4.000,1.000,2.00\n");
+  const auto rows = read_suite_summary(dir.path / "suite.csv");
+  REQUIRE(rows.size() == 6);
+  CHECK(*rows[2].p90_s == 30.0);
+  CHECK(scaling_groupings(rows) == std::vector<std::string>{"movables"});
+
+  const ChartStyle style;
+  const BarChart time = scaling_time_chart(rows, "movables", style);
+  CHECK(time.groups == std::vector<std::string>{"0 movables", "2 movables", "16 movables"});
+  REQUIRE(time.series.size() == 2);
+  CHECK(time.series[0].label == "segman");
+  CHECK(time.scale == AxisScale::Logarithmic);
+  REQUIRE(time.series[0].bars[1].has_value());
+  CHECK(time.series[0].bars[1]->value == 0.5);
+  CHECK(time.series[0].bars[1]->range == BarRange{0.5, 0.6});
+  CHECK_FALSE(time.series[1].bars[0].has_value());  // hmap did not run 0 movables
+  CHECK(time.series[1].bars[1]->value == 0.2);
+  const BarChart solved = scaling_solved_chart(rows, "movables", style);
+  CHECK(solved.series[0].bars[2]->value == 0.0);
+  CHECK(solved.series[0].bars[0]->value == 100.0);
+  CHECK(read_suite_summary(dir.path / "missing.csv").empty());
+}

@@ -123,3 +123,19 @@ TEST_CASE("run plots: charts, montage and one plan picture per solved task, and 
   // The montage still shows the other task.
   CHECK(fs::exists(dir.path / "plots2" / "montage.png"));
 }
+
+TEST_CASE("run plots: a generated suite's summary adds the scaling charts of its numeric groupings") {
+  segman::plot_test::ScratchDir dir("run_plots_suite");
+  write_run(dir);
+  dir.write("suite.csv",
+            "grouping,group,planner,tasks,runs,solved,solved_pct,median_s,p90_s,median_solved_s,"
+            "mean_pnp\n"
+            "movables,0,segman,1,1,1,100.0,0.100,0.100,0.100,1.00\n"
+            "movables,4,segman,1,1,1,100.0,2.000,5.000,2.000,6.00\n");
+  const auto written = render_charts(dir.path, dir.path / "plots", test_options());
+  std::vector<std::string> names;
+  for (const auto& f : written) names.push_back(f.filename().string());
+  CHECK(names == std::vector<std::string>{"time.png", "solved.png", "pnp.png",
+                                          "scaling-movables.png", "scaling-movables-solved.png"});
+  CHECK(fs::file_size(dir.path / "plots" / "scaling-movables.png") > 1000);
+}

@@ -42,13 +42,20 @@ std::vector<fs::path> write_charts(Renderer& renderer, const fs::path& run_dir,
   if (!options.paths.paper_table.empty()) data.paper = read_result_table(options.paths.paper_table);
   create_folder(out_dir);
   const ChartStyle& style = options.parameters.chart;
-  std::vector<std::pair<const char*, BarChart>> charts{{"time.png", time_chart(data, style)},
+  std::vector<std::pair<std::string, BarChart>> charts{{"time.png", time_chart(data, style)},
                                                        {"solved.png", solved_chart(data, style)},
                                                        {"pnp.png", pnp_chart(data, style)}};
   // A folder older than the path columns has no path lengths to draw.
   if (std::any_of(data.ours.begin(), data.ours.end(),
                   [](const ResultRow& row) { return row.agent_path_m.has_value(); }))
     charts.emplace_back("path.png", path_chart(data, style));
+  // A generated suite's summary, where it has a numeric grouping with two values or more.
+  const std::vector<SuiteRow> suite = read_suite_summary(run_dir / "suite.csv");
+  for (const std::string& grouping : scaling_groupings(suite)) {
+    charts.emplace_back("scaling-" + grouping + ".png", scaling_time_chart(suite, grouping, style));
+    charts.emplace_back("scaling-" + grouping + "-solved.png",
+                        scaling_solved_chart(suite, grouping, style));
+  }
   std::vector<fs::path> written;
   for (const auto& [name, chart] : charts) {
     renderer.render_png(bar_chart_picture(chart, style, options.parameters.text, renderer.fonts()),

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <functional>
 
 namespace segman::plot {
@@ -149,6 +150,84 @@ BarChart path_chart(const ResultData& data, const ChartStyle& style) {
   BarChart chart = mean_chart(data, style, &ResultRow::agent_path_m, &RunRow::agent_path_m);
   chart.title = "Agent path length per task (mean over solved runs; shorter is better)";
   chart.y_label = "agent path (m)";
+  return chart;
+}
+
+namespace {
+
+/// The values of `grouping` in `rows`, ascending (numerically), and its planners.
+std::pair<std::vector<std::string>, std::vector<std::string>> scaling_axes(
+    const std::vector<SuiteRow>& rows, const std::string& grouping) {
+  std::vector<std::string> groups, planners;
+  for (const SuiteRow& row : rows) {
+    if (row.grouping != grouping) continue;
+    if (std::find(groups.begin(), groups.end(), row.group) == groups.end()) groups.push_back(row.group);
+    if (std::find(planners.begin(), planners.end(), row.planner) == planners.end())
+      planners.push_back(row.planner);
+  }
+  std::sort(groups.begin(), groups.end(), [](const std::string& a, const std::string& b) {
+    return std::strtod(a.c_str(), nullptr) < std::strtod(b.c_str(), nullptr);
+  });
+  return {groups, planners};
+}
+
+BarChart scaling_chart(const std::vector<SuiteRow>& rows, const std::string& grouping,
+                       const ChartStyle& style,
+                       const std::function<std::optional<Bar>(const SuiteRow&)>& bar) {
+  const auto [groups, planners] = scaling_axes(rows, grouping);
+  BarChart chart;
+  const std::string unit = grouping == "cells" ? " cells a side" : " movables";
+  for (const std::string& group : groups) chart.groups.push_back(group + unit);
+  for (std::size_t p = 0; p < planners.size(); ++p) {
+    BarSeries series{planners[p], style.palette[p % style.palette.size()], {}};
+    for (const std::string& group : groups) {
+      const auto row = std::find_if(rows.begin(), rows.end(), [&](const SuiteRow& r) {
+        return r.grouping == grouping && r.group == group && r.planner == planners[p];
+      });
+      series.bars.push_back(row == rows.end() ? std::nullopt : bar(*row));
+    }
+    chart.series.push_back(std::move(series));
+  }
+  return chart;
+}
+
+}  // namespace
+
+std::vector<std::string> scaling_groupings(const std::vector<SuiteRow>& rows) {
+  std::vector<std::string> groupings;
+  for (const char* grouping : {"movables", "cells"})
+    if (scaling_axes(rows, grouping).first.size() >= 2) groupings.push_back(grouping);
+  return groupings;
+}
+
+BarChart scaling_time_chart(const std::vector<SuiteRow>& rows, const std::string& grouping,
+                            const ChartStyle& style) {
+  BarChart chart = scaling_chart(rows, grouping, style, [](const SuiteRow& row) -> std::optional<Bar> {
+    if (!row.median_s || *row.median_s <= 0.0) return std::nullopt;
+    Bar bar{*row.median_s, {}, {}, {}};
+    if (row.p90_s) bar.range = BarRange{*row.median_s, *row.p90_s};
+    return bar;
+  });
+  chart.title = "Planning time by number of " + std::string(grouping == "cells" ? "cells a side"
+                                                                                : "movable obstacles") +
+                " (median over every run, timeouts at the cutoff; log scale)";
+  chart.y_label = "planning time (s)";
+  chart.scale = AxisScale::Logarithmic;
+  chart.range_label = "up to the 90th percentile";
+  return chart;
+}
+
+BarChart scaling_solved_chart(const std::vector<SuiteRow>& rows, const std::string& grouping,
+                              const ChartStyle& style) {
+  BarChart chart = scaling_chart(rows, grouping, style, [](const SuiteRow& row) -> std::optional<Bar> {
+    return Bar{row.solved_pct, {}, {}, {}};
+  });
+  chart.title = "Solved runs by number of " +
+                std::string(grouping == "cells" ? "cells a side" : "movable obstacles");
+  chart.y_label = "solved (%)";
+  chart.value_label_decimals = 0;
+  chart.y_min = 0.0;
+  chart.y_max = 100.0;
   return chart;
 }
 

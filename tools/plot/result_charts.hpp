@@ -32,4 +32,14 @@ BarChart pnp_chart(const ResultData& data, const ChartStyle& style);
 /// The agent's path length (the paper reports none: no paper series).
 BarChart path_chart(const ResultData& data, const ChartStyle& style);
 
+/// How a generated suite scales (suite.csv, rows of one numeric `grouping`: "movables" or
+/// "cells"): one group per value, ascending, one series per planner in order of appearance.
+/// The time chart shows the median over every run (log scale) with a whisker up to the 90th
+/// percentile; the solved chart the solved share. The groupings with at least two values.
+std::vector<std::string> scaling_groupings(const std::vector<SuiteRow>& rows);
+BarChart scaling_time_chart(const std::vector<SuiteRow>& rows, const std::string& grouping,
+                            const ChartStyle& style);
+BarChart scaling_solved_chart(const std::vector<SuiteRow>& rows, const std::string& grouping,
+                              const ChartStyle& style);
+
 }  // namespace segman::plot

@@ -127,4 +127,23 @@ std::vector<RunRow> read_runs(const std::filesystem::path& path) {
   return rows;
 }
 
+std::vector<SuiteRow> read_suite_summary(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return {};
+  const CsvTable table =
+      read_with_columns(path, {"grouping", "group", "planner", "solved_pct", "median_s"});
+  std::vector<SuiteRow> rows;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const CellReader cells(table, r);
+    SuiteRow row;
+    row.grouping = cells.text("grouping");
+    row.group = cells.text("group");
+    row.planner = cells.text("planner");
+    row.solved_pct = cells.number("solved_pct").value_or(0.0);
+    row.median_s = cells.number("median_s");
+    if (table.has_column("p90_s")) row.p90_s = cells.number("p90_s");
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace segman::plot

@@ -7,6 +7,7 @@
 //              optionally agent_path_m
 //   runs.csv : task, paper_name, category, planner, repeat, seed, status, time_s, pnp,
 //              plan_file (relative to the run folder), and optionally reason and agent_path_m
+//   suite.csv: grouping, group, planner, solved_pct, median_s, and optionally p90_s
 // An empty cell (or "-") of a numeric column means "no value" (a task no run solved).
 #pragma once
 
@@ -58,5 +59,14 @@ struct RunRow {
 };
 /// A missing runs.csv reads as no runs.
 std::vector<RunRow> read_runs(const std::filesystem::path& path);
+
+/// One row of suite.csv (the generated suite's summary): a planner's runs of one group.
+struct SuiteRow {
+  std::string grouping, group, planner;
+  double solved_pct = 0.0;
+  std::optional<double> median_s, p90_s;
+};
+/// A missing suite.csv reads as no rows.
+std::vector<SuiteRow> read_suite_summary(const std::filesystem::path& path);
 
 }  // namespace segman::plot

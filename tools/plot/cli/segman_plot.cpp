@@ -106,7 +106,10 @@ int main(int argc, char** argv) {
   auto* charts = app.add_subcommand("charts", "time (log scale), solved % and PnP charts of a "
                                               "run's table.csv beside the paper's figures");
   charts->add_option("--run", a.run, "run folder holding table.csv (and runs.csv)")->required();
-  charts->add_option("--out-dir", a.out_dir, "folder for time.png, solved.png, pnp.png, path.png")
+  charts->add_option("--out-dir", a.out_dir,
+                     "folder for time.png, solved.png, pnp.png, path.png, and for a generated "
+                     "suite (suite.csv) scaling-movables.png, scaling-cells.png and their "
+                     "-solved.png")
       ->required();
   charts->add_option("--paper", a.paper, paper_help);
   charts->callback([&] { action = [&] { render_charts(a.run, a.out_dir, options); }; });
