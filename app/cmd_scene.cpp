@@ -6,6 +6,7 @@
 #include "world/scene_check.hpp"
 #include "world/world.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 #include <iostream>
@@ -87,22 +88,32 @@ void add_inspect_command(CLI::App& app, Action& action) {
       std::cout << fmt::format("  agent '{}' at ({:.3f}, {:.3f}), radius {:.3f} m\n",
                                scene.agent.name, scene.agent.position.x(),
                                scene.agent.position.y(), scene.agent.radius);
+      const std::vector<ObjectGoal> goals = scene.object_goals();
       for (int b = 0; b < world.body_count(); ++b) {
         const Body& body = scene.bodies[b];
-        const bool goal_object = body.name == scene.goal_object;
-        bool movable = goal_object;
+        const auto goal = std::find_if(goals.begin(), goals.end(),
+                                       [&](const ObjectGoal& g) { return g.object == body.name; });
+        bool movable = false;
         for (const auto& m : scene.movable_obstacles) movable = movable || m == body.name;
+        const std::string role = goal != goals.end() ? ", goal object (goal '" + goal->goal.name + "')"
+                                 : movable           ? ", movable obstacle"
+                                                     : ", fixed";
         std::cout << fmt::format("  body '{}' at ({:.3f}, {:.3f}), {} part(s){}\n", body.name,
-                                 body.position.x(), body.position.y(), body.parts.size(),
-                                 goal_object ? ", goal object"
-                                             : (movable ? ", movable obstacle" : ", fixed"));
+                                 body.position.x(), body.position.y(), body.parts.size(), role);
       }
-      const int goal_object = scene.goal_object_index();
-      const bool goal_free = !world.body_collides(goal_object, scene.goal.center);
-      std::cout << fmt::format("  goal '{}' at ({:.3f}, {:.3f})\n", scene.goal.name,
-                               scene.goal.center.x(), scene.goal.center.y());
+      if (goals.size() > 1)
+        std::cout << fmt::format("  {} goal objects, each with its own goal\n", goals.size());
+      for (const ObjectGoal& g : goals)
+        std::cout << fmt::format("  goal '{}' at ({:.3f}, {:.3f}) for '{}'\n", g.goal.name,
+                                 g.goal.center.x(), g.goal.center.y(), g.object);
       std::cout << "  initial state: collision-free\n";
-      std::cout << fmt::format("  goal object fits at the goal: {}\n", goal_free ? "yes" : "no");
+      // Free of everything as the scene stands (check_initial_state already made sure that the
+      // walls leave room there; a body lying on a goal has to be moved first).
+      for (const ObjectGoal& g : goals)
+        std::cout << fmt::format("  goal object '{}' fits at its goal now: {}\n", g.object,
+                                 world.body_collides(scene.body_index(g.object), g.goal.center)
+                                     ? "no (a body lies there)"
+                                     : "yes");
       return kExitOk;
     };
   });

@@ -120,22 +120,29 @@ class PlanReplay {
     return std::nullopt;
   }
 
-  /// positionDiff(goal object, goal) at the end of `segments` (already replayed).
+  /// positionDiff(goal object, goal) at the end of `segments` (already replayed), for every goal
+  /// object of the scene, each at its own goal; the first one missed is the violation.
   std::optional<Violation> check_goal(const std::vector<Segment>& segments) const {
     const int last = static_cast<int>(segments.size()) - 1;
     const Location at{last, last < 0 ? -1 : static_cast<int>(segments[last].agent_path.size()) - 1};
-    const double distance = goal_distance();
-    if (distance <= tol_.goal) return std::nullopt;
-    const std::string object = scene_.goal_object;
-    return violation(at, violation_kind::kGoalMissed, object + ", goal", distance,
-                     "goal object " + quote(object) + " ends at " +
-                         point(config_.bodies[scene_.goal_object_index()]) + ", " +
-                         metres(distance) + " from the goal centre " + point(scene_.goal.center) +
-                         " (tolerance " + metres(tol_.goal) + ")");
+    for (const ObjectGoal& g : scene_.object_goals()) {
+      const Vec2& end = config_.bodies[scene_.body_index(g.object)];
+      const double distance = (end - g.goal.center).norm();
+      if (distance <= tol_.goal) continue;
+      return violation(at, violation_kind::kGoalMissed, g.object + ", " + g.goal.name, distance,
+                       "goal object " + quote(g.object) + " ends at " + point(end) + ", " +
+                           metres(distance) + " from the centre of its goal " + quote(g.goal.name) +
+                           " " + point(g.goal.center) + " (tolerance " + metres(tol_.goal) + ")");
+    }
+    return std::nullopt;
   }
 
+  /// The largest distance of a goal object from its goal's centre.
   double goal_distance() const {
-    return (config_.bodies[scene_.goal_object_index()] - scene_.goal.center).norm();
+    double worst = 0.0;
+    for (const ObjectGoal& g : scene_.object_goals())
+      worst = std::max(worst, (config_.bodies[scene_.body_index(g.object)] - g.goal.center).norm());
+    return worst;
   }
 
  private:
@@ -408,7 +415,8 @@ class PlanReplay {
   }
 
   bool may_move(int body) const {
-    if (body == scene_.goal_object_index()) return true;
+    for (const ObjectGoal& g : scene_.object_goals())
+      if (body == scene_.body_index(g.object)) return true;
     const std::vector<int> movable = scene_.movable_obstacle_indices();
     return std::find(movable.begin(), movable.end(), body) != movable.end();
   }
@@ -481,8 +489,12 @@ ValidationResult validate_segments(const Scene& scene, const Configuration& star
   result.summary = std::to_string(segments.size()) + " segments, " +
                    std::to_string(result.pnp_count) + " PnP, agent path " +
                    metres(result.path_length);
-  if (check_goal)
+  if (check_goal && scene.more_goals.empty())
     result.summary += ", goal object " + metres(replay.goal_distance()) + " from the goal centre";
+  else if (check_goal)
+    result.summary += ", " + std::to_string(1 + scene.more_goals.size()) +
+                      " goal objects placed, the farthest " + metres(replay.goal_distance()) +
+                      " from its goal centre";
   return result;
 }
 

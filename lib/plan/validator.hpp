@@ -10,7 +10,8 @@
 //   - stable (grasp): the carried body keeps its offset to the agent; bodies not carried never
 //     move, so a transfer must pick its object up where the previous transfers left it;
 //   - stableOn at release: after every transfer nothing overlaps enough to be pushed;
-//   - positionDiff(goal): the goal object's centre ends at the goal centre.
+//   - positionDiff(goal): every goal object's centre ends at the centre of its own goal (one
+//     goal object in most scenes, several in a multi-object scene).
 // The checks run in plan order and the first failure is reported.
 #pragma once
 
@@ -49,7 +50,7 @@ struct ValidatorTolerances {
   /// A transfer's offset must equal (object position - first agent point) to this: the object is
   /// picked up where it lies, not somewhere else.
   double offset = 1e-6;
-  /// The goal object's centre must end this close to the goal centre. 2 cm.
+  /// Every goal object's centre must end this close to its goal's centre. 2 cm.
   double goal = 0.02;
   /// At a release, one physics step may move no body further than this (World::is_stable). 1 mm.
   double stability_max_motion = 1e-3;

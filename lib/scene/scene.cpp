@@ -10,6 +10,12 @@ int Scene::body_index(std::string_view name) const {
 
 int Scene::goal_object_index() const { return body_index(goal_object); }
 
+std::vector<ObjectGoal> Scene::object_goals() const {
+  std::vector<ObjectGoal> all{{goal_object, goal}};
+  all.insert(all.end(), more_goals.begin(), more_goals.end());
+  return all;
+}
+
 std::vector<int> Scene::movable_obstacle_indices() const {
   std::vector<int> indices;
   indices.reserve(movable_obstacles.size());

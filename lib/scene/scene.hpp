@@ -54,6 +54,13 @@ struct Goal {
   Vec2 size = Vec2(0.2, 0.2);
 };
 
+/// A goal object and the goal region it must end in. A multi-object scene has several, each
+/// object with its own goal.
+struct ObjectGoal {
+  std::string object;
+  Goal goal;
+};
+
 /// Where every movable body is; the agent position is part of it. Indexed like Scene::bodies.
 struct Configuration {
   Vec2 agent = Vec2::Zero();
@@ -78,8 +85,9 @@ struct GeneratorRecord {
 /// that happen to be movable in the reference scene.
 struct Scene {
   /// Newest version of the JSON scene format (scene_json.hpp). Version 2 adds the optional
-  /// `generator` record; a scene without one is still written as version 1.
-  static constexpr int kFormatVersion = 2;
+  /// `generator` record, version 3 the list `goal_objects` in place of `goal_object` and `goal`;
+  /// a scene is written in the lowest version that holds it.
+  static constexpr int kFormatVersion = 3;
 
   // Task metadata.
   std::string task;        ///< file name, e.g. "maze-easy"
@@ -96,6 +104,10 @@ struct Scene {
   std::string goal_object = "obj";
   Goal goal;
   std::vector<std::string> movable_obstacles;
+  /// Further goal objects, each with its own goal (empty in a single-object scene). The task is
+  /// done when every goal object, `goal_object` and these, lies at its own goal. Single-object
+  /// planners place `goal_object` only.
+  std::vector<ObjectGoal> more_goals;
 
   /// Set for generated scenes only.
   std::optional<GeneratorRecord> generator;
@@ -104,6 +116,8 @@ struct Scene {
   int body_index(std::string_view name) const;
   /// Index of the goal object in `bodies` (the loader guarantees it exists).
   int goal_object_index() const;
+  /// Every goal object with its goal, `goal_object` first.
+  std::vector<ObjectGoal> object_goals() const;
   /// Indices of `movable_obstacles` in `bodies`, in the order listed.
   std::vector<int> movable_obstacle_indices() const;
   /// The initial configuration: agent and body positions as given.

@@ -183,7 +183,7 @@ ordered_json to_ordered_json(const Scene& scene) {
   ordered_json j;
   // The lowest version that holds the scene, so that readers of version 1 keep reading every
   // scene without a generator record.
-  j["format_version"] = scene.generator ? 2 : 1;
+  j["format_version"] = !scene.more_goals.empty() ? 3 : scene.generator ? 2 : 1;
   j["units"] = kUnits;
   j["task"] = scene.task;
   j["paper_name"] = scene.paper_name;
@@ -204,11 +204,21 @@ ordered_json to_ordered_json(const Scene& scene) {
     for (const auto& part : body.parts) b["parts"].push_back(box_json(part, "center"));
     j["bodies"].push_back(std::move(b));
   }
-  j["goal_object"] = scene.goal_object;
-  j["movable_obstacles"] = scene.movable_obstacles;
-  j["goal"] = {{"name", scene.goal.name},
-               {"center", vec2_json(scene.goal.center)},
-               {"size", vec2_json(scene.goal.size)}};
+  const auto goal_json = [](const Goal& goal) {
+    return ordered_json{{"name", goal.name},
+                        {"center", vec2_json(goal.center)},
+                        {"size", vec2_json(goal.size)}};
+  };
+  if (scene.more_goals.empty()) {
+    j["goal_object"] = scene.goal_object;
+    j["movable_obstacles"] = scene.movable_obstacles;
+    j["goal"] = goal_json(scene.goal);
+  } else {
+    j["goal_objects"] = ordered_json::array();
+    for (const ObjectGoal& g : scene.object_goals())
+      j["goal_objects"].push_back(ordered_json{{"object", g.object}, {"goal", goal_json(g.goal)}});
+    j["movable_obstacles"] = scene.movable_obstacles;
+  }
   if (const auto& g = scene.generator) {
     ordered_json record;
     record["program"] = g->program;
@@ -273,6 +283,14 @@ void write_pretty(std::ostream& os, const ordered_json& j, int indent) {
 
 }  // namespace
 
+std::string goal_object_path(const Scene& scene, std::size_t k) {
+  return scene.more_goals.empty() ? "goal_object" : indexed("goal_objects", k) + ".object";
+}
+
+std::string goal_path(const Scene& scene, std::size_t k) {
+  return scene.more_goals.empty() ? "goal" : indexed("goal_objects", k) + ".goal";
+}
+
 Scene parse_scene(const json& j, const std::string& file) {
   ObjectReader root(j, "", file);
   const int version = check_format_version(root, file);
@@ -314,14 +332,36 @@ Scene parse_scene(const json& j, const std::string& file) {
     scene.bodies.push_back(std::move(body));
   }
 
-  scene.goal_object = root.string("goal_object");
+  const auto read_goal = [&](const json& g, const std::string& path) {
+    ObjectReader goal(g, path, file);
+    Goal out;
+    out.name = goal.string("name");
+    out.center = goal.vec2("center");
+    out.size = goal.vec2("size");
+    goal.finish();
+    return out;
+  };
+  if (version >= 3) {
+    // Version 3: every goal object with its goal, in one list; the first is `goal_object`.
+    const json& list = root.array("goal_objects");
+    if (list.empty()) throw InputError(file, "goal_objects", "needs at least one goal object");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string path = indexed("goal_objects", i);
+      ObjectReader entry(list[i], path, file);
+      ObjectGoal g{entry.string("object"), read_goal(entry.get("goal"), path + ".goal")};
+      entry.finish();
+      if (i == 0) {
+        scene.goal_object = g.object;
+        scene.goal = g.goal;
+      } else {
+        scene.more_goals.push_back(std::move(g));
+      }
+    }
+  } else {
+    scene.goal_object = root.string("goal_object");
+    scene.goal = read_goal(root.get("goal"), "goal");
+  }
   scene.movable_obstacles = read_names(root.array("movable_obstacles"), "movable_obstacles", file);
-
-  ObjectReader goal(root.get("goal"), "goal", file);
-  scene.goal.name = goal.string("name");
-  scene.goal.center = goal.vec2("center");
-  scene.goal.size = goal.vec2("size");
-  goal.finish();
 
   if (version >= 2 && j.contains("generator")) scene.generator = read_generator(root.get("generator"), file);
   root.finish();

@@ -19,6 +19,12 @@
 
 namespace segman {
 
+/// The JSON path of goal object k (index into Scene::object_goals()) and of its goal, as errors
+/// name them: `goal_object` and `goal` in a single-object scene, `goal_objects[k].object` and
+/// `goal_objects[k].goal` in a multi-object one.
+std::string goal_object_path(const Scene& scene, std::size_t k);
+std::string goal_path(const Scene& scene, std::size_t k);
+
 /// Builds a Scene from an already parsed JSON document; `file` is only used in error messages.
 Scene parse_scene(const nlohmann::json& j, const std::string& file);
 

@@ -1,6 +1,7 @@
 #include "scene/scene_validation.hpp"
 
 #include "scene/input_error.hpp"
+#include "scene/scene_json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -74,7 +75,8 @@ class SceneValidator {
     for (std::size_t i = 0; i < scene.walls.size(); ++i) check_wall(scene.walls[i], i);
     check_agent(scene.agent);
     for (std::size_t i = 0; i < scene.bodies.size(); ++i) check_body(scene.bodies[i], i);
-    check_goal(scene.goal);
+    const std::vector<ObjectGoal> goals = scene.object_goals();
+    for (std::size_t k = 0; k < goals.size(); ++k) check_goal(goals[k].goal, goal_path(scene, k));
     check_names(scene);
     check_references(scene);
   }
@@ -162,7 +164,10 @@ class SceneValidator {
     std::size_t parts = 0;
     for (const Body& body : scene.bodies) parts += body.parts.size();
     cap("bodies", parts, limits_.max_parts, "body parts", "max_parts");
+    cap("goal_objects", 1 + scene.more_goals.size(), limits_.max_bodies, "goal objects",
+        "max_bodies");
   }
+
 
   void check_metadata(const Scene& scene) const {
     if (scene.task.empty()) fail("task", "empty task name");
@@ -217,12 +222,12 @@ class SceneValidator {
     }
   }
 
-  void check_goal(const Goal& goal) const {
-    check_name(goal.name, "goal.name");
+  void check_goal(const Goal& goal, const std::string& field) const {
+    check_name(goal.name, field + ".name");
     const std::string what = "goal " + quote(goal.name);
-    check_point(goal.center, "goal.center", what + " center");
-    check_extent(goal.size, "goal.size", what + " size");
-    check_inside_arena(goal.center - goal.size / 2, goal.center + goal.size / 2, "goal", what);
+    check_point(goal.center, field + ".center", what + " center");
+    check_extent(goal.size, field + ".size", what + " size");
+    check_inside_arena(goal.center - goal.size / 2, goal.center + goal.size / 2, field, what);
   }
 
   /// One namespace for walls, bodies, parts, agent and goal: planners, plans and the validator
@@ -245,18 +250,38 @@ class SceneValidator {
           claim(body.parts[k].name, path + ".parts[" + std::to_string(k) + "].name");
     }
     claim(scene.agent.name, "agent.name");
-    claim(scene.goal.name, "goal.name");
+    const std::vector<ObjectGoal> goals = scene.object_goals();
+    for (std::size_t k = 0; k < goals.size(); ++k)
+      claim(goals[k].goal.name, goal_path(scene, k) + ".name");
   }
 
   void check_references(const Scene& scene) const {
-    if (scene.body_index(scene.goal_object) < 0)
-      fail("goal_object", "unknown body " + quote(scene.goal_object));
+    const std::vector<ObjectGoal> goals = scene.object_goals();
+    for (std::size_t k = 0; k < goals.size(); ++k) {
+      const std::string field = goal_object_path(scene, k);
+      if (scene.body_index(goals[k].object) < 0) fail(field, "unknown body " + quote(goals[k].object));
+      for (std::size_t m = 0; m < k; ++m) {
+        if (goals[m].object == goals[k].object)
+          fail(field, "goal object " + quote(goals[k].object) + " listed twice");
+        // Two objects cannot both end on one goal: their regions must be apart.
+        const Goal& a = goals[m].goal;
+        const Goal& b = goals[k].goal;
+        if (((a.center - b.center).cwiseAbs() - (a.size + b.size) / 2).maxCoeff() < 0.0)
+          fail(goal_path(scene, k), "goal " + quote(b.name) + " overlaps the goal " +
+                                         quote(a.name) + " of " + quote(goals[m].object));
+      }
+    }
+    const auto goal_of = [&](const std::string& name) {
+      return std::find_if(goals.begin(), goals.end(),
+                          [&](const ObjectGoal& g) { return g.object == name; });
+    };
     for (std::size_t i = 0; i < scene.movable_obstacles.size(); ++i) {
       const std::string& name = scene.movable_obstacles[i];
       const std::string field = "movable_obstacles[" + std::to_string(i) + "]";
       if (scene.body_index(name) < 0) fail(field, "unknown body " + quote(name));
-      if (name == scene.goal_object)
-        fail(field, quote(name) + " is the goal object, not an obstacle");
+      if (const auto g = goal_of(name); g != goals.end())
+        fail(field, quote(name) + " is the goal object of " + quote(g->goal.name) +
+                        ", not an obstacle");
       const auto& listed = scene.movable_obstacles;
       if (std::find(listed.begin(), listed.end(), name) !=
           listed.begin() + static_cast<std::ptrdiff_t>(i))

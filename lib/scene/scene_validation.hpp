@@ -12,10 +12,11 @@
 //   - non-empty names, unique across walls, bodies, parts, agent and goal (a body's part may carry
 //     its own body's name: rai's compound bodies name the root shape after the body);
 //   - every body has at least one part;
-//   - goal_object and every movable obstacle name an existing body; obstacles are listed once and
-//     never include the goal object;
-//   - the agent disc, every wall, every body part (at its initial position) and the goal region lie
-//     inside the arena bounds (up to SceneLimits::containment_slack).
+//   - every goal object and every movable obstacle name an existing body; goal objects and
+//     obstacles are listed once and no obstacle is a goal object; the goal regions of a
+//     multi-object scene do not overlap (two objects cannot end on one goal);
+//   - the agent disc, every wall, every body part (at its initial position) and every goal region
+//     lie inside the arena bounds (up to SceneLimits::containment_slack).
 //
 // NOT checked here: geometric overlap of bodies, walls and agent in the initial state, and whether
 // the goal can be reached. Those need the collision world and live in world/scene_check.hpp.

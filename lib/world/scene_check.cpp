@@ -59,6 +59,21 @@ void check_initial_state(const Scene& scene, const std::string& file, const Worl
                        overlap_problem("body " + quote(scene.bodies[i].name), scene, *overlap));
     }
   }
+  // Every goal object must fit at its goal among the walls (bodies there can be moved away).
+  const std::vector<ObjectGoal> goals = scene.object_goals();
+  for (std::size_t k = 0; k < goals.size(); ++k) {
+    found.clear();
+    world.body_proximities(scene.body_index(goals[k].object), goals[k].goal.center, 0, 0.0, found);
+    std::erase_if(found, [](const Proximity& p) { return p.other.kind != ShapeRef::Kind::Wall; });
+    if (const auto overlap = deepest_overlap(found, tolerance)) {
+      char depth[32];
+      std::snprintf(depth, sizeof depth, "%.3g", -overlap->distance * 1e3);
+      throw InputError(file, goal_path(scene, k),
+                       "goal object " + quote(goals[k].object) + " does not fit at its goal " +
+                           quote(goals[k].goal.name) + ": it would overlap " +
+                           describe(scene, overlap->other) + " by " + depth + " mm");
+    }
+  }
 }
 
 Scene load_task_scene(const std::filesystem::path& file) {

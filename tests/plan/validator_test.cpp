@@ -91,6 +91,34 @@ TEST_CASE("ending within the goal tolerance is valid, beyond it is not", "[plan]
   CHECK(v.depth == Approx(0.05 * std::sqrt(2.0)));
 }
 
+TEST_CASE("a multi-object scene is solved only when every goal object is at its own goal",
+          "[plan][validator][multi]") {
+  // Corner's plan places obj; obj1 becomes a second goal object with its goal where it already
+  // lies, then 3 cm and 0.1 m away from it.
+  Scene scene = corner_with_obstacles();
+  scene.movable_obstacles.clear();
+  scene.more_goals.push_back({"obj1", Goal{"goal1", Vec2(-0.6, -0.8), Vec2(0.2, 0.2)}});
+  const Plan plan = test::valid_corner_plan();
+  const ValidationResult placed = validate_plan(scene, plan);
+  INFO(placed.summary);
+  CHECK(placed.valid);
+  CHECK_THAT(placed.summary, Catch::Contains("2 goal objects placed, the farthest "));
+
+  scene.more_goals[0].goal.center = Vec2(-0.6, -0.77);
+  Violation v = first_violation(scene, plan);
+  CHECK(v.kind == kind::kGoalMissed);
+  CHECK(v.bodies == "obj1, goal1");
+  CHECK(v.depth == Approx(0.03));
+  CHECK_THAT(v.message, Catch::Contains("goal object 'obj1' ends at (-0.6000, -0.8000)"));
+
+  // The first goal object missed is named first: obj stopped 5 cm short, obj1 0.1 m away.
+  scene.more_goals[0].goal.center = Vec2(-0.6, -0.7);
+  Plan short_plan = plan;
+  short_plan.segments[3].agent_path.back() = Vec2(-1.2, 1.55);
+  v = first_violation(scene, short_plan);
+  CHECK(v.bodies == "obj, goal");
+}
+
 TEST_CASE("a plan that does nothing misses the goal", "[plan][validator]") {
   const Violation v = first_violation(test::corner_scene(), Plan{});
   CHECK(v.kind == kind::kGoalMissed);

@@ -97,6 +97,42 @@ TEST_CASE("scene_to_json writes the documented keys", "[scene][json]") {
   CHECK(j.size() == 13);
 }
 
+TEST_CASE("a version-3 scene lists several goal objects, each with its own goal",
+          "[scene][json][multi]") {
+  const Scene s = load_scene(test::test_data("scene/two-objects.json"));
+  CHECK(s.goal_object == "obj");
+  CHECK(s.goal.name == "goal");
+  REQUIRE(s.more_goals.size() == 1);
+  CHECK(s.more_goals[0].object == "obj2");
+  CHECK(s.more_goals[0].goal.name == "goal2");
+  CHECK(s.more_goals[0].goal.center == Vec2(0.0, -0.6));
+  const auto all = s.object_goals();
+  REQUIRE(all.size() == 2);
+  CHECK(all[0].object == "obj");
+  CHECK(all[1].object == "obj2");
+  CHECK(goal_path(s, 1) == "goal_objects[1].goal");
+  CHECK(goal_object_path(s, 0) == "goal_objects[0].object");
+
+  // Written back as version 3 with the list, and read back the same.
+  const nlohmann::json j = scene_to_json(s);
+  CHECK(j["format_version"] == 3);
+  CHECK_FALSE(j.contains("goal_object"));
+  CHECK_FALSE(j.contains("goal"));
+  REQUIRE(j["goal_objects"].size() == 2);
+  CHECK(j["goal_objects"][1]["object"] == "obj2");
+  const Scene back = parse_scene(j, "round-trip");
+  CHECK(scene_to_json(back) == j);
+  CHECK(scene_to_text(parse_scene(nlohmann::json::parse(scene_to_text(s)), "again")) ==
+        scene_to_text(s));
+
+  // The single-object scene it came from still loads and is written as version 1, unchanged.
+  const Scene one = load_scene(test::test_data("scene/minimal.json"));
+  CHECK(one.more_goals.empty());
+  CHECK(one.object_goals().size() == 1);
+  CHECK(scene_to_json(one)["format_version"] == 1);
+  CHECK(goal_path(one, 0) == "goal");
+}
+
 TEST_CASE("every malformed scene file is rejected naming the file and the field",
           "[scene][json][malformed]") {
   const auto dir = test::test_data("malformed");

@@ -80,6 +80,25 @@ TEST_CASE("check_initial_state names the overlapping body and what it hits", "[w
   }
 }
 
+TEST_CASE("check_initial_state refuses a goal the goal object cannot fit", "[world][scene_check]") {
+  Scene scene = valid_scene();
+  // obj is 0.3 m wide, the shelf 0.2 m high at y = 0: obj centred 0.25 m above rests on it
+  // (clear), 0.24 m above it would sink 1 cm into it.
+  scene.goal.center = Vec2(0.0, 0.25);
+  CHECK(rejection(scene).empty());
+  scene.goal.center = Vec2(0.0, 0.24);
+  const std::string message = rejection(scene);
+  CHECK(message.rfind("test.json: goal: ", 0) == 0);
+  CHECK(message.find("goal object 'obj' does not fit at its goal 'goal'") != std::string::npos);
+  CHECK(message.find("wall 'shelf' by 10 mm") != std::string::npos);
+  // Another body at the goal is no reason: it can be moved away.
+  scene.goal.center = Vec2(1.0, 1.0);  // where obj1 is
+  CHECK(rejection(scene).empty());
+  // In a multi-object scene the second goal is named by its place in goal_objects.
+  scene.more_goals.push_back({"obj1", Goal{"goal1", Vec2(0.0, -0.24), Vec2(0.2, 0.2)}});
+  CHECK(rejection(scene).rfind("test.json: goal_objects[1].goal: ", 0) == 0);  // obj at (1, 1) fits
+}
+
 TEST_CASE("check_initial_state tolerance is 1e-6 m", "[world][scene_check]") {
   Scene scene = valid_scene();
   scene.bodies[0].position.y() = 0.25 - 1e-5;
