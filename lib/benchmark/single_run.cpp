@@ -3,6 +3,7 @@
 #include "benchmark/csv.hpp"
 #include "motion/shortest_path.hpp"
 #include "plan/validator.hpp"
+#include "planner/multi_object/goal_object_sequence.hpp"
 #include "scene/input_error.hpp"
 
 #include <fmt/format.h>
@@ -63,7 +64,7 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
   const Deadline deadline(timeout_s);
   reset_run_profile();
   const auto start = Clock::now();
-  PlanningOutcome outcome = planner.solve(scene, seed, deadline);
+  PlanningOutcome outcome = plan_goal_objects(planner, scene, seed, deadline);
   SingleRunResult result;
   std::optional<Plan> claimed;  // as the planner made it, judged first (after the clock stops)
   if (outcome.status == PlanningOutcome::Status::Solved && shortening.enabled) {
