@@ -39,7 +39,7 @@ Range<T> parse_range(const std::string& text, const std::string& flag) {
 }
 
 struct GenerateOptions {
-  std::string family = "grid", out, movables, wall_density, rooms, clutter, prefix;
+  std::string family = "grid", out, movables, wall_density, rooms, clutter, prefix, goals;
   int count = 10;
   std::uint64_t seed = 1;
   int cells = 0, goal_distance = 0, attempts = 0, solver_budget = 0;
@@ -64,6 +64,7 @@ generator::GenerationParameters parameters(const GenerateOptions& o) {
   if (!o.rooms.empty()) p.rooms.rooms_per_side = parse_range<int>(o.rooms, "--rooms");
   if (!o.clutter.empty()) p.rooms.clutter = parse_range<double>(o.clutter, "--clutter");
   if (o.goal_distance) p.min_goal_distance = o.goal_distance;
+  if (!o.goals.empty()) p.goals = parse_range<int>(o.goals, "--goals");
   if (o.attempts) p.attempts = o.attempts;
   if (o.solver_budget) p.solver_budget = o.solver_budget;
   try {
@@ -135,6 +136,11 @@ void add_generate_command(CLI::App& app, Action& action) {
   sub->add_option("--box-side", o->box_side, fmt::format("box side, m (default {})", grid.lattice.box_side));
   sub->add_option("--goal-distance", o->goal_distance,
                   "cells from the goal object to the goal at least, walls only (default 4; large 10)");
+  sub->add_option("--goals", o->goals,
+                  "goal objects per scene, each with its own goal, N or MIN-MAX spread evenly over the "
+                  "scenes (default 1; at most 12): the further ones "
+                  "on free cells, each solvable alone, placed so that one's route crosses another's where "
+                  "the layout allows");
   sub->add_option("--attempts", o->attempts,
                   fmt::format("candidate scenes per scene before giving up (default {})", grid.attempts));
   sub->add_option("--solver-budget", o->solver_budget,

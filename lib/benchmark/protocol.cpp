@@ -84,7 +84,8 @@ std::map<std::string, SuiteTask> suite_tasks(const std::map<std::string, fs::pat
         const auto cells = knobs.find("cells");
         tasks[task] = SuiteTask{scene.generator->family,
                                 static_cast<int>(scene.movable_obstacles.size()),
-                                cells == knobs.end() ? 0 : static_cast<int>(cells->second)};
+                                cells == knobs.end() ? 0 : static_cast<int>(cells->second),
+                                static_cast<int>(scene.object_goals().size())};
       }
     } catch (const InputError& e) {
       spdlog::warn("suite summary: {}", e.what());

@@ -65,6 +65,7 @@ std::vector<SuiteSummaryRow> suite_summary(const std::vector<RunRecord>& records
   const std::vector<int> movables =
       counts_of(records, tasks, [](const SuiteTask& t) { return t.movables; });
   const std::vector<int> cells = counts_of(records, tasks, [](const SuiteTask& t) { return t.cells; });
+  const std::vector<int> goals = counts_of(records, tasks, [](const SuiteTask& t) { return t.goals; });
 
   std::vector<SuiteSummaryRow> rows;
   const auto add = [&](const std::string& grouping, const std::string& group,
@@ -74,7 +75,7 @@ std::vector<SuiteSummaryRow> suite_summary(const std::vector<RunRecord>& records
       row.grouping = grouping;
       row.group = group;
       row.planner = planner;
-      std::vector<double> all, solved, pnp;
+      std::vector<double> all, solved, pnp, path;
       std::vector<std::string> seen;
       for (const RunRecord& r : records) {
         const auto task = tasks.find(r.run.task);
@@ -86,14 +87,19 @@ std::vector<SuiteSummaryRow> suite_summary(const std::vector<RunRecord>& records
         ++row.solved;
         solved.push_back(r.time_s);
         if (r.pnp) pnp.push_back(*r.pnp);
+        if (r.agent_path_m) path.push_back(*r.agent_path_m);
       }
       if (row.runs == 0) continue;
       row.tasks = static_cast<int>(seen.size());
       row.median_s = median(all);
       row.p90_s = quantile(all, 0.9);
       row.median_solved_s = median(solved);
-      if (!pnp.empty())
-        row.mean_pnp = std::accumulate(pnp.begin(), pnp.end(), 0.0) / static_cast<double>(pnp.size());
+      const auto mean = [](const std::vector<double>& v) -> std::optional<double> {
+        if (v.empty()) return std::nullopt;
+        return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+      };
+      row.mean_pnp = mean(pnp);
+      row.mean_agent_path_m = mean(path);
       rows.push_back(std::move(row));
     }
   };
@@ -104,6 +110,9 @@ std::vector<SuiteSummaryRow> suite_summary(const std::vector<RunRecord>& records
   if (cells.size() > 1)
     for (const int count : cells)
       add("cells", std::to_string(count), [&](const SuiteTask& t) { return t.cells == count; });
+  if (goals.size() > 1)
+    for (const int count : goals)
+      add("goals", std::to_string(count), [&](const SuiteTask& t) { return t.goals == count; });
   add("all", "all", [](const SuiteTask&) { return true; });
   return rows;
 }
@@ -153,12 +162,14 @@ std::vector<GrowthStep> growth_steps(const std::vector<SuiteSummaryRow>& rows) {
 
 std::string suite_summary_csv(const std::vector<SuiteSummaryRow>& rows) {
   std::string out = csv_line({"grouping", "group", "planner", "tasks", "runs", "solved",
-                              "solved_pct", "median_s", "p90_s", "median_solved_s", "mean_pnp"});
+                              "solved_pct", "median_s", "p90_s", "median_solved_s", "mean_pnp",
+                              "mean_agent_path_m"});
   for (const SuiteSummaryRow& r : rows)
     out += csv_line({r.grouping, r.group, r.planner, std::to_string(r.tasks), std::to_string(r.runs),
                      std::to_string(r.solved), fmt::format("{:.1f}", r.solved_pct()),
                      number(r.median_s, "{:.3f}"), number(r.p90_s, "{:.3f}"),
-                     number(r.median_solved_s, "{:.3f}"), number(r.mean_pnp, "{:.2f}")});
+                     number(r.median_solved_s, "{:.3f}"), number(r.mean_pnp, "{:.2f}"),
+                     number(r.mean_agent_path_m, "{:.2f}")});
   return out;
 }
 
@@ -166,15 +177,16 @@ std::string suite_summary_markdown(const std::vector<SuiteSummaryRow>& rows,
                                    const std::string& title) {
   std::string out = "# " + title + "\n\n";
   out += "Median time counts every run (an unsolved one at its time, a timeout at the cutoff); "
-         "PnP is the mean over solved runs.\n\n";
+         "PnP and the agent's path are means over solved runs.\n\n";
   out += "| by | group | planner | tasks | solved | median time (s) | 90th pct. (s) | "
-         "median, solved (s) | PnP |\n";
-  out += "|---|---|---|---:|---:|---:|---:|---:|---:|\n";
+         "median, solved (s) | PnP | agent path (m) |\n";
+  out += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const SuiteSummaryRow& r : rows)
-    out += fmt::format("| {} | {} | {} | {} | {}/{} ({:.1f} %) | {} | {} | {} | {} |\n", r.grouping,
-                       r.group, r.planner, r.tasks, r.solved, r.runs, r.solved_pct(),
+    out += fmt::format("| {} | {} | {} | {} | {}/{} ({:.1f} %) | {} | {} | {} | {} | {} |\n",
+                       r.grouping, r.group, r.planner, r.tasks, r.solved, r.runs, r.solved_pct(),
                        number(r.median_s, "{:.2f}"), number(r.p90_s, "{:.2f}"),
-                       number(r.median_solved_s, "{:.2f}"), number(r.mean_pnp, "{:.1f}"));
+                       number(r.median_solved_s, "{:.2f}"), number(r.mean_pnp, "{:.1f}"),
+                       number(r.mean_agent_path_m, "{:.1f}"));
   const std::vector<GrowthStep> steps = growth_steps(rows);
   if (steps.empty()) return out;
   out += "\n## Growth of the median time\n\n"

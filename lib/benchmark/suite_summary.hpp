@@ -1,7 +1,8 @@
 // The summary of a generated suite (segman_bench generate; docs/generator.md): per planner, the
 // runs grouped by the scenes' family, by their number of movable obstacles and (when the suite
-// holds more than one size) by the cells per side of their arena, with the solved share, the
-// median and 90th-percentile planning time and the mean PnP count; for the two numeric groupings
+// holds more than one size) by the cells per side of their arena and (likewise) by their number of
+// goal objects, with the solved share, the median and 90th-percentile planning time, the mean PnP
+// count and the agent's mean travel; for the two numeric groupings
 // also how the median grows from one group to the next (the local slope on a log-log plot).
 // Written beside table.md as suite.md and suite.csv when the run's tasks include generated
 // scenes; the per-task table stays as it is.
@@ -21,11 +22,12 @@ struct SuiteTask {
   std::string family;  ///< the generator record's family ("grid", "rooms", ...)
   int movables = 0;    ///< movable obstacles in the scene
   int cells = 0;       ///< cells per side of the generator's lattice (0: not recorded)
+  int goals = 1;       ///< goal objects in the scene
 };
 
 struct SuiteSummaryRow {
-  std::string grouping;  ///< "family", "movables", "cells" or "all"
-  std::string group;     ///< the family name, the count of movable obstacles or of cells
+  std::string grouping;  ///< "family", "movables", "cells", "goals" or "all"
+  std::string group;     ///< the family name, the count of movable obstacles, cells or goal objects
   std::string planner;
   int tasks = 0;
   int runs = 0;
@@ -38,12 +40,14 @@ struct SuiteSummaryRow {
   std::optional<double> p90_s;
   std::optional<double> median_solved_s;  ///< over solved runs only
   std::optional<double> mean_pnp;         ///< over solved runs
+  std::optional<double> mean_agent_path_m;  ///< the agent's travel, over solved runs
   double solved_pct() const { return runs > 0 ? 100.0 * solved / runs : 0.0; }
 };
 
 /// Rows for the runs of tasks in `tasks` (others are ignored): one per family and planner, then
 /// one per movable-obstacle count and planner, then, when the tasks have more than one cell
-/// count, one per cell count and planner, then one "all" row per planner. Families in the order
+/// count, one per cell count and planner, then likewise per goal-object count, then one "all"
+/// row per planner. Families in the order
 /// they first appear in `records`; counts ascending; planners in `planner_order`, then any others.
 std::vector<SuiteSummaryRow> suite_summary(const std::vector<RunRecord>& records,
                                            const std::map<std::string, SuiteTask>& tasks,
@@ -64,7 +68,8 @@ struct GrowthStep {
 };
 std::vector<GrowthStep> growth_steps(const std::vector<SuiteSummaryRow>& rows);
 
-/// grouping,group,planner,tasks,runs,solved,solved_pct,median_s,p90_s,median_solved_s,mean_pnp
+/// grouping,group,planner,tasks,runs,solved,solved_pct,median_s,p90_s,median_solved_s,mean_pnp,
+/// mean_agent_path_m
 std::string suite_summary_csv(const std::vector<SuiteSummaryRow>& rows);
 std::string suite_summary_markdown(const std::vector<SuiteSummaryRow>& rows, const std::string& title);
 

@@ -25,6 +25,13 @@ struct CellPuzzle {
   Cell object = kNoCell;
   Cell goal = kNoCell;
   std::vector<Cell> boxes;  ///< the movable obstacles
+  /// Further goal objects and their goals (a multi-object scene, `--goals`). The puzzle's solver
+  /// ignores them: each is certified on its own (families.hpp).
+  struct ObjectGoalCells {
+    Cell object = kNoCell;
+    Cell goal = kNoCell;
+  };
+  std::vector<ObjectGoalCells> more_goals;
 };
 
 /// What the boxes are in a solve: absent (the relaxed task), fixed walls (are they critical?), or

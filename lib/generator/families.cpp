@@ -212,16 +212,80 @@ std::optional<std::vector<Cell>> place_boxes(const CellPuzzle& puzzle, const Cel
   return boxes;
 }
 
+/// Cells of `route` as a set lookup.
+bool on_route(const std::vector<Cell>& route, Cell c) {
+  return std::find(route.begin(), route.end(), c) != route.end();
+}
+
+/// The further goal objects of a multi-object scene: `goal_count - 1` pairs (object cell, goal cell)
+/// on free cells of `component` that nothing else takes, each goal at least `min_distance` cells
+/// (walls only) from its object and each pair solvable on its own with every other body removed.
+/// Of up to p.goal_placements draws the first where some object's relaxed route crosses another
+/// goal object or its goal (a precedence) is kept, else the last solvable one; `precedences`
+/// counts such ordered pairs. std::nullopt when no draw was solvable.
+std::optional<std::vector<CellPuzzle::ObjectGoalCells>> place_goal_objects(
+    const GenerationParameters& p, int goal_count, const CellPuzzle& puzzle, const CellSolution& relaxed,
+    const std::vector<Cell>& component, Draw& draw, int* precedences) {
+  std::optional<std::vector<CellPuzzle::ObjectGoalCells>> kept;
+  for (int placement = 0; placement < p.goal_placements; ++placement) {
+    std::vector<Cell> taken{puzzle.agent, puzzle.object, puzzle.goal};
+    taken.insert(taken.end(), puzzle.boxes.begin(), puzzle.boxes.end());
+    const auto free_cells = [&] {
+      std::vector<Cell> cells;
+      for (const Cell c : component)
+        if (!on_route(taken, c)) cells.push_back(c);
+      return cells;
+    };
+    std::vector<CellPuzzle::ObjectGoalCells> pairs;
+    std::vector<std::vector<Cell>> routes{relaxed.object_route};
+    for (int m = 1; m < goal_count; ++m) {
+      const std::vector<Cell> cells = free_cells();
+      if (cells.size() < 2) break;
+      const Cell object = cells[static_cast<std::size_t>(draw.below(static_cast<int>(cells.size())))];
+      const std::vector<int> from = puzzle.map.distances(object);
+      std::vector<Cell> goals;
+      for (const Cell c : cells)
+        if (c != object && from[static_cast<std::size_t>(c)] >= p.min_goal_distance) goals.push_back(c);
+      if (goals.empty()) break;
+      const Cell goal = goals[static_cast<std::size_t>(draw.below(static_cast<int>(goals.size())))];
+      CellPuzzle alone{puzzle.map, puzzle.agent, object, goal, {}, {}};
+      const CellSolution solution = solve_cell_puzzle(alone, BoxRule::Removed, p.solver_budget);
+      if (!solution.solved()) break;
+      pairs.push_back({object, goal});
+      routes.push_back(solution.object_route);
+      taken.push_back(object);
+      taken.push_back(goal);
+    }
+    if (static_cast<int>(pairs.size()) + 1 < goal_count) continue;
+    std::vector<std::pair<Cell, Cell>> all{{puzzle.object, puzzle.goal}};
+    for (const auto& g : pairs) all.emplace_back(g.object, g.goal);
+    int count = 0;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      for (std::size_t j = 0; j < all.size(); ++j)
+        if (i != j && (on_route(routes[i], all[j].first) || on_route(routes[i], all[j].second))) ++count;
+    kept = pairs;
+    *precedences = count;
+    if (count > 0) break;
+  }
+  return kept;
+}
+
 }  // namespace
 
 int movables_for(const GenerationParameters& p, int index) {
   return p.movables.min + index % (p.movables.max - p.movables.min + 1);
 }
 
+int goals_for(const GenerationParameters& p, int index) {
+  const int span = p.movables.max - p.movables.min + 1;
+  return p.goals.min + (index / span) % (p.goals.max - p.goals.min + 1);
+}
+
 std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int index,
                                              std::string* why) {
   Draw draw(mix(mix(p.seed) ^ static_cast<std::uint64_t>(index)));
   const int k = movables_for(p, index);
+  const int goal_count = goals_for(p, index);
   Refusals refusals;
   for (int attempt = 1; attempt <= p.attempts; ++attempt) {
     Layout layout = p.family == Family::Rooms ? rooms_layout(p, draw) : grid_layout(p, draw);
@@ -274,6 +338,15 @@ std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int 
       certified = movable;
     }
     if (!certified) continue;
+    int precedences = 0;
+    if (goal_count > 1) {
+      const auto more = place_goal_objects(p, goal_count, puzzle, relaxed, component, draw, &precedences);
+      if (!more) {
+        refusals.add("no room for the further goal objects");
+        continue;
+      }
+      puzzle.more_goals = *more;
+    }
 
     GeneratedScene made{scene_from_puzzle(puzzle, p.lattice), puzzle, *certified, attempt};
     Scene& scene = made.scene;
@@ -298,6 +371,10 @@ std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int 
     record.parameters["movables"] = k;
     record.parameters["min_goal_distance"] = p.min_goal_distance;
     record.parameters["goal_distance"] = from_object[static_cast<std::size_t>(puzzle.goal)];
+    if (goal_count > 1) {
+      record.parameters["goals"] = goal_count;
+      record.certificate["precedences"] = precedences;
+    }
     record.certificate["relaxed_manipulations"] = relaxed.manipulations;
     record.certificate["manipulations"] = certified->manipulations;
     record.certificate["object_moves"] = certified->object_moves;
@@ -364,6 +441,13 @@ Scene scene_from_puzzle(const CellPuzzle& puzzle, const LatticeParameters& latti
   }
   scene.goal_object = "obj";
   scene.goal = Goal{"goal", centre(puzzle.goal), Vec2(0.2, 0.2)};
+  // Further goal objects: goal object k (from 2) is gobj<k>, its goal goal<k>.
+  for (std::size_t i = 0; i < puzzle.more_goals.size(); ++i) {
+    const std::string object = fmt::format("gobj{}", i + 2);
+    scene.bodies.push_back(square(object, puzzle.more_goals[i].object, lattice.object_side));
+    scene.more_goals.push_back(
+        {object, Goal{fmt::format("goal{}", i + 2), centre(puzzle.more_goals[i].goal), Vec2(0.2, 0.2)}});
+  }
   return scene;
 }
 
@@ -383,6 +467,9 @@ void check_parameters(const GenerationParameters& p) {
   if (p.movables.min < 0 || p.movables.max < p.movables.min) fail("--movables", "must be MIN-MAX with 0 <= MIN <= MAX");
   if (p.movables.max > 60) fail("--movables", "at most 60 boxes (one bit each in the world's body mask)");
   if (p.min_goal_distance < 1) fail("--goal-distance", "must be at least 1 cell");
+  if (p.goals.min < 1 || p.goals.max > 12 || p.goals.max < p.goals.min)
+    fail("--goals", "must be N or MIN-MAX with 1 <= MIN <= MAX <= 12");
+  if (p.goal_placements < 1) fail("goal_placements", "must be at least 1");
   if (p.attempts < 1) fail("--attempts", "must be at least 1");
   if (p.solver_budget < 1) fail("--solver-budget", "must be at least 1");
   const double cells = static_cast<double>(l.cells) * l.cells;
@@ -405,10 +492,10 @@ void check_parameters(const GenerationParameters& p) {
   }
   // The agent, the goal object, the goal and the boxes each need a free cell, and the goal lies
   // min_goal_distance cells from the object.
-  if (p.movables.max + 2 + p.min_goal_distance > cells * free_share)
-    fail("--movables", fmt::format("{} boxes and a goal {} cells away cannot fit the ~{:.0f} free cells of "
-                                   "a {} x {} lattice", p.movables.max, p.min_goal_distance, cells * free_share,
-                                   l.cells, l.cells));
+  if (p.movables.max + 2 * p.goals.max + p.min_goal_distance > cells * free_share)
+    fail("--movables", fmt::format("{} boxes and {} goal object(s) with goals {} cells away cannot fit "
+                                   "the ~{:.0f} free cells of a {} x {} lattice", p.movables.max, p.goals.max,
+                                   p.min_goal_distance, cells * free_share, l.cells, l.cells));
 }
 
 }  // namespace segman::generator

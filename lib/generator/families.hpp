@@ -3,7 +3,10 @@
 // certifies the scene (cell_puzzle.hpp):
 //   1. solvable with the boxes removed (the relaxed task);
 //   2. with boxes: not solvable with them as walls (they are critical), and solvable with them
-//      movable, each within the search budget.
+//      movable, each within the search budget;
+//   3. with several goal objects (--goals), each further object and its goal solvable on its own
+//      with every other body removed, placed where one object's route crosses another object or
+//      its goal (a precedence) if any of the draws allows it.
 // A scene is a pure function of the parameters and its index, so a suite is made again exactly.
 #pragma once
 
@@ -30,6 +33,9 @@ std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int 
 
 /// The movable-box count of scene `index`: p.movables spread evenly over the suite.
 int movables_for(const GenerationParameters& p, int index);
+/// The goal-object count of scene `index`: p.goals spread evenly over the suite, each count
+/// meeting every movable count (the index divided by the movables' span picks it).
+int goals_for(const GenerationParameters& p, int index);
 
 /// The scene of a certified puzzle: wall cells merged into maximal boxes, the outer fence, the
 /// bodies and the goal at cell centres.

@@ -54,6 +54,13 @@ struct GenerationParameters {
   GridParameters grid;
   RoomsParameters rooms;
   Range<int> movables{0, 6};      ///< boxes that must be moved, spread over the suite
+  /// Goal objects per scene, each with its own goal, spread over the suite independently of the
+  /// movables. 1: the single-object scenes (the draws and the scenes are exactly those of a
+  /// generator without this knob).
+  Range<int> goals{1, 1};
+  /// Placements of the further goal objects tried per certified scene, looking for one where an
+  /// object's route crosses another object or its goal (a precedence).
+  int goal_placements = 50;
   int min_goal_distance = 4;      ///< cells from the goal object to the goal, walls only
   int attempts = 2000;            ///< candidate scenes per requested scene before giving up
   int box_placements = 20;        ///< box placements tried per candidate layout

@@ -66,8 +66,8 @@ TEST_CASE("suite summary: by family, by movables and overall, per planner", "[be
   CHECK(*rows[6].mean_pnp == Approx(3.5));  // 2 and 5
   const std::string csv = suite_summary_csv(rows);
   CHECK(csv.rfind("grouping,group,planner,tasks,runs,solved,solved_pct,median_s,p90_s,median_solved_s,"
-                  "mean_pnp\n", 0) == 0);
-  CHECK(csv.find("family,grid,segman,2,2,1,50.0,4.000,7.000,1.000,2.00\n") != std::string::npos);
+                  "mean_pnp,mean_agent_path_m\n", 0) == 0);
+  CHECK(csv.find("family,grid,segman,2,2,1,50.0,4.000,7.000,1.000,2.00,\n") != std::string::npos);
   CHECK(suite_summary_markdown(rows, "t").find("| all | all | segman | 3 | 2/3 (66.7 %) | 3.00 |") !=
         std::string::npos);
 }
@@ -129,4 +129,31 @@ TEST_CASE("suite summary: one cell count makes no cells rows", "[benchmark][suit
                                   tasks, {"segman"});
   for (const auto& r : rows) CHECK(r.grouping != "cells");
   CHECK(rows.size() == 4);  // family, movables 0 and 1, all
+}
+
+TEST_CASE("suite summary: by number of goal objects, with the agent's mean travel",
+          "[benchmark][suite][multi]") {
+  const std::map<std::string, SuiteTask> tasks{{"a", {"grid", 0, 13, 1}}, {"b", {"grid", 0, 13, 2}},
+                                               {"c", {"grid", 1, 13, 2}}};
+  RunRecord a = run("a", "segman", RunStatus::Solved, 1.0, 2);
+  a.agent_path_m = 4.0;
+  RunRecord b = run("b", "segman", RunStatus::Solved, 2.0, 4);
+  b.agent_path_m = 10.0;
+  RunRecord c = run("c", "segman", RunStatus::Solved, 3.0, 6);
+  c.agent_path_m = 14.0;
+  RunRecord d = run("c", "hmap", RunStatus::Failed, 0.5, std::nullopt);
+  d.agent_path_m = 99.0;  // an unsolved run's path counts for nothing
+  const auto rows = suite_summary({a, b, c, d}, tasks, {"segman", "hmap"});
+  std::vector<std::string> groups;
+  for (const auto& r : rows) groups.push_back(r.grouping + " " + r.group + " " + r.planner);
+  CHECK(groups == std::vector<std::string>{"family grid segman", "family grid hmap",
+                                           "movables 0 segman", "movables 1 segman",
+                                           "movables 1 hmap", "goals 1 segman", "goals 2 segman",
+                                           "goals 2 hmap", "all all segman", "all all hmap"});
+  CHECK(*rows[6].mean_agent_path_m == Approx(12.0));  // (10 + 14) / 2
+  CHECK(*rows[6].mean_pnp == Approx(5.0));
+  CHECK_FALSE(rows[7].mean_agent_path_m);
+  CHECK(*rows[8].mean_agent_path_m == Approx(28.0 / 3.0));
+  CHECK(suite_summary_csv(rows).find("goals,2,segman,2,2,2,100.0,2.500,3.000,2.500,5.00,12.00\n") !=
+        std::string::npos);
 }

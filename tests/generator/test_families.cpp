@@ -75,6 +75,57 @@ TEST_CASE("every generated scene passes its certificate again and loads as a tas
   }
 }
 
+TEST_CASE("--goals: further goal objects, each solvable alone, on cells nothing else takes",
+          "[generator][multi]") {
+  for (const Family family : {Family::Grid, Family::Rooms}) {
+    GenerationParameters p = small(family, 6);
+    p.goals = {2, 3};
+    p.movables = {0, 1};
+    int with_precedence = 0;
+    for (int i = 0; i < p.count; ++i) {
+      INFO(family_name(family) << " scene " << i);
+      const auto made = generate_scene(p, i);
+      REQUIRE(made);
+      // Counts spread independently: movables 0, 1, 0, 1, ...; goals 2, 2, 3, 3, 2, 2.
+      CHECK(movables_for(p, i) == i % 2);
+      const int goals = goals_for(p, i);
+      CHECK(goals == 2 + (i / 2) % 2);
+      const CellPuzzle& puzzle = made->puzzle;
+      REQUIRE(static_cast<int>(puzzle.more_goals.size()) == goals - 1);
+      std::vector<Cell> taken{puzzle.agent, puzzle.object, puzzle.goal};
+      taken.insert(taken.end(), puzzle.boxes.begin(), puzzle.boxes.end());
+      for (const auto& g : puzzle.more_goals) {
+        for (const Cell c : {g.object, g.goal}) {
+          CHECK(std::find(taken.begin(), taken.end(), c) == taken.end());
+          taken.push_back(c);
+        }
+        CHECK(puzzle.map.distances(g.object)[static_cast<std::size_t>(g.goal)] >= p.min_goal_distance);
+        CHECK(solve_cell_puzzle(CellPuzzle{puzzle.map, puzzle.agent, g.object, g.goal, {}, {}},
+                                BoxRule::Removed, p.solver_budget)
+                  .solved());
+      }
+      // The primary puzzle's certificate is untouched by them.
+      CHECK(solve_cell_puzzle(puzzle, BoxRule::Movable, p.solver_budget).solved());
+      const Scene& scene = made->scene;
+      REQUIRE(scene.object_goals().size() == static_cast<std::size_t>(goals));
+      CHECK(scene.more_goals[0].object == "gobj2");
+      CHECK(scene.more_goals[0].goal.name == "goal2");
+      CHECK(scene.generator->parameters.at("goals") == goals);
+      with_precedence += scene.generator->certificate.at("precedences") > 0 ? 1 : 0;
+      // Written as format 3 and read back, and a task.
+      CHECK(scene_to_json(scene)["format_version"] == 3);
+      CHECK(scene_to_text(parse_scene(scene_to_json(scene), "generated")) == scene_to_text(scene));
+      CHECK_NOTHROW(check_initial_state(scene, "generated"));
+    }
+    CHECK(with_precedence > 0);
+  }
+  // One goal object: no trace of the knob in the scene.
+  const auto one = generate_scene(small(Family::Grid, 1), 0);
+  REQUIRE(one);
+  CHECK(one->scene.more_goals.empty());
+  CHECK(one->scene.generator->parameters.count("goals") == 0);
+}
+
 TEST_CASE("the lattice becomes walls, bodies and a goal at cell centres", "[generator]") {
   // 3 x 3 cells of 0.3 m, one wall cell in the middle: a 0.9 m interior, the fence outside it.
   CellPuzzle puzzle{CellMap(3, 3), 0, 2, 8, {6}};
@@ -112,6 +163,11 @@ TEST_CASE("impossible knobs are refused naming the knob", "[generator]") {
   p = small(Family::Rooms, 1);
   p.rooms.rooms_per_side = {4, 4};
   CHECK_THROWS_WITH(check_parameters(p), Catch::Contains("--rooms"));
+  for (const Range<int> goals : {Range<int>{0, 2}, Range<int>{3, 2}, Range<int>{1, 13}}) {
+    p = small(Family::Grid, 1);
+    p.goals = goals;
+    CHECK_THROWS_WITH(check_parameters(p), Catch::Contains("--goals"));
+  }
   p = small(Family::Grid, 1);
   p.movables = {30, 30};  // 13 x 13 cells at up to 35 % walls cannot hold 30 boxes on one route
   p.attempts = 20;
