@@ -1,5 +1,6 @@
 // Scene commands: --list, import-rai, inspect.
 #include "commands.hpp"
+#include "planner/multi_object/placement_facts.hpp"
 #include "scene/input_error.hpp"
 #include "scene/rai_import.hpp"
 #include "scene/scene_json.hpp"
@@ -106,6 +107,21 @@ void add_inspect_command(CLI::App& app, Action& action) {
       for (const ObjectGoal& g : goals)
         std::cout << fmt::format("  goal '{}' at ({:.3f}, {:.3f}) for '{}'\n", g.goal.name,
                                  g.goal.center.x(), g.goal.center.y(), g.object);
+      if (goals.size() > 1) {
+        // The order every planner places them in, and the check that it is the best one.
+        std::vector<int> all(goals.size());
+        for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+        const PlacementFacts facts = placement_facts(scene, all);
+        const PlacementOrder order = choose_order(facts.problem);
+        std::string names;
+        for (const int i : order.order) names += (names.empty() ? "" : ", ") + goals[i].object;
+        std::cout << fmt::format("  placement order: {} (estimated agent travel {:.2f} m; {} "
+                                 "precedence(s) kept, {} dropped to break cycles)\n",
+                                 names, order.travel, order.kept.size(), order.dropped.size());
+        if (const auto best = best_order_by_enumeration(facts.problem, order.kept))
+          std::cout << fmt::format("  best of the {} orders that respect them, by enumeration: "
+                                   "{:.2f} m\n", best->orders, best->travel);
+      }
       std::cout << "  initial state: collision-free\n";
       // Free of everything as the scene stands (check_initial_state already made sure that the
       // walls leave room there; a body lying on a goal has to be moved first).

@@ -29,13 +29,9 @@ PlacementProblem on_a_line(int n, double carry = 0.5) {
 
 /// The least travel over every permutation respecting `precedences` (brute force).
 double best_by_brute_force(const PlacementProblem& p, const std::vector<Precedence>& precedences) {
-  std::vector<int> order(p.objects);
-  std::iota(order.begin(), order.end(), 0);
-  double best = 1e300;
-  do {
-    if (respects(p.objects, precedences, order)) best = std::min(best, order_travel(p, order));
-  } while (std::next_permutation(order.begin(), order.end()));
-  return best;
+  const auto best = best_order_by_enumeration(p, precedences);
+  REQUIRE(best);
+  return best->travel;
 }
 
 }  // namespace
@@ -111,6 +107,8 @@ TEST_CASE("placement order: exact on every small graph, against brute force", "[
   CHECK(o.exact);
   CHECK(respects(5, p.precedences, o.order));
   CHECK(o.travel == Approx(best_by_brute_force(p, p.precedences)));
+  // 5! = 120 orders; 4 before 2 before 0 holds in 120 / 3! = 20 of them.
+  CHECK(best_order_by_enumeration(p, p.precedences)->orders == 20);
 }
 
 TEST_CASE("placement order: beyond the exact limit, the nearest available object next",

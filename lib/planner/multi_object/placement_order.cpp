@@ -90,6 +90,22 @@ double order_travel(const PlacementProblem& problem, const std::vector<int>& ord
   return travel;
 }
 
+std::optional<EnumeratedBest> best_order_by_enumeration(const PlacementProblem& problem,
+                                                        const std::vector<Precedence>& precedences) {
+  if (problem.objects > 9) return std::nullopt;
+  std::vector<int> order(static_cast<std::size_t>(problem.objects));
+  for (int i = 0; i < problem.objects; ++i) order[i] = i;
+  std::optional<EnumeratedBest> best;
+  do {
+    if (!respects(problem.objects, precedences, order)) continue;
+    const double travel = order_travel(problem, order);
+    if (!best) best = EnumeratedBest{travel, 0};
+    best->travel = std::min(best->travel, travel);
+    ++best->orders;
+  } while (std::next_permutation(order.begin(), order.end()));
+  return best;
+}
+
 PlacementOrder choose_order(const PlacementProblem& problem) {
   const int n = problem.objects;
   PlacementOrder result;

@@ -6,6 +6,7 @@
 // travel distances) and knows nothing of worlds or planners, so it is tested on hand-made graphs.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 namespace segman {
@@ -55,6 +56,16 @@ bool respects(int objects, const std::vector<Precedence>& precedences, const std
 /// The agent's travel for `order`: start to the first object, its carry, then from each goal to
 /// the next object and its carry.
 double order_travel(const PlacementProblem& problem, const std::vector<int>& order);
+
+/// The least travel over every order respecting `precedences`, by enumerating all n! orders, and
+/// how many respect them: the check of choose_order's optimality (at most 9 objects, else
+/// nothing).
+struct EnumeratedBest {
+  double travel = 0.0;
+  long orders = 0;  ///< orders that respect the precedences
+};
+std::optional<EnumeratedBest> best_order_by_enumeration(const PlacementProblem& problem,
+                                                        const std::vector<Precedence>& precedences);
 
 /// The order of least travel among those respecting the acyclic part of the precedences.
 /// Exact up to kExactPlacementLimit objects; beyond, the nearest available object next.
