@@ -57,6 +57,24 @@ TEST_CASE("scene picture: Corner at 100 px/m has its walls, goal, bodies and flo
   check(205 + 19, 205, style.agent);   // just inside it: (0.19, 0)
 }
 
+TEST_CASE("scene picture: in a multi-object scene each goal object and its goal share a colour") {
+  Renderer& renderer = plot_test::shared_renderer();
+  Scene scene = segman::test::corner_scene();
+  // A second goal object 0.3 x 0.3 at (-1.0, -1.0), its goal at (1.0, 1.0).
+  scene.bodies.push_back(Body{"obj2", Vec2(-1.0, -1.0),
+                              {NamedBox{"obj2", RoundedBox{Vec2::Zero(), Vec2(0.3, 0.3), 0.02}}}});
+  scene.more_goals.push_back({"obj2", Goal{"goal2", Vec2(1.0, 1.0), Vec2(0.2, 0.2)}});
+  const SceneStyle& style = renderer.parameters().scene;
+  REQUIRE(style.goal_objects.size() >= 2);
+  const Image image = renderer.render(
+      scene_picture(scene, nullptr, renderer.parameters(), renderer.fonts(), untitled()));
+  const auto tint = [&](Rgba c) { return mix(c, Rgba::hex(0xFFFFFF), style.goal_tint); };
+  CHECK(near_colour(pixel_at(image, 365, 365), style.goal_objects[0]));  // obj (1.6, -1.6)
+  CHECK(near_colour(pixel_at(image, 45, 45), tint(style.goal_objects[0])));  // goal (-1.6, 1.6)
+  CHECK(near_colour(pixel_at(image, 105, 305), style.goal_objects[1]));  // obj2 (-1.0, -1.0)
+  CHECK(near_colour(pixel_at(image, 305, 105), tint(style.goal_objects[1])));  // goal2 (1, 1)
+}
+
 TEST_CASE("scene picture: the title band sits above the arena and shifts it down") {
   Renderer& renderer = plot_test::shared_renderer();
   const Scene scene = segman::test::corner_scene();

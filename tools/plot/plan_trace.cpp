@@ -34,7 +34,8 @@ double agent_path_length(const Plan& plan) {
 PlanTrace trace_plan(const Scene& scene, const Plan& plan) {
   PlanTrace trace;
   trace.final_configuration = scene.initial_configuration();
-  const int goal_object = scene.goal_object_index();
+  std::vector<int> goal_objects;
+  for (const ObjectGoal& g : scene.object_goals()) goal_objects.push_back(scene.body_index(g.object));
   for (std::size_t i = 0; i < plan.segments.size(); ++i) {
     const Segment& segment = plan.segments[i];
     if (segment.agent_path.empty()) continue;
@@ -42,7 +43,9 @@ PlanTrace trace_plan(const Scene& scene, const Plan& plan) {
     trace.final_configuration.agent = segment.agent_path.back();
     if (segment.kind != Segment::Kind::Transfer) continue;
     const int body = carried_index(scene, segment, i);
-    BodyMove move{body, body == goal_object, segment.agent_path.front() + segment.offset,
+    const bool goal_object =
+        std::find(goal_objects.begin(), goal_objects.end(), body) != goal_objects.end();
+    BodyMove move{body, goal_object, segment.agent_path.front() + segment.offset,
                   segment.agent_path.back() + segment.offset};
     trace.final_configuration.bodies[body] = move.to;
     trace.moves.push_back(move);

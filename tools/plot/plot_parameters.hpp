@@ -48,6 +48,11 @@ struct SceneStyle {
   Rgba goal = Rgba::hex(0xE0201B);
   Rgba agent = Rgba::hex(0xF5CC00);
   Rgba agent_outline = Rgba::hex(0x6B5600);
+  /// A multi-object scene colours goal object k with entry k (cycled) and its goal alike, mixed
+  /// with white by goal_tint; a single-object scene keeps goal_object and goal.
+  std::vector<Rgba> goal_objects{Rgba::hex(0x1F4FD6), Rgba::hex(0xC0288A), Rgba::hex(0xE07A10),
+                                 Rgba::hex(0x6B3FA0), Rgba::hex(0x118C7E), Rgba::hex(0x8A6D0B)};
+  double goal_tint = 0.35;
   Rgba goal_object_move = Rgba::hex(0x22B022);  ///< green arrows (Fig. 6)
   Rgba obstacle_relocation = Rgba::hex(0x1CC8C8);  ///< turquoise arrows (Fig. 6)
   Rgba arrow_outline = Rgba::hex(0x103010, 200);

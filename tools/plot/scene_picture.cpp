@@ -2,6 +2,7 @@
 
 #include "plot/text_format.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace segman::plot {
@@ -58,10 +59,21 @@ void SceneDrawer::floor(Drawing& d) const {
 }
 
 void SceneDrawer::goal(Drawing& d) const {
-  const Vec2 half = 0.5 * scene_.goal.size;
-  d.fill_convex(rectangle(frame_.to_pixel(scene_.goal.center - half),
-                          frame_.to_pixel(scene_.goal.center + half)),
-                style_.goal);
+  const std::vector<ObjectGoal> goals = scene_.object_goals();
+  for (std::size_t k = 0; k < goals.size(); ++k) {
+    const Goal& g = goals[k].goal;
+    const Vec2 half = 0.5 * g.size;
+    const Rgba colour = goals.size() == 1
+                            ? style_.goal
+                            : mix(goal_object_colour(k), Rgba::hex(0xFFFFFF), style_.goal_tint);
+    d.fill_convex(rectangle(frame_.to_pixel(g.center - half), frame_.to_pixel(g.center + half)),
+                  colour);
+  }
+}
+
+Rgba SceneDrawer::goal_object_colour(std::size_t k) const {
+  if (scene_.more_goals.empty() || style_.goal_objects.empty()) return style_.goal_object;
+  return style_.goal_objects[k % style_.goal_objects.size()];
 }
 
 void SceneDrawer::walls(Drawing& d) const {
@@ -72,13 +84,19 @@ void SceneDrawer::walls(Drawing& d) const {
 
 void SceneDrawer::bodies(Drawing& d, const Configuration& x, double opacity,
                          const Configuration* only_moved_from) const {
-  const int goal_object = scene_.goal_object_index();
+  const std::vector<ObjectGoal> goals = scene_.object_goals();
   for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
     if (only_moved_from && only_moved_from->bodies[i] == x.bodies[i]) continue;
     std::vector<RoundedBox> parts;
     for (const NamedBox& part : scene_.bodies[i].parts) parts.push_back(part_at(part, x.bodies[i]));
-    const bool is_goal_object = static_cast<int>(i) == goal_object;
-    outlined(d, parts, faint(is_goal_object ? style_.goal_object : style_.obstacle, opacity),
+    const auto goal = std::find_if(goals.begin(), goals.end(), [&](const ObjectGoal& g) {
+      return g.object == scene_.bodies[i].name;
+    });
+    const bool is_goal_object = goal != goals.end();
+    const Rgba fill = is_goal_object
+                          ? goal_object_colour(static_cast<std::size_t>(goal - goals.begin()))
+                          : style_.obstacle;
+    outlined(d, parts, faint(fill, opacity),
              faint(is_goal_object ? style_.goal_object_outline : style_.obstacle_outline,
                    opacity));
   }

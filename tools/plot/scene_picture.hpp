@@ -53,6 +53,9 @@ class SceneDrawer {
   void configuration(Drawing& d, const Configuration& x) const;
   void floor(Drawing& d) const;
   void goal(Drawing& d) const;
+  /// The fill of goal object k (index into Scene::object_goals()): SceneStyle::goal_object in a
+  /// single-object scene, entry k of SceneStyle::goal_objects in a multi-object one.
+  Rgba goal_object_colour(std::size_t k) const;
   void walls(Drawing& d) const;
   /// Every body at its position in `x`; `only_moved_from` (if given) restricts to the bodies
   /// whose position differs from it. opacity < 1 draws them faint (mixed with the floor).
