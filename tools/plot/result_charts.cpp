@@ -208,9 +208,10 @@ BarChart scaling_time_chart(const std::vector<SuiteRow>& rows, const std::string
     if (row.p90_s) bar.range = BarRange{*row.median_s, *row.p90_s};
     return bar;
   });
-  chart.title = "Planning time by number of " + std::string(grouping == "cells" ? "cells a side"
-                                                                                : "movable obstacles") +
-                " (median over every run, timeouts at the cutoff; log scale)";
+  // Short enough for the narrowest chart (four groups): the timeouts' place is in the README.
+  chart.title = std::string("Planning time against the ") +
+                (grouping == "cells" ? "cells a side" : "number of movables") +
+                " (median of all runs, log scale)";
   chart.y_label = "planning time (s)";
   chart.scale = AxisScale::Logarithmic;
   chart.range_label = "up to the 90th percentile";
@@ -222,8 +223,8 @@ BarChart scaling_solved_chart(const std::vector<SuiteRow>& rows, const std::stri
   BarChart chart = scaling_chart(rows, grouping, style, [](const SuiteRow& row) -> std::optional<Bar> {
     return Bar{row.solved_pct, {}, {}, {}};
   });
-  chart.title = "Solved runs by number of " +
-                std::string(grouping == "cells" ? "cells a side" : "movable obstacles");
+  chart.title = std::string("Solved runs against the ") +
+                (grouping == "cells" ? "cells a side" : "number of movables");
   chart.y_label = "solved (%)";
   chart.value_label_decimals = 0;
   chart.y_min = 0.0;
