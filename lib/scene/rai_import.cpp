@@ -4,6 +4,8 @@
 #include "scene/rai_frames.hpp"
 #include "scene/scene_validation.hpp"
 
+#include <cctype>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -39,12 +41,49 @@ class SceneBuilder {
       : file_(g_file.string()), options_(options), limits_(limits),
         tree_(rai::read_graph_file(g_file, limits)) {
     agent_name_ = role(options_.agent, {"agent", "gripper"}, "ego", "--agent");
-    object_name_ = role(options_.object, {"movable_go"}, "obj", "--object");
-    goal_name_ = role(options_.goal, {"goal"}, "goal", "--goal");
+    if (options_.object.empty() && options_.goal.empty()) pair_marked_goal_objects();
+    if (object_name_.empty()) {
+      object_name_ = role(options_.object, {"movable_go"}, "obj", "--object");
+      goal_name_ = role(options_.goal, {"goal"}, "goal", "--goal");
+    }
     obstacles_ = options_.obstacles;
     if (obstacles_.empty())
       for (const Frame& f : tree_.frames())
         if (marked(f, {"movable_o"}) && f.name != object_name_) obstacles_.push_back(f.name);
+  }
+
+  /// Several frames marked movable_go, as multi-object rai scenes have them (obj1..objN with
+  /// goal1..goalN): each goal object is paired with the goal frame of the same trailing number,
+  /// the first pair being the scene's goal object. Frames that do not pair one to one are an
+  /// InputError naming them. One marked object leaves the roles to role().
+  void pair_marked_goal_objects() {
+    std::vector<std::string> objects, goals;
+    for (const Frame& f : tree_.frames()) {
+      if (marked(f, {"movable_go"})) objects.push_back(f.name);
+      if (marked(f, {"goal"})) goals.push_back(f.name);
+    }
+    if (objects.size() < 2) return;
+    const auto number = [](const std::string& name) {
+      std::size_t k = name.size();
+      while (k > 0 && std::isdigit(static_cast<unsigned char>(name[k - 1]))) --k;
+      return name.substr(k);
+    };
+    std::vector<std::pair<std::string, std::string>> pairs;
+    for (const std::string& object : objects) {
+      std::vector<std::string> matching;
+      for (const std::string& goal : goals)
+        if (!number(object).empty() && number(goal) == number(object)) matching.push_back(goal);
+      if (matching.size() != 1 || goals.size() != objects.size())
+        throw InputError(file_, "--object",
+                         "frames " + quote(objects[0]) + " and " + quote(objects[1]) +
+                             " both carry the movable_go marker and the goal frames do not pair "
+                             "with them one to one (number them objK and goalK, or choose one "
+                             "with --object)");
+      pairs.emplace_back(object, matching.front());
+    }
+    object_name_ = pairs.front().first;
+    goal_name_ = pairs.front().second;
+    more_pairs_.assign(pairs.begin() + 1, pairs.end());
   }
 
   Scene build(const std::filesystem::path& g_file) {
@@ -59,6 +98,7 @@ class SceneBuilder {
     floor_ = required_frame(options_.floor, "floor", "--floor");
     agent_ = required_frame(agent_name_, "agent", "--agent");
     goal_ = required_frame(goal_name_, "goal", "--goal");
+    for (const auto& [object, goal] : more_pairs_) more_goal_frames_.push_back(required_frame(goal, "goal", "--goal"));
     find_joint_roots();
     read_arena(scene);
     read_agent(scene);
@@ -229,12 +269,16 @@ class SceneBuilder {
   }
 
   void read_goal(Scene& scene) const {
-    require_box(goal_, "goal");
-    const Pose pose = tree_.world_pose(goal_);
-    const RoundedBox box = footprint(goal_, pose.linear());
-    scene.goal.name = tree_.frames()[goal_].name;
-    scene.goal.center = pose.translation().head<2>();
-    scene.goal.size = box.size;
+    scene.goal = goal_region(goal_);
+    for (std::size_t k = 0; k < more_pairs_.size(); ++k)
+      scene.more_goals.push_back({more_pairs_[k].first, goal_region(more_goal_frames_[k])});
+  }
+
+  Goal goal_region(int frame) const {
+    require_box(frame, "goal");
+    const Pose pose = tree_.world_pose(frame);
+    const RoundedBox box = footprint(frame, pose.linear());
+    return Goal{tree_.frames()[frame].name, pose.translation().head<2>(), box.size};
   }
 
   NamedBox world_box(int index) const {
@@ -247,7 +291,9 @@ class SceneBuilder {
   void read_walls(Scene& scene) const {
     const int n = static_cast<int>(tree_.frames().size());
     for (int i = 0; i < n; ++i) {
-      if (i == floor_ || i == goal_ || joint_root(i) >= 0 || !is_collision_shape(i)) continue;
+      const bool is_goal = i == goal_ || std::find(more_goal_frames_.begin(), more_goal_frames_.end(),
+                                                   i) != more_goal_frames_.end();
+      if (i == floor_ || is_goal || joint_root(i) >= 0 || !is_collision_shape(i)) continue;
       scene.walls.push_back(world_box(i));
     }
   }
@@ -307,6 +353,7 @@ class SceneBuilder {
     };
     require_body(object_name_, "goal object", "--object");
     scene.goal_object = object_name_;
+    for (const auto& [object, goal] : more_pairs_) require_body(object, "goal object", "--object");
     for (const auto& name : obstacles_)
       require_body(name, "movable obstacle", "--obstacles");
     scene.movable_obstacles = obstacles_;
@@ -315,6 +362,10 @@ class SceneBuilder {
   std::string file_;
   const RaiImportOptions& options_;
   std::string agent_name_, object_name_, goal_name_;  ///< the roles' frames (options or markers)
+  /// Further goal objects and their goal frames (several frames marked movable_go), by name and
+  /// by frame index of the goal.
+  std::vector<std::pair<std::string, std::string>> more_pairs_;
+  std::vector<int> more_goal_frames_;
   std::vector<std::string> obstacles_;
   const SceneLimits& limits_;
   FrameTree tree_;

@@ -16,7 +16,10 @@
 // the frame marked `agent` (an attribute, or a key of its `logical: { ... }`; `gripper` in the
 // reference files), the goal object the frame marked `movable_go`, the movable obstacles every frame marked `movable_o`, the goal the frame
 // marked `goal`. Without a marker the names ego, obj and goal are used, and no obstacles. Two
-// frames with the marker of a single role are an InputError naming both and the option to use.
+// frames with the marker of a single role are an InputError naming both and the option to use,
+// except for the goal object: several frames marked `movable_go`, each paired one to one with a
+// `goal` frame of the same trailing number (obj1 with goal1, ...), make a multi-object scene whose
+// first goal object is the first such frame in the file.
 // Shapes: ssBox size [sx sy sz r] -> extents sx, sy and corner radius r; box [sx sy sz] -> r = 0;
 // a cylinder used as a wall or body part becomes the rounded box of size 2r x 2r and corner
 // radius r, which is exactly a disc. Heights (z) are ignored. Frames without a shape, camera and

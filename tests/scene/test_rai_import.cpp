@@ -272,4 +272,20 @@ TEST_CASE("without options the roles come from the markers rai scene files carry
   REQUIRE_THROWS_WITH(import_rai(twice, RaiImportOptions{}),
                       Catch::Contains("twice.g") && Catch::Contains("'obj1' and 'obj4'") &&
                           Catch::Contains("--object") && !Catch::Contains("\n"));
+
+  // ... unless each has its goal, numbered alike: a multi-object scene, obj1 first (file order).
+  const auto paired = dir.write(
+      "paired.g", base + frames +
+                      "obj4 (world) { shape:box, Q:[0.5 0.5 0.1], size:[.1 .1 .1], joint:rigid, "
+                      "contact:1, movable_go }\n"
+                      "goal4 (world) { shape:box, Q:[-0.5 0 0], size:[.2 .2 .1], goal }\n");
+  const Scene two = import_rai(paired, RaiImportOptions{});
+  CHECK(two.goal_object == "obj1");
+  CHECK(two.goal.name == "goal1");
+  REQUIRE(two.more_goals.size() == 1);
+  CHECK(two.more_goals[0].object == "obj4");
+  CHECK(two.more_goals[0].goal.name == "goal4");
+  CHECK(two.more_goals[0].goal.center == Vec2(-0.5, 0.0));
+  CHECK(two.movable_obstacles == std::vector<std::string>{"obj2", "obj3"});
+  CHECK(two.walls.size() == s.walls.size());  // neither goal frame became a wall
 }
