@@ -76,6 +76,82 @@ TEST_CASE("goal objects: placing obj1 first would shut obj2 out", "[planner][mul
   CHECK(movable.movable_obstacles == std::vector<std::string>{"obj1"});
 }
 
+namespace {
+
+/// A stand-in planner for the sequencing logic alone: it "places" the scene's goal object with one
+/// transfer straight onto its goal, and, when it is asked to place obj1 while obj2 is movable, it
+/// first carries obj2 1 m off its goal (and fails when obj2 is not movable). The plans are not
+/// meant to be valid motions; only where they leave the bodies matters.
+class DisplacingPlanner final : public Planner {
+ public:
+  std::string name() const override { return "displacing"; }
+  PlanningOutcome solve(const Scene& scene, std::uint64_t, const Deadline&) override {
+    calls.push_back(scene.goal_object);
+    PlanningOutcome outcome;
+    const bool obj2_movable = std::find(scene.movable_obstacles.begin(), scene.movable_obstacles.end(),
+                                        "obj2") != scene.movable_obstacles.end();
+    if (scene.goal_object == "obj1") {
+      if (!obj2_movable) {
+        outcome.status = PlanningOutcome::Status::Failed;
+        outcome.reason = "obj2 in the way";
+        return outcome;
+      }
+      const Vec2 from = scene.bodies[scene.body_index("obj2")].position;
+      outcome.plan.append({Segment::Kind::Transfer, "obj2", Vec2::Zero(), {from, from + Vec2(1.0, 0.0)}});
+    }
+    const Vec2 from = scene.bodies[scene.goal_object_index()].position;
+    outcome.plan.append({Segment::Kind::Transfer, scene.goal_object, Vec2::Zero(), {from, scene.goal.center}});
+    outcome.status = PlanningOutcome::Status::Solved;
+    return outcome;
+  }
+  std::vector<std::string> calls;
+};
+
+}  // namespace
+
+TEST_CASE("goal objects: a placed object moved off its goal is placed again, the rest re-ordered",
+          "[planner][multi]") {
+  const Scene scene = two_goals_corridor();  // order: obj2, then obj1
+  DisplacingPlanner planner;
+  SequenceReport report;
+  const PlanningOutcome outcome = plan_goal_objects(planner, scene, 1, Deadline(10.0), &report);
+  INFO(outcome.reason);
+  REQUIRE(outcome.status == PlanningOutcome::Status::Solved);
+  // obj2 placed; obj1 fails with obj2 fixed, succeeds moving it; obj2 placed again.
+  CHECK(planner.calls == std::vector<std::string>{"obj2", "obj1", "obj1", "obj2"});
+  REQUIRE(report.placements.size() == 3);
+  CHECK(report.placements[0].object == "obj2");
+  CHECK_FALSE(report.placements[0].placed_objects_movable);
+  CHECK(report.placements[1].object == "obj1");
+  CHECK(report.placements[1].placed_objects_movable);
+  CHECK(report.placements[2].object == "obj2");
+  CHECK(report.reorders == 1);
+  // Both end at their goals.
+  const Configuration end = configurations_along(scene, outcome.plan).back();
+  for (const ObjectGoal& g : scene.object_goals())
+    CHECK((end.bodies[scene.body_index(g.object)] - g.goal.center).norm() < 1e-12);
+}
+
+TEST_CASE("goal objects: a placement that keeps failing ends the run with its reason",
+          "[planner][multi]") {
+  const Scene scene = two_goals_corridor();
+  // A planner that never finds a plan: the run fails at the first object in the order (obj2),
+  // with the planner's reason prefixed by the object.
+  class FailingForObj2 final : public Planner {
+   public:
+    std::string name() const override { return "fails"; }
+    PlanningOutcome solve(const Scene& scene, std::uint64_t, const Deadline&) override {
+      PlanningOutcome outcome;
+      outcome.status = PlanningOutcome::Status::Failed;
+      outcome.reason = "no plan for " + scene.goal_object;
+      return outcome;
+    }
+  } planner;
+  const PlanningOutcome outcome = plan_goal_objects(planner, scene, 1, Deadline(10.0));
+  CHECK(outcome.status == PlanningOutcome::Status::Failed);
+  CHECK(outcome.reason == "goal object 'obj2': no plan for obj2");
+}
+
 TEST_CASE("goal objects: a single-object scene is planned exactly as by the planner",
           "[planner][multi]") {
   const Scene scene = test::task("corner");
