@@ -153,10 +153,12 @@ RunsCsvContents read_runs_csv(const std::filesystem::path& path) {
     r.agent_path_bound_m = field.optional_real(row, "agent_path_bound_m");
     r.agent_path_ratio = field.optional_real(row, "agent_path_ratio");
     r.shortening_s = field.optional_real(row, "shortening_s");
-    // The profile's fields are written together: a run with the first has them all.
+    // The profile's fields are written together: a run with the first has them all, except
+    // those a folder written before they existed lacks (the refusal counters), which read as 0.
     if (field.optional_real(row, run_profile_fields().front().column)) {
       RunProfile p;
       for (const RunProfileField& column : run_profile_fields()) {
+        if (!csv_has_column(doc, column.column)) continue;
         if (column.clock) p.*column.clock = field.real(row, column.column);
         else p.*column.count = field.integer<int>(row, column.column);
       }

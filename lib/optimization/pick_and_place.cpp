@@ -5,6 +5,7 @@
 #include "optimization/grasp.hpp"
 #include "optimization/k_order_program.hpp"
 #include "plan/polyline.hpp"
+#include "profile/run_profile.hpp"
 #include "optimization/reach_guess.hpp"
 #include "scene/input_error.hpp"
 
@@ -105,6 +106,7 @@ class PickAndPlaceSolver {
     std::vector<Vec2> trajectory = initial_trajectory(grasp);
     const double carry_clearance = initial_carry_clearance(trajectory);
     if (carry_clearance < -params_.max_initial_penetration) {
+      ++run_profile().refused_penetrating_carries;
       PickAndPlaceResult skipped;
       skipped.body = problem_.body;
       std::ostringstream reason;
@@ -297,6 +299,7 @@ PickAndPlaceResult solve(const World& world, const PickAndPlaceProblem& problem,
   const PickAndPlaceSolver solver(world, problem, params);
   const std::vector<Vec2> grasps = solver.ranked_grasps();
   if (problem.placement == Placement::Hard && grasps.empty()) {
+    ++run_profile().refused_without_free_grasp;
     PickAndPlaceResult none;
     none.body = problem.body;
     none.reason = "no grasp leaves the agent free at both ends of the carry";

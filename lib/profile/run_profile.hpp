@@ -29,6 +29,12 @@ struct RunProfile {
   /// run that need not be run again). A feasible run may still fail the dense check.
   int solver_runs = 0;
   int feasible_solver_runs = 0;
+  /// Pick-and-place problems refused before any solver run (optimization/pick_and_place.hpp):
+  /// attempts whose initial carry penetrates deeper than KomoParameters::max_initial_penetration
+  /// (each saves the solver runs of one attempt), and problems with a hard placement where no
+  /// grasp leaves the agent free at both ends of the carry (each saves every attempt).
+  int refused_penetrating_carries = 0;
+  int refused_without_free_grasp = 0;
 };
 
 /// One field of RunProfile as the run report, runs.csv (`column`) and the OMPL benchmark logs
@@ -41,14 +47,18 @@ struct RunProfileField {
   int RunProfile::*count = nullptr;     ///< a counter
 };
 /// The fields in their column order.
-inline constexpr std::array<RunProfileField, 6> run_profile_fields() {
+inline constexpr std::array<RunProfileField, 8> run_profile_fields() {
   return {{{"optimizer_s", "optimizer time", &RunProfile::optimizer_s, nullptr},
            {"rrt_s", "rrt time", &RunProfile::rrt_s, nullptr},
            {"validation_s", "validation time", &RunProfile::validation_s, nullptr},
            {"validator_s", "validator time", &RunProfile::validator_s, nullptr},
            {"solver_runs", "solver runs", nullptr, &RunProfile::solver_runs},
            {"feasible_solver_runs", "feasible solver runs", nullptr,
-            &RunProfile::feasible_solver_runs}}};
+            &RunProfile::feasible_solver_runs},
+           {"refused_penetrating_carries", "refused penetrating carries", nullptr,
+            &RunProfile::refused_penetrating_carries},
+           {"refused_without_free_grasp", "refused without free grasp", nullptr,
+            &RunProfile::refused_without_free_grasp}}};
 }
 
 /// The calling thread's profile.

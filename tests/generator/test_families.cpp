@@ -75,7 +75,7 @@ TEST_CASE("every generated scene passes its certificate again and loads as a tas
   }
 }
 
-TEST_CASE("--goals: further goal objects, each solvable alone, on cells nothing else takes",
+TEST_CASE("multi-object scenes (--goals): further goal objects, each solvable alone, on free cells",
           "[generator][multi]") {
   for (const Family family : {Family::Grid, Family::Rooms}) {
     GenerationParameters p = small(family, 6);
