@@ -228,7 +228,7 @@ class Search {
 CellPuzzle cell_puzzle_from_rows(const std::vector<std::string>& rows) {
   if (rows.empty() || rows[0].empty()) throw std::invalid_argument("cell puzzle: no rows");
   const int h = static_cast<int>(rows.size()), w = static_cast<int>(rows[0].size());
-  CellPuzzle p{CellMap(w, h), kNoCell, kNoCell, kNoCell, {}};
+  CellPuzzle p{CellMap(w, h), kNoCell, kNoCell, kNoCell, {}, {}};
   const auto once = [](Cell& slot, Cell c, char what) {
     if (slot != kNoCell) throw std::invalid_argument(std::string("cell puzzle: two '") + what + "'");
     slot = c;

@@ -294,7 +294,7 @@ std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int 
       refusals.add("too few connected free cells");
       continue;
     }
-    CellPuzzle puzzle{layout.map, kNoCell, kNoCell, kNoCell, {}};
+    CellPuzzle puzzle{layout.map, kNoCell, kNoCell, kNoCell, {}, {}};
     puzzle.object = component[static_cast<std::size_t>(draw.below(static_cast<int>(component.size())))];
     const std::vector<int> from_object = layout.map.distances(puzzle.object);
     std::vector<Cell> goals, starts;

@@ -128,7 +128,7 @@ TEST_CASE("multi-object scenes (--goals): further goal objects, each solvable al
 
 TEST_CASE("the lattice becomes walls, bodies and a goal at cell centres", "[generator]") {
   // 3 x 3 cells of 0.3 m, one wall cell in the middle: a 0.9 m interior, the fence outside it.
-  CellPuzzle puzzle{CellMap(3, 3), 0, 2, 8, {6}};
+  CellPuzzle puzzle{CellMap(3, 3), 0, 2, 8, {6}, {}};
   puzzle.map.set_wall(4, true);
   const Scene s = scene_from_puzzle(puzzle, LatticeParameters{});
   CHECK(s.arena_min.isApprox(Vec2(-0.55, -0.55)));
@@ -146,7 +146,7 @@ TEST_CASE("the lattice becomes walls, bodies and a goal at cell centres", "[gene
 }
 
 TEST_CASE("adjacent wall cells merge into one box", "[generator]") {
-  CellPuzzle puzzle{CellMap(4, 3), 0, 1, 3, {}};
+  CellPuzzle puzzle{CellMap(4, 3), 0, 1, 3, {}, {}};
   for (const Cell c : {4, 5, 8, 9}) puzzle.map.set_wall(c, true);  // a 2 x 2 block
   const Scene s = scene_from_puzzle(puzzle, LatticeParameters{});
   REQUIRE(s.walls.size() == 5);
