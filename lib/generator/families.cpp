@@ -212,9 +212,9 @@ std::optional<std::vector<Cell>> place_boxes(const CellPuzzle& puzzle, const Cel
   return boxes;
 }
 
-/// Cells of `route` as a set lookup.
-bool on_route(const std::vector<Cell>& route, Cell c) {
-  return std::find(route.begin(), route.end(), c) != route.end();
+/// Whether `cells` (a route, or the cells already taken) holds `c`.
+bool holds(const std::vector<Cell>& cells, Cell c) {
+  return std::find(cells.begin(), cells.end(), c) != cells.end();
 }
 
 /// The further goal objects of a multi-object scene: `goal_count - 1` pairs (object cell, goal cell)
@@ -233,7 +233,7 @@ std::optional<std::vector<CellPuzzle::ObjectGoalCells>> place_goal_objects(
     const auto free_cells = [&] {
       std::vector<Cell> cells;
       for (const Cell c : component)
-        if (!on_route(taken, c)) cells.push_back(c);
+        if (!holds(taken, c)) cells.push_back(c);
       return cells;
     };
     std::vector<CellPuzzle::ObjectGoalCells> pairs;
@@ -262,7 +262,7 @@ std::optional<std::vector<CellPuzzle::ObjectGoalCells>> place_goal_objects(
     int count = 0;
     for (std::size_t i = 0; i < all.size(); ++i)
       for (std::size_t j = 0; j < all.size(); ++j)
-        if (i != j && (on_route(routes[i], all[j].first) || on_route(routes[i], all[j].second))) ++count;
+        if (i != j && (holds(routes[i], all[j].first) || holds(routes[i], all[j].second))) ++count;
     kept = pairs;
     *precedences = count;
     if (count > 0) break;
@@ -440,13 +440,14 @@ Scene scene_from_puzzle(const CellPuzzle& puzzle, const LatticeParameters& latti
     scene.movable_obstacles.push_back(name);
   }
   scene.goal_object = "obj";
-  scene.goal = Goal{"goal", centre(puzzle.goal), Vec2(0.2, 0.2)};
+  const Vec2 goal_size(0.2, 0.2);  // the reference tasks' goal region
+  scene.goal = Goal{"goal", centre(puzzle.goal), goal_size};
   // Further goal objects: goal object k (from 2) is gobj<k>, its goal goal<k>.
   for (std::size_t i = 0; i < puzzle.more_goals.size(); ++i) {
     const std::string object = fmt::format("gobj{}", i + 2);
     scene.bodies.push_back(square(object, puzzle.more_goals[i].object, lattice.object_side));
     scene.more_goals.push_back(
-        {object, Goal{fmt::format("goal{}", i + 2), centre(puzzle.more_goals[i].goal), Vec2(0.2, 0.2)}});
+        {object, Goal{fmt::format("goal{}", i + 2), centre(puzzle.more_goals[i].goal), goal_size}});
   }
   return scene;
 }

@@ -30,10 +30,15 @@ std::optional<Proximity> deepest_overlap(const std::vector<Proximity>& found, do
   return *deepest;
 }
 
-std::string overlap_problem(const std::string& what, const Scene& scene, const Proximity& overlap) {
+/// "what it hits by N mm": the penetration of `overlap`, named for a message.
+std::string overlap_depth(const Scene& scene, const Proximity& overlap) {
   char depth[32];
   std::snprintf(depth, sizeof depth, "%.3g", -overlap.distance * 1e3);
-  return what + " overlaps " + describe(scene, overlap.other) + " by " + depth + " mm in the initial state";
+  return describe(scene, overlap.other) + " by " + depth + " mm";
+}
+
+std::string overlap_problem(const std::string& what, const Scene& scene, const Proximity& overlap) {
+  return what + " overlaps " + overlap_depth(scene, overlap) + " in the initial state";
 }
 
 }  // namespace
@@ -65,14 +70,11 @@ void check_initial_state(const Scene& scene, const std::string& file, const Worl
     found.clear();
     world.body_proximities(scene.body_index(goals[k].object), goals[k].goal.center, 0, 0.0, found);
     std::erase_if(found, [](const Proximity& p) { return p.other.kind != ShapeRef::Kind::Wall; });
-    if (const auto overlap = deepest_overlap(found, tolerance)) {
-      char depth[32];
-      std::snprintf(depth, sizeof depth, "%.3g", -overlap->distance * 1e3);
+    if (const auto overlap = deepest_overlap(found, tolerance))
       throw InputError(file, goal_path(scene, k),
                        "goal object " + quote(goals[k].object) + " does not fit at its goal " +
                            quote(goals[k].goal.name) + ": it would overlap " +
-                           describe(scene, overlap->other) + " by " + depth + " mm");
-    }
+                           overlap_depth(scene, *overlap));
   }
 }
 

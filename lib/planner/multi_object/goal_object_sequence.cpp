@@ -1,6 +1,7 @@
 #include "planner/multi_object/goal_object_sequence.hpp"
 
 #include "plan/plan.hpp"
+#include "plan/validator.hpp"
 #include "scene/input_error.hpp"
 
 #include <spdlog/spdlog.h>
@@ -11,14 +12,19 @@ namespace segman {
 
 namespace {
 
+/// `scene` with its agent and bodies where `config` has them.
+Scene scene_at(const Scene& scene, const Configuration& config) {
+  Scene now = scene;
+  now.agent.position = config.agent;
+  for (std::size_t b = 0; b < now.bodies.size(); ++b) now.bodies[b].position = config.bodies[b];
+  return now;
+}
+
 /// The placement order of `remaining` from the scene as it stands, as indices of object_goals().
 std::vector<int> order_of(const Scene& scene, const Configuration& config,
                           const std::vector<int>& remaining, const MultiObjectParameters& parameters,
                           SequenceReport* report, bool first) {
-  Scene now = scene;
-  now.agent.position = config.agent;
-  for (std::size_t b = 0; b < now.bodies.size(); ++b) now.bodies[b].position = config.bodies[b];
-  const PlacementFacts facts = placement_facts(now, remaining, parameters);
+  const PlacementFacts facts = placement_facts(scene_at(scene, config), remaining, parameters);
   const PlacementOrder chosen = choose_order(facts.problem);
   std::vector<int> order;
   for (const int i : chosen.order) order.push_back(facts.objects[i]);
@@ -42,9 +48,7 @@ bool at_goal(const Configuration& config, const Scene& scene, const ObjectGoal& 
 Scene placement_scene(const Scene& scene, const Configuration& config, int k,
                       const std::vector<int>& movable) {
   const std::vector<ObjectGoal> goals = scene.object_goals();
-  Scene sub = scene;
-  sub.agent.position = config.agent;
-  for (std::size_t b = 0; b < sub.bodies.size(); ++b) sub.bodies[b].position = config.bodies[b];
+  Scene sub = scene_at(scene, config);
   sub.goal_object = goals[k].object;
   sub.goal = goals[k].goal;
   sub.more_goals.clear();
@@ -60,8 +64,8 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
 
   const std::vector<ObjectGoal> goals = scene.object_goals();
   const int n = static_cast<int>(goals.size());
-  // A goal object is placed when it lies at its goal within this, the validator's tolerance.
-  constexpr double kPlaced = 0.02;
+  // A goal object is placed when it lies at its goal within the validator's tolerance.
+  const double placed_within = ValidatorTolerances{}.goal;
   Configuration config = scene.initial_configuration();
   std::vector<int> all(n);
   for (int k = 0; k < n; ++k) all[k] = k;
@@ -118,7 +122,7 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
     // A placed object moved off its goal is to be placed again, and the rest ordered anew.
     std::vector<int> displaced;
     for (const int p : placed)
-      if (!at_goal(config, scene, goals[p], kPlaced)) displaced.push_back(p);
+      if (!at_goal(config, scene, goals[p], placed_within)) displaced.push_back(p);
     if (!displaced.empty()) {
       for (const int d : displaced) {
         placed.erase(std::find(placed.begin(), placed.end(), d));
