@@ -85,10 +85,16 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
         // SQP degenerate.
         activated += program.activate_edges(site.edge - 1, site.edge + 1);
         // s = 0 only occurs on a motion's first edge: the motion's given start, not a variable.
-        if (site.s > 0.0 && !program.has_checkpoint(site.edge, site.s, motion.shape)) {
-          const int relieved = site.edge == motion.relieved_edge ? motion.relieved_body : -1;
-          program.add_checkpoint(site.edge, site.s, motion.shape, relieved);
-          ++added;
+        const int relieved = site.edge == motion.relieved_edge ? motion.relieved_body : -1;
+        const auto add = [&](double s) {
+          if (s > 0.0 && !program.has_checkpoint(site.edge, s, motion.shape)) {
+            program.add_checkpoint(site.edge, s, motion.shape, relieved);
+            ++added;
+          }
+        };
+        add(site.s);
+        for (int k = 1; k < params.refinement_subdivision; ++k) {
+          add(static_cast<double>(k) / params.refinement_subdivision);
         }
       }
     }

@@ -48,7 +48,8 @@ struct RefinementOutcome {
 ///   - the solution left the arena (SQP diverged where pruned checkpoints did not hold it):
 ///     activate every checkpoint and start again from the initial guess;
 ///   - the dense check found penetrations: activate the pruned checkpoints around them and add
-///     one at each penetrating sample; start again from the initial guess when pruned ones had to
+///     one at each penetrating sample and at the penetrating edge's 1/refinement_subdivision
+///     points; start again from the initial guess when pruned ones had to
 ///     come back (the solver went where its constraints did not reach, e.g. to another grasp),
 ///     else from the solution (it only cut a corner between checkpoints).
 /// `trajectory` holds the final solution.

@@ -140,9 +140,15 @@ struct KomoParameters {
   /// the optimization time.
   double max_initial_penetration = 0.2;
   /// After a run, the trajectory is checked densely; where the motion between two checkpoints
-  /// penetrates, a checkpoint is added there and the solver runs again from its last solution,
+  /// penetrates, checkpoints are added there and the solver runs again from its last solution,
   /// at most this many times.
   int refinement_rounds = 2;
+  /// A penetrating edge gets a checkpoint at its first penetrating sample and at every
+  /// 1/refinement_subdivision of its length (project: 4). One checkpoint alone let the solution
+  /// slide along the edge and cut the corner a little further on, round after round: carrying
+  /// around the end of a wall, the augmented Lagrangian needed 5 rounds with one checkpoint per
+  /// penetration and 1 with quarter points (pick_and_place_test.cpp, the divider).
+  int refinement_subdivision = 4;
 
   // ---- The verdict: checked densely, not taken from the optimizer's flag. ----
   /// Spacing of the dense check along every motion, metres (the validator uses 1 cm).

@@ -145,9 +145,7 @@ TEST_CASE("hard placement inside a wall is infeasible with a reason",
 
 TEST_CASE("pick-and-place carries the object around a wall along an object path guess",
           "[optimization][pick_and_place]") {
-  // SLSQP only: the augmented Lagrangian's result still cuts the divider's end between its
-  // checkpoints after the refinement rounds (a known weakness, docs/design.md).
-  const KomoParameters params;
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner_with_divider();
   const World world(scene);
   PickAndPlaceProblem problem = goal_object_problem(scene, Vec2(1.25, -1.6), Vec2(-0.3, -0.2));
@@ -170,9 +168,7 @@ TEST_CASE("pick-and-place carries the object around a wall along an object path 
 
 TEST_CASE("a carry whose initial guess runs through a wall is not started",
           "[optimization][pick_and_place]") {
-  // SLSQP only: the augmented Lagrangian's result still cuts the divider's end between its
-  // checkpoints after the refinement rounds (a known weakness, docs/design.md).
-  const KomoParameters params;
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
   const Scene scene = test::corner_with_divider();
   const World world(scene);
   // No object path guess: the initial carry is the straight line from (1.6, -1.6) to
