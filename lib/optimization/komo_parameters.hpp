@@ -46,9 +46,10 @@ struct KomoParameters {
     Slsqp,                ///< NLopt LD_SLSQP on preconditioned variables (k_order_program.hpp)
     AugmentedLagrangian,  ///< KOMO's aula with sparse Gauss-Newton steps (augmented_lagrangian.hpp)
   };
-  /// SLSQP stays the default: the augmented Lagrangian is 4-40x faster per pick-and-place on the
-  /// micro-benchmark but fails one carry around a wall that SLSQP solves (docs/design.md).
-  Solver solver = Solver::Slsqp;
+  /// The augmented Lagrangian is the default (project): 4-40x faster per pick-and-place than
+  /// SLSQP on the micro-benchmark, and on the 15 tasks (seeds 1-10) as many solved runs with no
+  /// more PnPs on the mean (docs/design.md, "Measurements").
+  Solver solver = Solver::AugmentedLagrangian;
 
   // ---- SLSQP (see k_order_program.hpp for why) and the tolerances both solvers meet. ----
   /// Absolute tolerance of the equality constraints (touch, hard positionDiff), metres.
