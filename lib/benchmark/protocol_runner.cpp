@@ -119,6 +119,7 @@ RunnerSummary ProtocolRunner::run(const std::vector<RunSpec>& pending, RunsCsvWr
     if (active.empty()) break;
 
     // Reap the ended runs; record them unless the protocol is stopping.
+    bool reaped = false;
     for (auto it = active.begin(); it != active.end();) {
       const auto exit = it->process.try_reap();
       if (!exit) {
@@ -134,7 +135,11 @@ RunnerSummary ProtocolRunner::run(const std::vector<RunSpec>& pending, RunsCsvWr
         progress.run_finished(record);
       }
       it = active.erase(it);
+      reaped = true;
     }
+    // A slot came free: fill it before waiting. Waiting first left it empty until the next run
+    // ended or the progress refresh woke the loop, which serialised a protocol with --jobs 2.
+    if (reaped && !summary.interrupted && next < pending.size()) continue;
 
     // Cutoffs and grace expiries; find the next moment something is due.
     const auto now = Clock::now();
