@@ -6,19 +6,67 @@
 
 namespace segman {
 
-ReachabilityGrid::ReachabilityGrid(const World& world, BodyMask passable, double cell)
-    : origin_(world.scene().arena_min), cell_(cell) {
+namespace {
+
+BodyMask every_body(const World& world) {
+  BodyMask all = 0;
+  for (int b = 0; b < world.body_count(); ++b) all |= body_bit(b);
+  return all;
+}
+
+}  // namespace
+
+AgentWallRaster::AgentWallRaster(const World& world, double cell) : cell_(cell) {
   if (!(cell > 0)) throw std::invalid_argument("ReachabilityGrid: cell must be positive");
-  const Vec2 extent = world.scene().arena_max - world.scene().arena_min;
+  const Vec2 origin = world.scene().arena_min;
+  const Vec2 extent = world.scene().arena_max - origin;
   nx_ = std::max(1, static_cast<int>(std::floor(extent.x() / cell)));
   ny_ = std::max(1, static_cast<int>(std::floor(extent.y() / cell)));
   const double radius = world.scene().agent.radius;
-  label_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
-  std::vector<char> free(label_.size());
+  const BodyMask bodies = every_body(world);
+  free_.resize(static_cast<std::size_t>(nx_) * ny_);
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i)
-      free[j * nx_ + i] = !world.disc_collides(origin_ + cell_ * Vec2(i + 0.5, j + 0.5), radius,
-                                               passable);
+      free_[j * nx_ + i] =
+          !world.disc_collides(origin + cell * Vec2(i + 0.5, j + 0.5), radius, bodies);
+}
+
+ReachabilityGrid::ReachabilityGrid(const World& world, BodyMask passable, double cell)
+    : ReachabilityGrid(world, passable, AgentWallRaster(world, cell)) {}
+
+ReachabilityGrid::ReachabilityGrid(const World& world, BodyMask passable,
+                                   const AgentWallRaster& walls)
+    : origin_(world.scene().arena_min), cell_(walls.cell_), nx_(walls.nx_), ny_(walls.ny_) {
+  const double radius = world.scene().agent.radius;
+  label_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
+  std::vector<char> free = walls.free_;
+  // A wall-free cell changes only where the disc can reach a body that is not passable: within
+  // the body's bounding box grown by the radius (and a cell, for the collision shapes' own
+  // rounding). Those cells get the whole check again.
+  std::vector<char> near(free.size(), 0);
+  for (int b = 0; b < world.body_count(); ++b) {
+    if (passable & body_bit(b)) continue;
+    const Vec2 origin = world.body_position(b);
+    for (const NamedBox& part : world.scene().bodies[b].parts) {
+      const RoundedBox box = part_at(part, origin);
+      const Vec2 reach = box.size / 2.0 + Vec2::Constant(radius + cell_);
+      const Vec2 lo = (box.center - reach - origin_) / cell_;
+      const Vec2 hi = (box.center + reach - origin_) / cell_;
+      // Cell (i, j) has its centre at i + 0.5: the cells whose centres lie in [lo, hi].
+      const int i0 = std::max(0, static_cast<int>(std::floor(lo.x() - 0.5)));
+      const int j0 = std::max(0, static_cast<int>(std::floor(lo.y() - 0.5)));
+      const int i1 = std::min(nx_ - 1, static_cast<int>(std::ceil(hi.x() - 0.5)));
+      const int j1 = std::min(ny_ - 1, static_cast<int>(std::ceil(hi.y() - 0.5)));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) near[j * nx_ + i] = 1;
+    }
+  }
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      const int c = j * nx_ + i;
+      if (free[c] && near[c])
+        free[c] = !world.disc_collides(origin_ + cell_ * Vec2(i + 0.5, j + 0.5), radius, passable);
+    }
   // Flood fill, 4-connected (an 8-connected diagonal step could cut a wall's corner).
   std::vector<int> stack;
   for (int start = 0; start < static_cast<int>(label_.size()); ++start) {
@@ -43,6 +91,11 @@ ReachabilityGrid::ReachabilityGrid(const World& world, BodyMask passable, double
   }
 }
 
+long ReachabilityGrid::free_cells() const {
+  return static_cast<long>(
+      std::count_if(label_.begin(), label_.end(), [](int l) { return l >= 0; }));
+}
+
 std::vector<int> ReachabilityGrid::labels_near(const Vec2& p) const {
   const Vec2 g = (p - origin_) / cell_;
   const int ci = static_cast<int>(std::floor(g.x())), cj = static_cast<int>(std::floor(g.y()));
@@ -62,6 +115,24 @@ bool ReachabilityGrid::may_connect(const Vec2& a, const Vec2& b) const {
   return std::any_of(la.begin(), la.end(), [&](int l) {
     return std::find(lb.begin(), lb.end(), l) != lb.end();
   });
+}
+
+const AgentWallRaster& CachedReachability::walls(const World& world) {
+  if (!walls_) walls_.emplace(world, cell_);
+  return *walls_;
+}
+
+const ReachabilityGrid& CachedReachability::grid(const World& world) {
+  std::vector<Vec2> bodies = world.configuration(Vec2::Zero()).bodies;
+  if (!grid_ || bodies_ != bodies) {
+    grid_.emplace(world, 0, walls(world));
+    bodies_ = std::move(bodies);
+  }
+  return *grid_;
+}
+
+ReachabilityGrid CachedReachability::grid_without(const World& world, BodyMask passable) {
+  return ReachabilityGrid(world, passable, walls(world));
 }
 
 }  // namespace segman

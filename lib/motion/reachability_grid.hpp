@@ -9,15 +9,35 @@
 #include "world/world.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace segman {
+
+/// Which cells of a ReachabilityGrid the agent disc fits in as far as the walls are concerned.
+/// Walls never move, so a planner that rebuilds its grid after every change of the bodies keeps
+/// one of these and pays only for the cells near the bodies (~40 000 disc checks at 2 cm cells
+/// in a 4 m arena, against a few hundred).
+class AgentWallRaster {
+ public:
+  AgentWallRaster(const World& world, double cell);
+  double cell() const { return cell_; }
+
+ private:
+  friend class ReachabilityGrid;
+  double cell_;
+  int nx_ = 0, ny_ = 0;
+  std::vector<char> free_;  ///< per cell: the disc at its centre penetrates no wall
+};
 
 class ReachabilityGrid {
  public:
   /// Samples the agent disc (scene agent radius) against the World as it is now, `passable`
   /// bodies ignored, at the centres of square cells of side `cell` over the arena.
   ReachabilityGrid(const World& world, BodyMask passable, double cell);
+  /// The same grid, with the walls' part taken from `walls` (made for this World): only the cells
+  /// the disc could reach a non-passable body from are checked again.
+  ReachabilityGrid(const World& world, BodyMask passable, const AgentWallRaster& walls);
 
   /// False when every free cell around `a` (its own and the 8 neighbouring ones) is in another
   /// component than every free cell around `b`; true otherwise, including when either point has
@@ -26,6 +46,8 @@ class ReachabilityGrid {
 
   /// Number of 4-connected components of free cells.
   int components() const { return components_; }
+  /// Number of free cells (the agent disc at the centre collides with nothing).
+  long free_cells() const;
 
  private:
   std::vector<int> labels_near(const Vec2& p) const;
@@ -35,6 +57,24 @@ class ReachabilityGrid {
   int nx_ = 0, ny_ = 0;
   std::vector<std::int32_t> label_;  ///< per cell: -1 blocked, else its component
   int components_ = 0;
+};
+
+/// The ReachabilityGrid of the World's current body positions, kept while no body moves and
+/// rebuilt from one AgentWallRaster (made on first use) when one has.
+class CachedReachability {
+ public:
+  /// Grids of `cell`, no body passable.
+  explicit CachedReachability(double cell) : cell_(cell) {}
+  const ReachabilityGrid& grid(const World& world);
+  /// A grid with the bodies of `passable` ignored, built now from the same wall raster.
+  ReachabilityGrid grid_without(const World& world, BodyMask passable);
+
+ private:
+  const AgentWallRaster& walls(const World& world);
+  double cell_;
+  std::optional<AgentWallRaster> walls_;
+  std::optional<ReachabilityGrid> grid_;
+  std::vector<Vec2> bodies_;  ///< the body positions grid_ was built for
 };
 
 }  // namespace segman

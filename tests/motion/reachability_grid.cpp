@@ -49,3 +49,40 @@ TEST_CASE("the grid rejects a non-positive cell") {
   const World world(scene);
   CHECK_THROWS_AS(ReachabilityGrid(world, 0, 0.0), std::invalid_argument);
 }
+
+TEST_CASE("one wall raster serves the grids of every configuration of the bodies") {
+  Scene scene = test::empty_arena();  // agent r = 0.2, obj at (1.5, -1.5)
+  scene.walls.push_back(test::wall_box("split", 0.0, -1.0, 0.1, 2.1));  // y -2.05 .. 0.05
+  scene.bodies.push_back(test::box_body("door", 0.0, 1.0, 0.1, 1.9));   // y 0.05 .. 1.95
+  World world(scene);
+  const double cell = 0.02;
+  const AgentWallRaster walls(world, cell);
+  // Brute force: the disc at every cell centre, as the grid's definition says.
+  const auto free_cells_by_hand = [&](BodyMask passable) {
+    long free = 0;
+    const Vec2 origin = scene.arena_min;
+    const Vec2 extent = scene.arena_max - origin;
+    for (int j = 0; j < static_cast<int>(extent.y() / cell); ++j)
+      for (int i = 0; i < static_cast<int>(extent.x() / cell); ++i)
+        free += !world.disc_collides(origin + cell * Vec2(i + 0.5, j + 0.5), scene.agent.radius,
+                                     passable);
+    return free;
+  };
+  const Vec2 left(-1.0, 0.0), right(1.0, 0.0);
+  // The door closes the way past the wall's top end: two components.
+  ReachabilityGrid closed(world, 0, walls);
+  CHECK(closed.free_cells() == free_cells_by_hand(0));
+  CHECK_FALSE(closed.may_connect(left, right));
+  // Slid right by 1 m it leaves the agent a 0.9 m strip beside the wall to get down past it.
+  world.set_body_position(1, Vec2(1.0, 1.0));
+  const ReachabilityGrid open(world, 0, walls);
+  CHECK(open.free_cells() == free_cells_by_hand(0));
+  CHECK(open.may_connect(left, right));
+  CHECK(open.components() == ReachabilityGrid(world, 0, cell).components());
+  // Passable, the door is no obstacle wherever it is; the goal object stays one.
+  world.set_body_position(1, Vec2(0.0, 1.0));
+  const ReachabilityGrid passable(world, body_bit(1), walls);
+  CHECK(passable.free_cells() == free_cells_by_hand(body_bit(1)));
+  CHECK(passable.may_connect(left, right));
+  CHECK(passable.free_cells() < free_cells_by_hand(body_bit(0) | body_bit(1)));
+}

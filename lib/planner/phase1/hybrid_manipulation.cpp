@@ -33,7 +33,8 @@ HybridManipulation::HybridManipulation(const Scene& scene, World& world,
       rng_(rng),
       deadline_(deadline),
       policy_(policy),
-      goal_object_(scene.goal_object_index()) {}
+      goal_object_(scene.goal_object_index()),
+      reachability_(params.reachability_cell) {}
 
 void HybridManipulation::keep_stuck_carries(bool for_good) {
   stuck_carries_kept_for_good_ = stuck_carries_kept_for_good_ || for_good;
@@ -238,17 +239,6 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
                              max_regrasps);
 }
 
-const ReachabilityGrid& HybridManipulation::reachability() {
-  // Keyed by every body's position: Phase I moves only the goal object, but this object lives
-  // across blockage rounds, and Phase II moves obstacles between them.
-  std::vector<Vec2> bodies = world_.configuration(Vec2::Zero()).bodies;
-  if (!grid_ || grid_bodies_ != bodies) {
-    grid_.emplace(world_, 0, params_.reachability_cell);
-    grid_bodies_ = std::move(bodies);
-  }
-  return *grid_;
-}
-
 int HybridManipulation::slices_for(int level, const Vec2& agent, double carry_length) const {
   // The reach is at least the gap between the agent and the object's bounding circle.
   const BodyBounds bounds = body_bounds(world_, goal_object_);
@@ -303,7 +293,7 @@ std::vector<Vec2> HybridManipulation::sides_only_obstacles_keep_from(
     const bool reachable_now = !world_.disc_collides(side, scene_.agent.radius, 0, tolerance) &&
                                reachability().may_connect(agent, side);
     if (reachable_now) return {};  // the agent can get there: obstacles are not what stops it
-    if (!without_obstacles) without_obstacles.emplace(world_, obstacles, params_.reachability_cell);
+    if (!without_obstacles) without_obstacles = reachability_.grid_without(world_, obstacles);
     if (without_obstacles->may_connect(agent, side)) sides.push_back(side);
   }
   if (!sides.empty())

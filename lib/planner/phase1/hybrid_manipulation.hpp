@@ -100,7 +100,7 @@ class HybridManipulation {
                          int max_regrasps = -1);
   /// The agent's free-space components in the World's current configuration (cached while no
   /// body moves): regrasp transits and the way back are not searched for across them.
-  const ReachabilityGrid& reachability();
+  const ReachabilityGrid& reachability() { return reachability_.grid(world_); }
   /// Steps per phase of a pick-and-place: SegmanParameters::slices[level] at most, but no more
   /// than the longer of the reach and the carry needs at slice_step per step (min_slices at
   /// least). A few-centimetre step at the finest level then costs a small program, not a
@@ -163,8 +163,10 @@ class HybridManipulation {
   /// while they are handed over as blockages.
   std::optional<Vec2> stuck_carries_kept_at_;
   bool stuck_carries_kept_for_good_ = false;
-  std::optional<ReachabilityGrid> grid_;
-  std::vector<Vec2> grid_bodies_;    ///< the body positions grid_ was built for
+  /// The agent's free-space components (reachability()), keyed by every body's position: Phase
+  /// I moves only the goal object, but this object lives across blockage rounds, and Phase II
+  /// moves obstacles between them.
+  CachedReachability reachability_;
 };
 
 }  // namespace segman
