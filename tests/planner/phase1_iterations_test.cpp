@@ -69,12 +69,11 @@ TEST_CASE("Phase I: outer iterations that leave the goal object where it was sto
   std::string reason;
   CHECK(run_stuck(true, 20, 4, &reason).object_paths == 4 + 4 * 2);
   CHECK(reason.find("stalled") != std::string::npos);
-  // Without the rule all 19 later iterations run. One that nudges the object a subgoal deeper
-  // into the tube plans one object path, not two (the solver decides whether the first subgoal's
-  // carry fits beside the mouth): between 4 + 19 and 4 + 19 * 2 object paths.
-  const int unlimited = run_stuck(true, 20, 0, &reason).object_paths;
-  CHECK(unlimited >= 4 + 19);
-  CHECK(unlimited <= 4 + 19 * 2);
+  // Without the rule all 19 later iterations run, each stuck where the first one got stuck. (Before
+  // the way the object came needed a whole arc of its path, an iteration that moved the object a
+  // millimetre took the first 4 cm of a raw object path, pointing out of the tube, for it and made
+  // room backwards: 41 object paths.)
+  CHECK(run_stuck(true, 20, 0, &reason).object_paths == 4 + 19 * 2);
   CHECK(reason.find("iteration limit") != std::string::npos);
 }
 

@@ -204,8 +204,11 @@ HybridManipulation::Following HybridManipulation::follow_object_path(
   while (s < path.length() && (path.at(s) - object).norm() < clearance) s += kSearchStep;
   stuck_at_ = path.at(s);
   stuck_towards_ = path.at(subgoals[std::min<std::size_t>(last + 1, subgoals.size() - 1)]);
-  stuck_incoming_ = last > 0 ? Vec2(object - path.at(std::max(0.0, subgoals[last] - kIncomingArc)))
-                             : Vec2::Zero();
+  // Only a whole arc gives the direction: the first centimetres of a raw Bi-RRT path wiggle (the
+  // tube test: 4 cm of a path into a tube pointed out of it, and the room was made backwards).
+  stuck_incoming_ = subgoals[last] >= kIncomingArc
+                        ? Vec2(object - path.at(subgoals[last] - kIncomingArc))
+                        : Vec2::Zero();
   RoundedBox at_goal = object_as_agent_footprint(scene_, goal_object_, 0.0);
   at_goal.center += scene_.goal.center;
   const RoundedBox blocker{stuck_at_, Vec2::Constant(params_.stuck_blocker_side), 0.0};
@@ -321,7 +324,9 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
   const Vec2 agent = state.configuration.agent;
   const MovingShape disc = MovingShape::agent(scene_.agent.radius);
   bool any_free = false;
-  for (const Vec2& home : {home_, scene_.agent.position}) {
+  const Vec2 homes[] = {home_, scene_.agent.position};
+  for (const Vec2& home : homes) {
+    if (&home == &homes[1] && (home - home_).norm() < 1e-9) continue;  // asked already
     if (!is_free(world_, disc, home, params_.komo.penetration_tolerance)) continue;
     any_free = true;
     if (agent_can_get_to(agent, home)) return true;

@@ -152,7 +152,8 @@ class HybridManipulation {
   Vec2 stuck_at_ = Vec2::Zero();     ///< the subgoal the last failed following could not reach
   bool stuck_blocker_fits_ = false;  ///< a blocker at stuck_at_ leaves the object and goal free
   Vec2 stuck_towards_ = Vec2::Zero();  ///< the next subgoal the stuck object could not reach
-  /// Direction the stuck object came along its last object path (zero: it did not move on it).
+  /// Direction the stuck object came along its last object path (zero: it did not move a whole
+  /// arc of it).
   Vec2 stuck_incoming_ = Vec2::Zero();
   Vec2 home_ = Vec2::Zero();         ///< the agent's position when run() started
   /// The stuck places of the last blockage handed over: the next run's first object path avoids
