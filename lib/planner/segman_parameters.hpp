@@ -28,9 +28,10 @@ struct SegmanParameters {
   std::array<int, kGranularityLevels> slices = {20, 30, 50};
   /// ... but a short pick-and-place gets fewer (HybridManipulation::slices_for): one step per
   /// slice_step metres of the longer of its reach and carry, at least min_slices. This
-  /// implementation's choice: SLSQP's dense QP grows with the cube of the variables, and the
-  /// dense check adds checkpoints where a coarse step cuts a corner. 3 cm (was 1 cm): the long
-  /// steps Algorithm 1 tries first at the finest level are the expensive failures; run
+  /// implementation's choice, made with SLSQP (whose dense QP grows with the cube of the
+  /// variables); the dense check adds checkpoints where a coarse step cuts a corner. 3 cm (was
+  /// 1 cm): the long steps Algorithm 1 tries first at the finest level are the expensive
+  /// failures; run
   /// interleaved seed by seed (seeds 1-10), Maze Hard's median fell from 1.74 s to 0.87-0.93 s,
   /// Wall's from 1.32 s to 0.79-0.96 s, with every task still 10/10 and mean PnPs within 0.2.
   double slice_step = 0.03;

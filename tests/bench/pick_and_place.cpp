@@ -1,6 +1,6 @@
-// Micro-benchmark of the pick-and-place primitive: wall time of one k-order
-// pick-and-place (NLopt SLSQP) on Corner, the process's peak memory, and how reliably it follows
-// Bi-RRT object paths subgoal by subgoal as Phase I (Algorithm 1) does.
+// Micro-benchmark of the pick-and-place primitive: wall time of one k-order pick-and-place (the
+// default solver, or SEGMAN_KOMO_SOLVER's) on Corner, the process's peak memory, and how reliably
+// it follows Bi-RRT object paths subgoal by subgoal as Phase I (Algorithm 1) does.
 //
 //   build/bench_pick_and_place [runs=25] [scenes-dir=scenes] [slices=20] [path-seeds=2]
 //   SEGMAN_KOMO_SOLVER=slsqp|al build/bench_pick_and_place ...   (the solver; see
