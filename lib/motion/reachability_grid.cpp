@@ -6,16 +6,6 @@
 
 namespace segman {
 
-namespace {
-
-BodyMask every_body(const World& world) {
-  BodyMask all = 0;
-  for (int b = 0; b < world.body_count(); ++b) all |= body_bit(b);
-  return all;
-}
-
-}  // namespace
-
 AgentWallRaster::AgentWallRaster(const World& world, double cell) : cell_(cell) {
   if (!(cell > 0)) throw std::invalid_argument("ReachabilityGrid: cell must be positive");
   const Vec2 origin = world.scene().arena_min;
@@ -23,12 +13,12 @@ AgentWallRaster::AgentWallRaster(const World& world, double cell) : cell_(cell) 
   nx_ = std::max(1, static_cast<int>(std::floor(extent.x() / cell)));
   ny_ = std::max(1, static_cast<int>(std::floor(extent.y() / cell)));
   const double radius = world.scene().agent.radius;
-  const BodyMask bodies = every_body(world);
+  const BodyMask no_bodies = ~BodyMask{0};
   free_.resize(static_cast<std::size_t>(nx_) * ny_);
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i)
       free_[j * nx_ + i] =
-          !world.disc_collides(origin + cell * Vec2(i + 0.5, j + 0.5), radius, bodies);
+          !world.disc_collides(origin + cell * Vec2(i + 0.5, j + 0.5), radius, no_bodies);
 }
 
 ReachabilityGrid::ReachabilityGrid(const World& world, BodyMask passable, double cell)

@@ -21,7 +21,6 @@ namespace segman {
 class AgentWallRaster {
  public:
   AgentWallRaster(const World& world, double cell);
-  double cell() const { return cell_; }
 
  private:
   friend class ReachabilityGrid;

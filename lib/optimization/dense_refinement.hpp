@@ -49,8 +49,8 @@ struct RefinementOutcome {
 ///     activate every checkpoint and start again from the initial guess;
 ///   - the dense check found penetrations: activate the pruned checkpoints around them and add
 ///     one at each penetrating sample and at the penetrating edge's 1/refinement_subdivision
-///     points; start again from the initial guess when pruned ones had to
-///     come back (the solver went where its constraints did not reach, e.g. to another grasp),
+///     points; start again from the initial guess when pruned ones had to come back (the
+///     solver went where its constraints did not reach, e.g. to another grasp),
 ///     else from the solution (it only cut a corner between checkpoints).
 /// `trajectory` holds the final solution.
 RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<Vec2>& trajectory,

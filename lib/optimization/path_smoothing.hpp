@@ -7,9 +7,8 @@
 // with SLSQP, whose cost grows with the cube of the variables:) a whole maze path needs ~100
 // steps at the 5 cm a collision-tight solution requires (one problem of 40 steps over 4-9 m
 // could smooth none of the object paths of Maze Hard, Wall and O-Room); windows keep every
-// problem small, and a
-// window that cannot be smoothed keeps its part of the input, so one tight passage does not cost
-// the rest of the path its smoothing. Measured on 10 RRT paths each of Maze Hard, Wall, O-Room and
+// problem small, and a window that cannot be smoothed keeps its part of the input, so one tight
+// passage does not cost the rest of the path its smoothing. Measured on 10 RRT paths each of Maze Hard, Wall, O-Room and
 // Corner (agent and object-as-agent): every window smoothed, 1-8 ms per path, 10-20 % shorter.
 #pragma once
 

@@ -31,9 +31,9 @@ struct SegmanParameters {
   /// implementation's choice, made with SLSQP (whose dense QP grows with the cube of the
   /// variables); the dense check adds checkpoints where a coarse step cuts a corner. 3 cm (was
   /// 1 cm): the long steps Algorithm 1 tries first at the finest level are the expensive
-  /// failures; run
-  /// interleaved seed by seed (seeds 1-10), Maze Hard's median fell from 1.74 s to 0.87-0.93 s,
-  /// Wall's from 1.32 s to 0.79-0.96 s, with every task still 10/10 and mean PnPs within 0.2.
+  /// failures; run interleaved seed by seed (seeds 1-10), Maze Hard's median fell from 1.74 s to
+  /// 0.87-0.93 s, Wall's from 1.32 s to 0.79-0.96 s, with every task still 10/10 and mean PnPs
+  /// within 0.2.
   double slice_step = 0.03;
   int min_slices = 10;
   /// Outer iterations of Phase I: a new pick plan and object path each (*ref* 20).

@@ -4,8 +4,8 @@
 #include "scene/rai_frames.hpp"
 #include "scene/scene_validation.hpp"
 
-#include <cctype>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -98,7 +98,8 @@ class SceneBuilder {
     floor_ = required_frame(options_.floor, "floor", "--floor");
     agent_ = required_frame(agent_name_, "agent", "--agent");
     goal_ = required_frame(goal_name_, "goal", "--goal");
-    for (const auto& [object, goal] : more_pairs_) more_goal_frames_.push_back(required_frame(goal, "goal", "--goal"));
+    for (const auto& [object, goal] : more_pairs_)
+      more_goal_frames_.push_back(required_frame(goal, "goal", "--goal"));
     find_joint_roots();
     read_arena(scene);
     read_agent(scene);

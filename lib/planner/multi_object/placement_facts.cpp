@@ -50,8 +50,8 @@ PlacementFacts placement_facts(const Scene& scene, const std::vector<int>& objec
 
   std::vector<int> bodies;
   for (const int k : objects) bodies.push_back(scene.body_index(goals[k].object));
-  BodyMask every = 0, placed = 0;
-  for (std::size_t b = 0; b < scene.bodies.size(); ++b) every |= body_bit(static_cast<int>(b));
+  const BodyMask every = ~BodyMask{0};
+  BodyMask placed = 0;
   for (std::size_t k = 0; k < goals.size(); ++k)
     if (std::find(objects.begin(), objects.end(), static_cast<int>(k)) == objects.end())
       placed |= body_bit(scene.body_index(goals[k].object));

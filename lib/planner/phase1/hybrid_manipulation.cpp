@@ -324,9 +324,10 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
   const Vec2 agent = state.configuration.agent;
   const MovingShape disc = MovingShape::agent(scene_.agent.radius);
   bool any_free = false;
-  const Vec2 homes[] = {home_, scene_.agent.position};
+  // Where this run started and the initial position; in a first run they are one place.
+  std::vector<Vec2> homes{home_};
+  if ((scene_.agent.position - home_).norm() >= 1e-9) homes.push_back(scene_.agent.position);
   for (const Vec2& home : homes) {
-    if (&home == &homes[1] && (home - home_).norm() < 1e-9) continue;  // asked already
     if (!is_free(world_, disc, home, params_.komo.penetration_tolerance)) continue;
     any_free = true;
     if (agent_can_get_to(agent, home)) return true;
