@@ -313,11 +313,23 @@ PickAndPlaceResult solve(const World& world, const PickAndPlaceProblem& problem,
   int evaluations = 0;
   for (int attempt = 0; attempt < attempts; ++attempt) {
     const bool random = attempt >= from_sides;
-    result = random ? solver.attempt(random_grasp(world, problem.body, world.scene().agent.radius,
-                                                  *rng, params.penetration_tolerance,
-                                                  params.random_grasp_draws),
-                                     rng)
-                    : solver.attempt(grasps[attempt], nullptr);
+    const Vec2 grasp = random ? random_grasp(world, problem.body, world.scene().agent.radius, *rng,
+                                             params.penetration_tolerance,
+                                             params.random_grasp_draws)
+                              : grasps[attempt];
+    // An agent at its grasp already (holding the object, or brought there by a transit) needs
+    // no screen, and a screen may cost a grid of the World's configuration.
+    const bool at_grasp = (grasp - problem.agent_start).norm() <= params.holding_distance;
+    if (problem.reach_screen && !at_grasp && !problem.reach_screen(problem.agent_start, grasp)) {
+      ++run_profile().refused_unreachable_grasps;
+      result = PickAndPlaceResult{};
+      result.body = problem.body;
+      std::ostringstream reason;
+      reason << "the agent cannot get to the grasp at (" << grasp.x() << ", " << grasp.y() << ")";
+      result.reason = reason.str();
+    } else {
+      result = solver.attempt(grasp, random ? rng : nullptr);
+    }
     evaluations += result.evaluations;
     result.evaluations = evaluations;
     result.attempts = attempt + 1;

@@ -18,12 +18,18 @@
 #include "plan/plan.hpp"
 #include "world/world.hpp"
 
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 namespace segman {
+
+/// A cheap necessary condition for an agent transit from a to b in the World's current
+/// configuration (false: none exists, and nothing is searched or solved for it), e.g.
+/// ReachabilityGrid::may_connect.
+using TransitScreen = std::function<bool(const Vec2& a, const Vec2& b)>;
 
 /// How positionDiff(object, subgoal) enters the problem.
 enum class Placement {
@@ -45,6 +51,11 @@ struct PickAndPlaceProblem {
   /// position to the subgoal (its first and last points are replaced by those two). Empty: the
   /// straight line.
   std::vector<Vec2> object_path_guess;
+  /// Screens the reach of every attempt (optional): an attempt whose grasp it says the agent
+  /// cannot get to from agent_start is not run (the reach phase only bends a motion locally; it
+  /// cannot cross into another free-space component), and it still counts as one of the
+  /// attempts, so the screen saves solver runs and changes no other result.
+  TransitScreen reach_screen;
 };
 
 struct PickAndPlaceResult {

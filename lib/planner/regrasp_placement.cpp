@@ -42,6 +42,7 @@ bool place_with_regrasps(World& world, const Scene& scene, ManipulationState& st
                          const TransitScreen& screen, const PlacementCheck& accept,
                          int max_regrasps) {
   if (deadline.expired()) return false;
+  if (!problem.reach_screen) problem.reach_screen = screen;
   if (solve_and_commit(world, scene, state, problem, params.komo, rng, accept)) return true;
 
   // One attempt per grasp: the grasp is given, retries from other sides are what the transits

@@ -18,15 +18,13 @@ namespace segman {
 
 /// Vetoes a committed pick-and-place: the state it led to (the World is in its configuration).
 using PlacementCheck = std::function<bool(const ManipulationState& placed)>;
-/// A cheap necessary condition for an agent transit from a to b (false: no Bi-RRT is tried), e.g.
-/// ReachabilityGrid::may_connect in the World's current configuration.
-using TransitScreen = std::function<bool(const Vec2& a, const Vec2& b)>;
 
 /// Places problem.body towards problem.subgoal and commits the motion through the validator:
 /// first `problem` as given (params.komo's attempts), then from each other free grasp of
 /// ranked_grasps (farther than params.regrasp_min_distance from the agent) that a Bi-RRT transit
 /// (params.pick_path) reaches, one attempt each. `screen` (optional) drops hopeless transits
-/// without a Bi-RRT; a placement `accept` (optional) refuses is undone. At most `max_regrasps`
+/// without a Bi-RRT, and the first attempts' hopeless reaches without a solver run (unless
+/// problem.reach_screen is set already); a placement `accept` (optional) refuses is undone. At most `max_regrasps`
 /// pick-and-places from regrasped grasps (negative: every grasp). Returns whether `state` was extended; the World is in
 /// the configuration of `state` on return.
 bool place_with_regrasps(World& world, const Scene& scene, ManipulationState& state,

@@ -32,9 +32,12 @@ struct RunProfile {
   /// Pick-and-place problems refused before any solver run (optimization/pick_and_place.hpp):
   /// attempts whose initial carry penetrates deeper than KomoParameters::max_initial_penetration
   /// (each saves the solver runs of one attempt), and problems with a hard placement where no
-  /// grasp leaves the agent free at both ends of the carry (each saves every attempt).
+  /// grasp leaves the agent free at both ends of the carry (each saves every attempt), and
+  /// attempts whose grasp the agent cannot get to from where it stands (PickAndPlaceProblem::
+  /// reach_screen; each saves the solver runs of one attempt).
   int refused_penetrating_carries = 0;
   int refused_without_free_grasp = 0;
+  int refused_unreachable_grasps = 0;
 };
 
 /// One field of RunProfile as the run report, runs.csv (`column`) and the OMPL benchmark logs
@@ -47,7 +50,7 @@ struct RunProfileField {
   int RunProfile::*count = nullptr;     ///< a counter
 };
 /// The fields in their column order.
-inline constexpr std::array<RunProfileField, 8> run_profile_fields() {
+inline constexpr std::array<RunProfileField, 9> run_profile_fields() {
   return {{{"optimizer_s", "optimizer time", &RunProfile::optimizer_s, nullptr},
            {"rrt_s", "rrt time", &RunProfile::rrt_s, nullptr},
            {"validation_s", "validation time", &RunProfile::validation_s, nullptr},
@@ -58,7 +61,9 @@ inline constexpr std::array<RunProfileField, 8> run_profile_fields() {
            {"refused_penetrating_carries", "refused penetrating carries", nullptr,
             &RunProfile::refused_penetrating_carries},
            {"refused_without_free_grasp", "refused without free grasp", nullptr,
-            &RunProfile::refused_without_free_grasp}}};
+            &RunProfile::refused_without_free_grasp},
+           {"refused_unreachable_grasps", "refused unreachable grasps", nullptr,
+            &RunProfile::refused_unreachable_grasps}}};
 }
 
 /// The calling thread's profile.
