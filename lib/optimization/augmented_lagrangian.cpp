@@ -1,5 +1,6 @@
 #include "optimization/augmented_lagrangian.hpp"
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -126,40 +127,91 @@ class AugmentedLagrangian {
     }
   }
 
-  /// Adds w J_r^T J_r (lower triangle) of one constraint row to the triplets; w = 0 keeps the
-  /// entries in the pattern, so that the symbolic factorisation is done once per run.
-  void add_row_outer_product(const SparseRow& r, double w) {
-    for (int a = 0; a < r.count; ++a) {
-      if (terms_.variable(r.step[a]) < 0) continue;
-      for (int b = 0; b < r.count; ++b) {
-        if (terms_.variable(r.step[b]) < 0) continue;
-        for (int ca = 0; ca < 2; ++ca) {
-          for (int cb = 0; cb < 2; ++cb) {
-            const int i = index(r.step[a]) + ca;
-            const int j = index(r.step[b]) + cb;
-            if (i >= j) triplets_.emplace_back(i, j, w * r.gradient[a][ca] * r.gradient[b][cb]);
+  /// Visits the entries (row, column, value) of H = H_f + damping + 2 mu J^T J over the rows in
+  /// the model, lower triangle, in one fixed order: H_f, the damping, then w J_r^T J_r of each
+  /// equality row and each inequality row (w = 0 for a row out of the model, so that its entries
+  /// stay in the pattern and the symbolic factorisation is done once per run).
+  template <class Visit>
+  void for_each_entry(const Point& p, Visit&& visit) const {
+    for (const Eigen::Triplet<double>& e : cost_triplets_) visit(e.row(), e.col(), e.value());
+    for (int i = 0; i < n_; ++i) visit(i, i, damping_);
+    const auto row_outer_product = [&](const SparseRow& r, double w) {
+      for (int a = 0; a < r.count; ++a) {
+        if (terms_.variable(r.step[a]) < 0) continue;
+        for (int b = 0; b < r.count; ++b) {
+          if (terms_.variable(r.step[b]) < 0) continue;
+          for (int ca = 0; ca < 2; ++ca) {
+            for (int cb = 0; cb < 2; ++cb) {
+              const int i = index(r.step[a]) + ca;
+              const int j = index(r.step[b]) + cb;
+              if (i >= j) visit(i, j, w * r.gradient[a][ca] * r.gradient[b][cb]);
+            }
           }
         }
       }
-    }
-  }
-
-  void assemble(const Point& p) {
-    triplets_ = cost_triplets_;
-    for (int i = 0; i < n_; ++i) triplets_.emplace_back(i, i, damping_);
-    for (const SparseRow& r : p.h_rows) add_row_outer_product(r, 2.0 * mu_);
+    };
+    for (const SparseRow& r : p.h_rows) row_outer_product(r, 2.0 * mu_);
     for (std::size_t j = 0; j < p.g_rows.size(); ++j) {
-      add_row_outer_product(p.g_rows[j], model_active_[j] ? 2.0 * mu_ : 0.0);
+      row_outer_product(p.g_rows[j], model_active_[j] ? 2.0 * mu_ : 0.0);
     }
-    hessian_.resize(n_, n_);
-    hessian_.setFromTriplets(triplets_.begin(), triplets_.end());
   }
 
+  /// Writes H's values into the pattern analyze_pattern made: each entry added into its slot in
+  /// the order for_each_entry visits them, which is the order setFromTriplets sums duplicates in,
+  /// so the matrix is the same to the bit, without sorting a triplet list per Newton model round
+  /// (that was a quarter of a pick-and-place's time).
+  void assemble(const Point& p) {
+    double* values = hessian_.valuePtr();
+    std::fill(values, values + hessian_.nonZeros(), 0.0);
+    std::size_t k = 0;
+    for_each_entry(p, [&](int, int, double v) { values[slots_[k++]] += v; });
+  }
+
+  /// The sparsity pattern of H (every row in it), its fill-reducing ordering, and the slot of
+  /// each entry for_each_entry visits. H is stored permuted by the ordering (AMD, as
+  /// SimplicialLDLT would choose), upper triangle: the factorisation then reads it in place,
+  /// where a lower triangle in the variables' own order is copied and permuted at every
+  /// factorisation (a sixth of a pick-and-place's time).
   void analyze_pattern(const Point& p) {
     damping_ = params_.al_initial_damping;
     model_active_.assign(p.g.size(), 0);
-    assemble(p);
+    std::vector<Eigen::Triplet<double>> triplets;
+    for_each_entry(p, [&](int i, int j, double v) { triplets.emplace_back(i, j, v); });
+    Eigen::SparseMatrix<double> lower(n_, n_);
+    lower.setFromTriplets(triplets.begin(), triplets.end());
+    {
+      const Eigen::SparseMatrix<double> full = lower.selfadjointView<Eigen::Lower>();
+      Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+      Eigen::AMDOrdering<int>()(full, inverse);
+      const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> forward = inverse.inverse();
+      position_ = forward.indices();  // variable i is row position_[i] of H
+    }
+    for (Eigen::Triplet<double>& e : triplets) {
+      const int a = position_[e.row()];
+      const int b = position_[e.col()];
+      e = Eigen::Triplet<double>(std::min(a, b), std::max(a, b), e.value());
+    }
+    hessian_.resize(n_, n_);
+    hessian_.setFromTriplets(triplets.begin(), triplets.end());
     ldlt_.analyzePattern(hessian_);
+    const int* outer = hessian_.outerIndexPtr();
+    const int* inner = hessian_.innerIndexPtr();
+    slots_.clear();
+    slots_.reserve(triplets.size());
+    for (const Eigen::Triplet<double>& e : triplets) {
+      const int* slot = std::lower_bound(inner + outer[e.col()], inner + outer[e.col() + 1], e.row());
+      slots_.push_back(static_cast<int>(slot - inner));
+    }
+    permuted_.resize(n_);
+  }
+
+  /// Solves H d = rhs (both in the variables' order) with the factorisation of the permuted H.
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) {
+    for (int i = 0; i < n_; ++i) permuted_[position_[i]] = rhs[i];
+    const Eigen::VectorXd solution = ldlt_.solve(permuted_);
+    Eigen::VectorXd d(n_);
+    for (int i = 0; i < n_; ++i) d[i] = solution[position_[i]];
+    return d;
   }
 
   /// grad L = grad f + sum_eq (lambda + 2 mu h) grad h + sum_active (kappa + 2 mu g) grad g,
@@ -204,7 +256,7 @@ class AugmentedLagrangian {
       assemble(p);
       ldlt_.factorize(hessian_);
       if (ldlt_.info() != Eigen::Success) return false;
-      direction = ldlt_.solve(-gradient(p, model_active_));
+      direction = solve(-gradient(p, model_active_));
       if (!direction.allFinite()) return false;
       bool added = false;
       for (std::size_t j = 0; j < p.g.size(); ++j) {
@@ -274,9 +326,12 @@ class AugmentedLagrangian {
   Point trial_;
   std::vector<char> model_active_;  ///< the inequalities in the Newton model
   std::vector<Eigen::Triplet<double>> cost_triplets_;  ///< H_f, lower triangle
-  std::vector<Eigen::Triplet<double>> triplets_;
-  Eigen::SparseMatrix<double> hessian_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;
+  std::vector<int> slots_;  ///< per entry of for_each_entry: its index in hessian_'s values
+  Eigen::VectorXi position_;  ///< per variable: its row in the permuted H
+  Eigen::VectorXd permuted_;
+  Eigen::SparseMatrix<double> hessian_;  ///< H permuted by position_, upper triangle
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>>
+      ldlt_;
 };
 
 }  // namespace
