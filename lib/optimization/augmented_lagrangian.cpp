@@ -183,7 +183,8 @@ class AugmentedLagrangian {
       const Eigen::SparseMatrix<double> full = lower.selfadjointView<Eigen::Lower>();
       Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
       Eigen::AMDOrdering<int>()(full, inverse);
-      const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> forward = inverse.inverse();
+      using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+      const Permutation forward = inverse.inverse();
       position_ = forward.indices();  // variable i is row position_[i] of H
     }
     for (Eigen::Triplet<double>& e : triplets) {
@@ -199,7 +200,8 @@ class AugmentedLagrangian {
     slots_.clear();
     slots_.reserve(triplets.size());
     for (const Eigen::Triplet<double>& e : triplets) {
-      const int* slot = std::lower_bound(inner + outer[e.col()], inner + outer[e.col() + 1], e.row());
+      const int* slot =
+          std::lower_bound(inner + outer[e.col()], inner + outer[e.col() + 1], e.row());
       slots_.push_back(static_cast<int>(slot - inner));
     }
     permuted_.resize(n_);

@@ -54,7 +54,8 @@ struct PickAndPlaceProblem {
   /// Screens the reach of every attempt (optional): an attempt whose grasp it says the agent
   /// cannot get to from agent_start is not run (the reach phase only bends a motion locally; it
   /// cannot cross into another free-space component), and it still counts as one of the
-  /// attempts, so the screen saves solver runs and changes no other result.
+  /// attempts, so the screen saves solver runs and changes no other result (but for the random
+  /// restart, when it is on: a refused random attempt draws no noise from the generator).
   TransitScreen reach_screen;
 };
 

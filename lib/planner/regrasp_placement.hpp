@@ -24,9 +24,9 @@ using PlacementCheck = std::function<bool(const ManipulationState& placed)>;
 /// ranked_grasps (farther than params.regrasp_min_distance from the agent) that a Bi-RRT transit
 /// (params.pick_path) reaches, one attempt each. `screen` (optional) drops hopeless transits
 /// without a Bi-RRT, and the first attempts' hopeless reaches without a solver run (unless
-/// problem.reach_screen is set already); a placement `accept` (optional) refuses is undone. At most `max_regrasps`
-/// pick-and-places from regrasped grasps (negative: every grasp). Returns whether `state` was extended; the World is in
-/// the configuration of `state` on return.
+/// problem.reach_screen is set already); a placement `accept` (optional) refuses is undone. At
+/// most `max_regrasps` pick-and-places from regrasped grasps (negative: every grasp). Returns
+/// whether `state` was extended; the World is in the configuration of `state` on return.
 bool place_with_regrasps(World& world, const Scene& scene, ManipulationState& state,
                          PickAndPlaceProblem problem, const SegmanParameters& params,
                          std::mt19937_64& rng, const Deadline& deadline,
