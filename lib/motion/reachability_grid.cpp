@@ -6,29 +6,42 @@
 
 namespace segman {
 
-AgentWallRaster::AgentWallRaster(const World& world, double cell) : cell_(cell) {
+namespace {
+
+/// Cells of side `cell` over the arena of `world`, nx x ny; every cell whose centre the agent disc
+/// penetrates nothing at, `ignore` bodies ignored, marked free.
+std::vector<char> free_cells_of(const World& world, double cell, BodyMask ignore, int& nx,
+                                int& ny) {
   if (!(cell > 0)) throw std::invalid_argument("ReachabilityGrid: cell must be positive");
   const Vec2 origin = world.scene().arena_min;
   const Vec2 extent = world.scene().arena_max - origin;
-  nx_ = std::max(1, static_cast<int>(std::floor(extent.x() / cell)));
-  ny_ = std::max(1, static_cast<int>(std::floor(extent.y() / cell)));
+  nx = std::max(1, static_cast<int>(std::floor(extent.x() / cell)));
+  ny = std::max(1, static_cast<int>(std::floor(extent.y() / cell)));
   const double radius = world.scene().agent.radius;
-  const BodyMask no_bodies = ~BodyMask{0};
-  free_.resize(static_cast<std::size_t>(nx_) * ny_);
-  for (int j = 0; j < ny_; ++j)
-    for (int i = 0; i < nx_; ++i)
-      free_[j * nx_ + i] =
-          !world.disc_collides(origin + cell * Vec2(i + 0.5, j + 0.5), radius, no_bodies);
+  std::vector<char> free(static_cast<std::size_t>(nx) * ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      free[j * nx + i] =
+          !world.disc_collides(origin + cell * Vec2(i + 0.5, j + 0.5), radius, ignore);
+  return free;
 }
 
+}  // namespace
+
+AgentWallRaster::AgentWallRaster(const World& world, double cell)
+    : cell_(cell), free_(free_cells_of(world, cell, ~BodyMask{0}, nx_, ny_)) {}
+
 ReachabilityGrid::ReachabilityGrid(const World& world, BodyMask passable, double cell)
-    : ReachabilityGrid(world, passable, AgentWallRaster(world, cell)) {}
+    : origin_(world.scene().arena_min), cell_(cell) {
+  // One check per cell against walls and bodies at once: a one-off grid has no wall raster to
+  // reuse, and building one would check the cells near bodies twice.
+  label(free_cells_of(world, cell, passable, nx_, ny_));
+}
 
 ReachabilityGrid::ReachabilityGrid(const World& world, BodyMask passable,
                                    const AgentWallRaster& walls)
     : origin_(world.scene().arena_min), cell_(walls.cell_), nx_(walls.nx_), ny_(walls.ny_) {
   const double radius = world.scene().agent.radius;
-  label_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
   std::vector<char> free = walls.free_;
   // A wall-free cell changes only where the disc can reach a body that is not passable: within
   // the body's bounding box grown by the radius (and a cell, for the collision shapes' own
@@ -57,6 +70,11 @@ ReachabilityGrid::ReachabilityGrid(const World& world, BodyMask passable,
       if (free[c] && near[c])
         free[c] = !world.disc_collides(origin_ + cell_ * Vec2(i + 0.5, j + 0.5), radius, passable);
     }
+  label(free);
+}
+
+void ReachabilityGrid::label(const std::vector<char>& free) {
+  label_.assign(free.size(), -1);
   // Flood fill, 4-connected (an 8-connected diagonal step could cut a wall's corner).
   std::vector<int> stack;
   for (int start = 0; start < static_cast<int>(label_.size()); ++start) {

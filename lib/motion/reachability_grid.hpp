@@ -49,6 +49,8 @@ class ReachabilityGrid {
   long free_cells() const;
 
  private:
+  /// Labels the 4-connected components of the `free` cells.
+  void label(const std::vector<char>& free);
   std::vector<int> labels_near(const Vec2& p) const;
 
   Vec2 origin_;

@@ -8,8 +8,9 @@
 // steps at the 5 cm a collision-tight solution requires (one problem of 40 steps over 4-9 m
 // could smooth none of the object paths of Maze Hard, Wall and O-Room); windows keep every
 // problem small, and a window that cannot be smoothed keeps its part of the input, so one tight
-// passage does not cost the rest of the path its smoothing. Measured on 10 RRT paths each of Maze Hard, Wall, O-Room and
-// Corner (agent and object-as-agent): every window smoothed, 1-8 ms per path, 10-20 % shorter.
+// passage does not cost the rest of the path its smoothing. Measured on 10 RRT paths each of
+// Maze Hard, Wall, O-Room and Corner (agent and object-as-agent): every window smoothed, 1-8 ms
+// per path, 10-20 % shorter.
 #pragma once
 
 #include "optimization/clearance.hpp"
