@@ -5,7 +5,7 @@
 //   plan_file, reason, agent_path_m, object_path_m, obstacle_path_m, agent_path_bound_m,
 //   agent_path_ratio, shortening_s, optimizer_s, rrt_s, validation_s, validator_s, solver_runs,
 //   feasible_solver_runs, refused_penetrating_carries, refused_without_free_grasp,
-//   refused_unreachable_grasps
+//   refused_unreachable_grasps, contact_exits
 // time_s is the planning time the run reported (the paper's "computation time"); for a run that
 // reported nothing (timeout cut by the runner, crash) it is the runner's wall time. wall_s is the
 // runner's own clock from the start of the run's process to its end (process start and scene
@@ -17,15 +17,16 @@
 // same endpoints of every segment (motion/shortest_path.hpp, agent_path_lower_bound) and
 // agent_path_ratio the agent's path over it (>= 1; empty for a plan that does not move the
 // agent). shortening_s is the part of time_s the run spent shortening its plan
-// (planner/plan_shortening.hpp), as the run reported it. The last nine are the run's time
+// (planner/plan_shortening.hpp), as the run reported it. The last ten are the run's time
 // breakdown as the child reported it (profile/run_profile.hpp), for every run with a report
 // (empty for a run cut off or crashed): optimizer_s, rrt_s and validation_s are the parts of
 // time_s spent inside KOrderProgram::optimize, the Bi-RRT and the dense checks of the optimizer's
 // results; validator_s is the final validator's time, after time_s stopped; solver_runs counts the
 // optimize calls and feasible_solver_runs those that ended within KomoParameters::
 // resolve_violation; the three refusal counts are the pick-and-place attempts and problems refused
-// before any solver run (profile/run_profile.hpp). Folders written before these columns existed
-// read with them empty (the refusal counts, added later, as 0).
+// before any solver run, and contact_exits the wedged Bi-RRT endpoints left by a contact exit
+// (profile/run_profile.hpp). Folders written before these columns existed read with them empty
+// (the refusal and exit counts, added later, as 0).
 #pragma once
 
 #include "benchmark/run_list.hpp"

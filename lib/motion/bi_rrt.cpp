@@ -16,6 +16,7 @@
 #include <ompl/util/Console.h>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -194,6 +195,61 @@ void check_parameters(const RrtParameters& p) {
   require(!p.disproof_after_first_try || p.disproof_cell > 0, "disproof_cell must be positive");
 }
 
+/// True when q lies in the box the space ranges over (OMPL's state bounds).
+bool in_bounds(const FreeSpace& space, const Vec2& q) {
+  return (q.array() >= space.lower().array()).all() && (q.array() <= space.upper().array()).all();
+}
+
+/// Direction k of n about `toward`, in the order 0, +1, -1, +2, -2, ... steps of 2 pi / n: the
+/// exits nearest to the other end of the query come first.
+Vec2 exit_direction(const Vec2& toward, int k, int n) {
+  const double base = std::atan2(toward.y(), toward.x());
+  const int step = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
+  const double angle = base + 2.0 * M_PI * step / n;
+  return {std::cos(angle), std::sin(angle)};
+}
+
+/// True when no tree can leave q: the grown check of interior states fails at q and at every
+/// state one motion_resolution away in the exit directions (RrtParameters::contact_exit_length).
+bool wedged(const FreeSpace& space, const Vec2& q, const RrtParameters& p) {
+  const double margin = p.motion_resolution / 2;
+  if (space.is_free(q, margin, 0.0)) return false;
+  for (int k = 0; k < p.contact_exit_directions; ++k) {
+    const Vec2 step = exit_direction(Vec2::UnitX(), k, p.contact_exit_directions);
+    if (space.is_free(q + p.motion_resolution * step, margin, 0.0)) return false;
+  }
+  return true;
+}
+
+/// The exit point of a wedged endpoint q (RrtParameters::contact_exit_length), or q itself when
+/// there is none: the query then fails as it would have.
+Vec2 contact_exit(const FreeSpace& space, const Vec2& q, const Vec2& other,
+                  const RrtParameters& p) {
+  const double margin = p.motion_resolution / 2;
+  const Vec2 toward = other == q ? Vec2::UnitX() : Vec2(other - q);
+  // The true shape at every point of q -> c within the endpoint tolerance: states at most
+  // contact_exit_check_step apart, q itself included, each grown by half their spacing (c passes
+  // the stricter grown check).
+  const auto segment_free = [&](const Vec2& c) {
+    const int pieces = static_cast<int>(std::ceil((c - q).norm() / p.contact_exit_check_step));
+    const double half_spacing = (c - q).norm() / pieces / 2;
+    for (int i = 0; i < pieces; ++i) {
+      if (!space.is_free(q + (c - q) * (static_cast<double>(i) / pieces), half_spacing,
+                         p.endpoint_tolerance))
+        return false;
+    }
+    return true;
+  };
+  for (double d = 2 * p.motion_resolution; d <= p.contact_exit_length + 1e-12;
+       d += p.motion_resolution) {
+    for (int k = 0; k < p.contact_exit_directions; ++k) {
+      const Vec2 c = q + d * exit_direction(toward, k, p.contact_exit_directions);
+      if (in_bounds(space, c) && space.is_free(c, margin, 0.0) && segment_free(c)) return c;
+    }
+  }
+  return q;
+}
+
 PathResult make_result(PathResult::Status status, std::vector<Vec2> waypoints,
                        Clock::time_point begin) {
   PathResult result;
@@ -224,14 +280,19 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
   check_parameters(parameters);
   quiet_ompl_console();
   // Checked here rather than left to OMPL, which would log an error and report it less plainly.
-  const auto in_arena = [&](const Vec2& q) {
-    return (q.array() >= space.lower().array()).all() && (q.array() <= space.upper().array()).all();
-  };
-  if (!in_arena(start) || !space.is_free(start, 0.0, parameters.endpoint_tolerance))
+  if (!in_bounds(space, start) || !space.is_free(start, 0.0, parameters.endpoint_tolerance))
     return make_result(PathResult::Status::StartInvalid, {}, begin);
-  if (!in_arena(goal) || !space.is_free(goal, 0.0, parameters.endpoint_tolerance))
+  if (!in_bounds(space, goal) || !space.is_free(goal, 0.0, parameters.endpoint_tolerance))
     return make_result(PathResult::Status::GoalInvalid, {}, begin);
   if (start == goal) return make_result(PathResult::Status::Found, {start}, begin);
+
+  // A wedged endpoint is left along a checked straight segment; the search runs between the exits.
+  const Vec2 from = wedged(space, start, parameters) ? contact_exit(space, start, goal, parameters)
+                                                     : start;
+  const Vec2 to = wedged(space, goal, parameters) ? contact_exit(space, goal, from, parameters)
+                                                  : goal;
+  const int exits = (from != start ? 1 : 0) + (to != goal ? 1 : 0);
+  run_profile().contact_exits += exits;
 
   long drawn = 0;
   int tries = 0;
@@ -239,7 +300,9 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
   const auto stopped = [&] { return parameters.stop && parameters.stop(); };
   bool disproved = false;
   while (waypoints.empty() && tries < parameters.tries && !stopped() && !disproved) {
-    waypoints = run_try(space, start, goal, parameters, tries++, drawn);
+    waypoints = from == to ? std::vector<Vec2>{from}
+                           : run_try(space, from, to, parameters, tries++, drawn);
+    // The disproof is about the query as asked, from its own endpoints.
     if (waypoints.empty() && tries == 1 && parameters.disproof_after_first_try)
       disproved = lattice_disproves_path(space, start, goal, parameters).disproved;
   }
@@ -247,10 +310,14 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
   long lattice_expanded = 0;
   bool lattice = false;
   if (waypoints.empty() && parameters.lattice_fallback && !stopped() && !disproved) {
-    LatticePath fallback = plan_lattice_path(space, start, goal, parameters);
+    LatticePath fallback = plan_lattice_path(space, from, to, parameters);
     lattice_expanded = fallback.expanded;
     lattice = fallback.found;
     waypoints = std::move(fallback.waypoints);
+  }
+  if (!waypoints.empty()) {
+    if (from != start) waypoints.insert(waypoints.begin(), start);
+    if (to != goal) waypoints.push_back(goal);
   }
   const auto status =
       waypoints.empty() ? PathResult::Status::NoPathWithinBudget : PathResult::Status::Found;
@@ -261,6 +328,7 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
   result.lattice = lattice;
   result.lattice_expanded = lattice_expanded;
   result.disproved = disproved;
+  result.contact_exits = exits;
   return result;
 }
 

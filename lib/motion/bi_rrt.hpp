@@ -44,6 +44,8 @@ struct PathResult {
   long lattice_expanded = 0;      ///< lattice points the fallback expanded (0: not run)
   bool disproved = false;         ///< a lattice test proved there is no path (lattice_path.hpp)
   long samples = 0;               ///< uniform samples drawn over all tries
+  int contact_exits = 0;          ///< wedged endpoints left by a contact exit (0-2;
+                                  ///< RrtParameters::contact_exit_length)
 };
 
 const char* to_string(PathResult::Status status);

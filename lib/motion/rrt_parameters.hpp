@@ -93,6 +93,19 @@ struct RrtParameters {
   /// Expansions of one lattice search at most (a 7.7 m arena has ~150 000 lattice points).
   long lattice_max_points = 400000;
 
+  /// A start or goal that touches an obstacle (a grasp, an agent left against the object it just
+  /// placed) can be wedged: every state one motion_resolution away fails the grown check of the
+  /// interior states, so no tree ever leaves it although the true shape could move. Then the
+  /// query starts from an exit point instead: the first of contact_exit_directions directions
+  /// (nearest to the other end first) at 2, 3, ... motion_resolution, up to this far, whose state
+  /// passes the grown check and whose straight segment from the endpoint keeps the true shape
+  /// within endpoint_tolerance (checked every contact_exit_check_step, grown by half of it). The
+  /// segment penetrates no deeper than an endpoint may; the validator judges the plan as always.
+  /// This project's choice: 2 cm, several times the 2.5 mm growth the wedge comes from.
+  double contact_exit_length = 0.05;
+  int contact_exit_directions = 16;
+  double contact_exit_check_step = 5e-4;
+
   /// The caller's deadline (a planning run's --timeout), polled with the sample cap and the time
   /// budget by every try, before each try, and by the lattice search at every expansion: once it
   /// returns true the query ends without a path. Empty: never. It changes nothing before it

@@ -38,6 +38,9 @@ struct RunProfile {
   int refused_penetrating_carries = 0;
   int refused_without_free_grasp = 0;
   int refused_unreachable_grasps = 0;
+  /// Bi-RRT endpoints that were wedged against a contact and left by a contact exit
+  /// (motion/bi_rrt.hpp, RrtParameters::contact_exit_length).
+  int contact_exits = 0;
 };
 
 /// One field of RunProfile as the run report, runs.csv (`column`) and the OMPL benchmark logs
@@ -50,7 +53,7 @@ struct RunProfileField {
   int RunProfile::*count = nullptr;     ///< a counter
 };
 /// The fields in their column order.
-inline constexpr std::array<RunProfileField, 9> run_profile_fields() {
+inline constexpr std::array<RunProfileField, 10> run_profile_fields() {
   return {{{"optimizer_s", "optimizer time", &RunProfile::optimizer_s, nullptr},
            {"rrt_s", "rrt time", &RunProfile::rrt_s, nullptr},
            {"validation_s", "validation time", &RunProfile::validation_s, nullptr},
@@ -63,7 +66,8 @@ inline constexpr std::array<RunProfileField, 9> run_profile_fields() {
            {"refused_without_free_grasp", "refused without free grasp", nullptr,
             &RunProfile::refused_without_free_grasp},
            {"refused_unreachable_grasps", "refused unreachable grasps", nullptr,
-            &RunProfile::refused_unreachable_grasps}}};
+            &RunProfile::refused_unreachable_grasps},
+           {"contact_exits", "contact exits", nullptr, &RunProfile::contact_exits}}};
 }
 
 /// The calling thread's profile.

@@ -271,3 +271,48 @@ TEST_CASE("optional shortcutting and interpolation keep the path valid") {
   CHECK(dense.waypoints.size() > raw.waypoints.size());
   CHECK(path_length(dense.waypoints) == Approx(path_length(raw.waypoints)));
 }
+
+TEST_CASE("a start wedged against a contact is left by a checked exit segment") {
+  // A corridor one agent diameter and 3 mm wide between a wall (left face x = 0.203) and a box
+  // body (right face x = -0.1975), the agent (r = 0.2) at the origin just above the box, 0.5 mm
+  // into its rounded top corner (centre (-0.2175, -0.0295), r 0.02): the start is valid at the
+  // endpoint tolerance, but every state 5 mm away fails the interior check of the disc grown by
+  // 2.5 mm (straight up keeps 0.2 mm, towards the wall 1.1 mm). 2 cm up the grown disc is free.
+  Scene scene = test::empty_arena();
+  scene.walls.push_back(test::wall_box("block", 0.453, -0.5, 0.5, 1.1, 0.0));
+  const double corner_y = -std::sqrt(0.2195 * 0.2195 - 0.2175 * 0.2175);
+  scene.bodies.push_back(test::box_body("wedge", -0.2975, corner_y + 0.02 - 0.1, 0.2, 0.2));
+  const World world(scene);
+  const Vec2 start = Vec2::Zero();
+  const Vec2 goal(0.0, 1.0);
+  REQUIRE(world.disc_body_distance(start, 0.2, 1).distance == Approx(-0.0005).margin(1e-5));
+
+  RrtParameters parameters = small_budget();
+  parameters.contact_exit_length = 0.0;  // no exit: the query fails as before the exits existed
+  const PathResult stuck = plan_agent_path(world, start, goal, 0, parameters);
+  CHECK_FALSE(stuck.found);
+  CHECK(stuck.contact_exits == 0);
+
+  parameters = small_budget();
+  const PathResult left = plan_agent_path(world, start, goal, 0, parameters);
+  REQUIRE(left.found);
+  CHECK(left.contact_exits == 1);
+  REQUIRE(left.waypoints.size() >= 3);
+  CHECK(left.waypoints.front() == start);
+  CHECK(left.waypoints.back() == goal);
+  // The exit segment: the nearest direction to the goal (straight up) at 2 cm, no deeper into the
+  // box than the endpoint tolerance anywhere; the rest of the path collision-free.
+  CHECK(left.waypoints[1].x() == Approx(0.0).margin(1e-12));
+  CHECK(left.waypoints[1].y() == Approx(0.02));
+  for (const Vec2& p : points_along({start, left.waypoints[1]}, 1e-4))
+    CHECK_FALSE(world.disc_collides(p, 0.2, 0, parameters.endpoint_tolerance));
+  const std::vector<Vec2> after_exit(left.waypoints.begin() + 1, left.waypoints.end());
+  CHECK(agent_path_collision_free(world, after_exit));
+
+  // The same at the goal end: the query reversed leaves its wedged goal the same way.
+  const PathResult back = plan_agent_path(world, goal, start, 0, small_budget());
+  REQUIRE(back.found);
+  CHECK(back.contact_exits == 1);
+  CHECK(back.waypoints.back() == start);
+  CHECK(back.waypoints[back.waypoints.size() - 2].y() == Approx(0.02));
+}

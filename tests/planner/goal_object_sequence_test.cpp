@@ -164,3 +164,25 @@ TEST_CASE("goal objects: a single-object scene is planned exactly as by the plan
   CHECK(plan_to_json(direct.plan) == plan_to_json(sequenced.plan));
   CHECK(report.placements.empty());  // not sequenced at all
 }
+
+TEST_CASE("goal objects: the agent left against obj2 at its goal still reaches obj1",
+          "[planner][multi]") {
+  // At seeds 11 and 16 obj2's last carry leaves the agent 0.5 mm into obj2 and 2.5 mm from the
+  // block beside it, wedged for the Bi-RRT's grown check (motion/bi_rrt.hpp). Before contact
+  // exits, obj1's pick plan found no path from there, and obj1 was placed only by moving obj2 off
+  // its goal and placing it again (11 and 8 PnPs instead of 5).
+  const Scene scene = two_goals_corridor();
+  for (const std::uint64_t seed : {11u, 16u}) {
+    SegmanPlanner segman;
+    SequenceReport report;
+    const PlanningOutcome outcome =
+        plan_goal_objects(segman, scene, seed, Deadline(test::kTestDeadlineS), &report);
+    INFO("seed " << seed << ": " << outcome.reason);
+    REQUIRE(outcome.status == PlanningOutcome::Status::Solved);
+    CHECK(validate_plan(scene, outcome.plan).valid);
+    REQUIRE(report.placements.size() == 2);
+    CHECK(report.placements[1].object == "obj1");
+    CHECK_FALSE(report.placements[1].placed_objects_movable);
+    CHECK(report.reorders == 0);
+  }
+}
