@@ -192,7 +192,7 @@ void check_parameters(const RrtParameters& p) {
   require(p.endpoint_tolerance >= 0, "endpoint_tolerance must not be negative");
   require(!p.lattice_fallback || (p.lattice_cell > 0 && p.lattice_max_points >= 1),
           "lattice_cell and lattice_max_points must be positive");
-  require(!p.disproof_after_first_try || p.disproof_cell > 0, "disproof_cell must be positive");
+  require(!p.disproof_first || p.disproof_cell > 0, "disproof_cell must be positive");
 }
 
 /// True when q lies in the box the space ranges over (OMPL's state bounds).
@@ -298,13 +298,12 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
   int tries = 0;
   std::vector<Vec2> waypoints;
   const auto stopped = [&] { return parameters.stop && parameters.stop(); };
-  bool disproved = false;
+  // The disproof is about the query as asked, from its own endpoints.
+  const bool disproved =
+      parameters.disproof_first && lattice_disproves_path(space, start, goal, parameters).disproved;
   while (waypoints.empty() && tries < parameters.tries && !stopped() && !disproved) {
     waypoints = from == to ? std::vector<Vec2>{from}
                            : run_try(space, from, to, parameters, tries++, drawn);
-    // The disproof is about the query as asked, from its own endpoints.
-    if (waypoints.empty() && tries == 1 && parameters.disproof_after_first_try)
-      disproved = lattice_disproves_path(space, start, goal, parameters).disproved;
   }
 
   long lattice_expanded = 0;

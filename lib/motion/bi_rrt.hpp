@@ -61,8 +61,9 @@ PathResult plan_agent_path(const World& world, const Vec2& start, const Vec2& go
 PathResult plan_object_path(const World& world, int body, const Vec2& goal,
                             const ObjectSpaceOptions& options, const RrtParameters& parameters);
 
-/// The query behind both: a path from `start` to `goal` in any free space: the Bi-RRT tries, then,
-/// if they all fail and RrtParameters::lattice_fallback is set, the lattice search. Throws
+/// The query behind both: a path from `start` to `goal` in any free space: unless the lattice
+/// disproof shows there is none (RrtParameters::disproof_first), the Bi-RRT tries, then, if they
+/// all fail and RrtParameters::lattice_fallback is set, the lattice search. Throws
 /// std::invalid_argument for non-positive range, resolution, tries, sample cap or time budget.
 PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal,
                      const RrtParameters& parameters);

@@ -80,12 +80,13 @@ struct RrtParameters {
   /// one-cell corridor, less the validity margin), coarse enough that exhausting a 4 m arena
   /// costs ~40 000 state checks, about one failing Bi-RRT try.
   double lattice_cell = 0.02;
-  /// When the first Bi-RRT try fails, a coarse lattice test may prove that no path exists
-  /// (lattice_disproves_path); then the other tries and the lattice fallback are skipped. This
-  /// project's choice: the proof never rejects a path the tries or the fallback could find, and
-  /// a failing query (Phase II asks many: terminations, reachability, eliminations) costs one
-  /// try and the test instead of every try and an exhausted fallback lattice.
-  bool disproof_after_first_try = true;
+  /// Before the first Bi-RRT try, a coarse lattice test may prove that no path exists
+  /// (lattice_disproves_path); then no try and no fallback lattice runs. This project's choice:
+  /// the proof never rejects a path the tries or the fallback could find, so the results are
+  /// the same as without it, and a query without a path (Phase II asks many: terminations,
+  /// reachability, eliminations) costs the test (~0.1 ms: a flood fill of ~10 000 points at
+  /// most) instead of a try to its sample cap (40-100 ms) and then the test.
+  bool disproof_first = true;
   /// Spacing of the disproof lattice, metres, at most. Its points are tested with half a cell
   /// diagonal (2.8 cm) of extra tolerance, so it proves a passage closed only when the shape is
   /// wider than the passage by more than twice that; a 4 m arena has ~10 000 points.

@@ -118,7 +118,7 @@ TEST_CASE("a walled-in start reports no path within the sample budget") {
   const Scene scene = test::walled_in_agent();
   const World world(scene);
   RrtParameters parameters = small_budget();
-  parameters.disproof_after_first_try = false;
+  parameters.disproof_first = false;
   const PathResult result = plan_agent_path(world, Vec2::Zero(), Vec2(1.5, 1.5), 0, parameters);
   CHECK_FALSE(result.found);
   CHECK(result.status == PathResult::Status::NoPathWithinBudget);
@@ -127,14 +127,14 @@ TEST_CASE("a walled-in start reports no path within the sample budget") {
   // Every try ran to its sample cap: the budget, not the clock, ended the call.
   CHECK(result.tries == 2);
   CHECK(result.samples == 2L * parameters.max_samples_per_try);
-  // With the lattice disproof, the first failing try is the last: the room is closed.
-  parameters.disproof_after_first_try = true;
+  // With the lattice disproof no try runs at all: the room is closed.
+  parameters.disproof_first = true;
   const PathResult disproved = plan_agent_path(world, Vec2::Zero(), Vec2(1.5, 1.5), 0, parameters);
   CHECK_FALSE(disproved.found);
   CHECK(disproved.status == PathResult::Status::NoPathWithinBudget);
   CHECK(disproved.disproved);
-  CHECK(disproved.tries == 1);
-  CHECK(disproved.samples == parameters.max_samples_per_try);
+  CHECK(disproved.tries == 0);
+  CHECK(disproved.samples == 0);
 }
 
 TEST_CASE("invalid start and goal are reported as such") {

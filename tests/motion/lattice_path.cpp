@@ -177,9 +177,9 @@ TEST_CASE("path disproof: the agent through gaps 1 mm and 5 cm wider than it, an
     const PathResult path = plan_agent_path(world, start, goal, 0, params);
     CHECK_FALSE(path.found);
     CHECK(path.disproved);
-    CHECK(path.tries == 1);
+    CHECK(path.tries == 0);
     CHECK(path.lattice_expanded == 0);
-    params.disproof_after_first_try = false;
+    params.disproof_first = false;
     const PathResult full = plan_agent_path(world, start, goal, 0, params);
     CHECK_FALSE(full.found);
     CHECK_FALSE(full.disproved);
@@ -202,14 +202,14 @@ TEST_CASE("path disproof: the object's own footprint near its goal keeps a path 
   CHECK(plan_object_path(world, 0, goal, {}, RrtParameters{}).found);
 }
 
-TEST_CASE("path disproof: with a failing first try, the same path as without it",
+TEST_CASE("path disproof: where it proves nothing, the same path as without it",
           "[motion][lattice][disproof]") {
   const LBand band(0.015, false);
   RrtParameters params;
   params.max_samples_per_try = 200;  // every try fails; the fallback lattice finds the path
   params.seed = 11;
   const PathResult with = plan_path(band, Vec2(-1.9, 0.0), Vec2(1.8, 1.9), params);
-  params.disproof_after_first_try = false;
+  params.disproof_first = false;
   const PathResult without = plan_path(band, Vec2(-1.9, 0.0), Vec2(1.8, 1.9), params);
   REQUIRE(with.found);
   CHECK_FALSE(with.disproved);
