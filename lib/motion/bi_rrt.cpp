@@ -193,6 +193,9 @@ void check_parameters(const RrtParameters& p) {
   require(!p.lattice_fallback || (p.lattice_cell > 0 && p.lattice_max_points >= 1),
           "lattice_cell and lattice_max_points must be positive");
   require(!p.disproof_first || p.disproof_cell > 0, "disproof_cell must be positive");
+  require(p.contact_exit_length <= 0 ||
+              (p.contact_exit_directions >= 1 && p.contact_exit_check_step > 0),
+          "contact exits need at least one direction and a positive check step");
 }
 
 /// True when q lies in the box the space ranges over (OMPL's state bounds).

@@ -102,7 +102,9 @@ struct RrtParameters {
   /// passes the grown check and whose straight segment from the endpoint keeps the true shape
   /// within endpoint_tolerance (checked every contact_exit_check_step, grown by half of it). The
   /// segment penetrates no deeper than an endpoint may; the validator judges the plan as always.
-  /// This project's choice: 2 cm, several times the 2.5 mm growth the wedge comes from.
+  /// This project's choice: 5 cm, 16 directions; with 2 cm the agent left 0.5 mm into a placed
+  /// box and 2.5 mm from a wall beside it (tests/planner/goal_object_sequence_test.cpp) stayed
+  /// wedged, since its first free state is 2.5 cm away.
   double contact_exit_length = 0.05;
   int contact_exit_directions = 16;
   double contact_exit_check_step = 5e-4;

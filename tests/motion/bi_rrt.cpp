@@ -166,6 +166,12 @@ TEST_CASE("nonsensical parameters are rejected") {
   parameters.tries = 0;
   CHECK_THROWS_AS(plan_agent_path(world, Vec2::Zero(), Vec2(1, 1), 0, parameters),
                   std::invalid_argument);
+  parameters = RrtParameters{};
+  parameters.contact_exit_check_step = 0.0;
+  CHECK_THROWS_AS(plan_agent_path(world, Vec2::Zero(), Vec2(1, 1), 0, parameters),
+                  std::invalid_argument);
+  parameters.contact_exit_length = 0.0;  // no exits: the step is not used
+  CHECK(plan_agent_path(world, Vec2::Zero(), Vec2(1, 1), 0, parameters).found);
 }
 
 TEST_CASE("an endpoint may touch an obstacle within the endpoint tolerance") {
