@@ -231,17 +231,10 @@ Vec2 contact_exit(const FreeSpace& space, const Vec2& q, const Vec2& other,
   const double margin = p.motion_resolution / 2;
   const Vec2 toward = other == q ? Vec2::UnitX() : Vec2(other - q);
   // The true shape at every point of q -> c within the endpoint tolerance: states at most
-  // contact_exit_check_step apart, q itself included, each grown by half their spacing (c passes
-  // the stricter grown check).
+  // contact_exit_check_step apart, both ends included, each grown by half of it.
   const auto segment_free = [&](const Vec2& c) {
-    const int pieces = static_cast<int>(std::ceil((c - q).norm() / p.contact_exit_check_step));
-    const double half_spacing = (c - q).norm() / pieces / 2;
-    for (int i = 0; i < pieces; ++i) {
-      if (!space.is_free(q + (c - q) * (static_cast<double>(i) / pieces), half_spacing,
-                         p.endpoint_tolerance))
-        return false;
-    }
-    return true;
+    return path_is_free(space, {q, c}, p.contact_exit_check_step, p.contact_exit_check_step / 2,
+                        p.endpoint_tolerance);
   };
   for (double d = 2 * p.motion_resolution; d <= p.contact_exit_length + 1e-12;
        d += p.motion_resolution) {
