@@ -6,6 +6,8 @@
 #include "planner/segman_planner.hpp"
 #include "plan/plan_json.hpp"
 #include "planner_test_support.hpp"
+#include "profile/run_profile.hpp"
+#include "scene/scene_json.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -167,22 +169,21 @@ TEST_CASE("goal objects: a single-object scene is planned exactly as by the plan
 
 TEST_CASE("goal objects: the agent left against obj2 at its goal still reaches obj1",
           "[planner][multi]") {
-  // At seeds 11 and 16 obj2's last carry leaves the agent 0.5 mm into obj2 and 2.5 mm from the
-  // block beside it, wedged for the Bi-RRT's grown check (motion/bi_rrt.hpp). Before contact
-  // exits, obj1's pick plan found no path from there, and obj1 was placed only by moving obj2 off
-  // its goal and placing it again (11 and 8 PnPs instead of 5).
-  const Scene scene = two_goals_corridor();
-  for (const std::uint64_t seed : {11u, 16u}) {
+  // two-goals-corridor just after obj2's placement, as SeGMan left it at seeds 11 and 16 of the
+  // two-object scene: the agent 0.5 mm into obj2 at goal2 and 2.5 mm from block_s, wedged for the
+  // Bi-RRT's grown check (motion/bi_rrt.hpp), and obj2 a movable obstacle. Before contact exits,
+  // obj1's pick plan found no path from there, and obj1 was placed only by moving obj2 away (3
+  // PnPs at seeds 1-3 instead of 2).
+  const Scene scene =
+      load_scene(std::string(SEGMAN_TEST_DATA_DIR) + "/scene/two-goals-corridor-wedged.json");
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
     SegmanPlanner segman;
-    SequenceReport report;
-    const PlanningOutcome outcome =
-        plan_goal_objects(segman, scene, seed, Deadline(test::kTestDeadlineS), &report);
+    reset_run_profile();
+    const PlanningOutcome outcome = segman.solve(scene, seed, Deadline(test::kTestDeadlineS));
     INFO("seed " << seed << ": " << outcome.reason);
     REQUIRE(outcome.status == PlanningOutcome::Status::Solved);
     CHECK(validate_plan(scene, outcome.plan).valid);
-    REQUIRE(report.placements.size() == 2);
-    CHECK(report.placements[1].object == "obj1");
-    CHECK_FALSE(report.placements[1].placed_objects_movable);
-    CHECK(report.reorders == 0);
+    CHECK(run_profile().contact_exits >= 1);
+    for (const Segment& segment : outcome.plan.segments) CHECK(segment.object != "obj2");
   }
 }
