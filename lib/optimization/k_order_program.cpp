@@ -198,10 +198,11 @@ bool KOrderProgram::has_checkpoint(int edge, double s, int shape) const {
   });
 }
 
-void KOrderProgram::add_step_and_midpoint_checkpoints(int first, int last, int shape) {
+void KOrderProgram::add_step_and_midpoint_checkpoints(int first, int last, int shape,
+                                                     int relieved_body) {
   for (int t = first; t <= last; ++t) {
-    add_checkpoint(t - 1, 0.5, shape);
-    add_checkpoint(t - 1, 1.0, shape);
+    add_checkpoint(t - 1, 0.5, shape, relieved_body);
+    add_checkpoint(t - 1, 1.0, shape, relieved_body);
   }
 }
 

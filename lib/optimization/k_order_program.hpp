@@ -83,7 +83,8 @@ class KOrderProgram {
   void add_checkpoint(int edge, double s, int shape, int relieved_body = -1);
   /// Checkpoints at the steps first..last (s = 1 of the edge before each) and at the midpoints of
   /// the edges before them: the midpoints halve the distance that goes unchecked between steps.
-  void add_step_and_midpoint_checkpoints(int first, int last, int shape);
+  /// They may touch `relieved_body` (see add_checkpoint).
+  void add_step_and_midpoint_checkpoints(int first, int last, int shape, int relieved_body = -1);
 
   /// Lazy collision constraints: leaves active only the checkpoints whose clearance slack along
   /// `trajectory` is below `activation` (metres), i.e. those near an obstacle. Checkpoints in open

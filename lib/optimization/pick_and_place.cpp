@@ -49,7 +49,10 @@ class PickAndPlaceSolver {
         params_(params),
         radius_(world.scene().agent.radius),
         slices_(problem.slices),
-        body_start_(world.body_position(problem.body)) {
+        body_start_(world.body_position(problem.body)),
+        starts_touching_(std::abs(world.disc_body_distance(problem.agent_start, radius_,
+                                                           problem.body)
+                                      .distance) <= params.touch_tolerance) {
     std::vector<Vec2> path = problem.object_path_guess;
     if (path.size() < 2) path.assign(2, Vec2::Zero());
     path.front() = body_start_;
@@ -128,10 +131,15 @@ class PickAndPlaceSolver {
     program.add_relative_target(T, S, problem_.subgoal - body_start_,
                                 problem_.placement == Placement::Hard, problem_.placement_weight);
     // Phase 1: the object is an obstacle, except that the last approach may touch it (relieved)
-    // and the grasp step leaves it to the touch equality.
+    // and the grasp step leaves it to the touch equality. An agent that starts touching it (it
+    // holds the object, as the last carry left it) may touch it all along the reach: its reach
+    // slides the grasp along the side. Kept collision_margin away instead, every reach step of
+    // the initial guess would start violated, and the solver would spend most of its evaluations
+    // moving them off the object and back (Phase I follows a path holding the object: this is
+    // its common case).
     const int reach = program.add_shape(MovingShape::agent(radius_));
     const int grasp_pose = program.add_shape(MovingShape::agent(radius_, body_bit(body)));
-    program.add_step_and_midpoint_checkpoints(1, S - 1, reach);
+    program.add_step_and_midpoint_checkpoints(1, S - 1, reach, starts_touching_ ? body : -1);
     program.add_checkpoint(S - 1, 0.5, reach, body);
     program.add_checkpoint(S - 1, 1.0, grasp_pose);
     // Phase 2: agent and carried object (its offset a function of x_S) against everything else.
@@ -290,6 +298,7 @@ class PickAndPlaceSolver {
   double radius_;
   int slices_;
   Vec2 body_start_;
+  bool starts_touching_;  ///< agent_start touches the object (within touch_tolerance)
   std::vector<Vec2> object_path_;  ///< S + 1 evenly spaced points from body_start_ to subgoal
 };
 

@@ -6,7 +6,8 @@
 //                         offset = object position - x_S;
 //   phase 2 (t = S..2S):  the agent carries it; positionDiff(object, subgoal) at t = 2S, hard
 //                         (following the goal path) or soft (relocating an obstacle);
-//   every step:           no penetration (agent vs walls/bodies, carried object vs walls/bodies).
+//   every step:           no penetration (agent vs walls/bodies, carried object vs walls/bodies);
+//                         an agent that starts touching the object may touch it along the reach.
 // The verdict is dense: the result is checked at check_step spacing with the World queries.
 // Hopeless attempts are refused early, since infeasible problems dominate the run time: one
 // whose initial carry lies deep in a wall is not started (KomoParameters::

@@ -13,6 +13,12 @@
 //                   the free subgoal (1.1, -1.6), 0.5 m along the bottom wall: the target case.
 //      holding    : the agent already touches the object's left side (1.25, -1.6), as after a
 //                   previous pick-and-place, and carries it 0.5 m diagonally to (1.25, -1.25).
+//                   That grasp would pull (it leads the carry), so the attempt regrasps from
+//                   the lower end of the same side, and the reach slides the grasp back.
+//      pushing on : the object where from-start leaves it, (1.1, -1.6), the agent against its
+//                   right side (1.45, -1.6) as that carry leaves it, pushed 0.5 m further along
+//                   the wall to (0.6, -1.6): the next subgoal of a path followed (Algorithm 1),
+//                   from the grasp the agent holds.
 //    Target: median <= 20 ms for from-start.
 // 2. Path following on Corner and Maze Hard: the object-as-agent Bi-RRT path of the goal object
 //    to the goal (RrtParameters::object_path(0), seeds 1..path-seeds, waypoints ~3 cm apart) is
@@ -20,7 +26,8 @@
 //    pick-and-place starting where the previous one left agent and object (hard placement, the
 //    randomised retry of seed 0). After a failure the object is put on the subgoal and picked
 //    again (pick problem), so every stride sees every part of the path. Reported: successes,
-//    median and max wall time; every feasible result is also checked by validate_plan.
+//    median and max wall time; every feasible result is also checked by validate_plan. Last,
+//    the median and 90th percentile of all of section 2's pick-and-places together.
 #include "bench/komo_solver_choice.hpp"
 #include "motion/bi_rrt.hpp"
 #include "optimization/pick.hpp"
@@ -83,9 +90,10 @@ void time_problem(const char* name, const World& world, const PickAndPlaceProble
   if (!result.feasible) std::printf("            reason: %s\n", result.reason.c_str());
 }
 
-/// Section 2 for one scene, one RRT seed and one stride.
+/// Section 2 for one scene, one RRT seed and one stride; every pick-and-place's wall time is
+/// also appended to `all_ms`.
 void follow_path(const Scene& scene, const std::vector<Vec2>& path, int stride, int slices,
-                 std::uint64_t seed) {
+                 std::uint64_t seed, std::vector<double>& all_ms) {
   const KomoParameters params = bench::with_solver_from_environment({});
   World world(scene);
   const int obj = scene.goal_object_index();
@@ -115,6 +123,7 @@ void follow_path(const Scene& scene, const std::vector<Vec2>& path, int stride, 
     const auto start = std::chrono::steady_clock::now();
     const PickAndPlaceResult result = solve_pick_and_place(world, problem, rng, params);
     ms.push_back(elapsed_ms(start));
+    all_ms.push_back(ms.back());
     holding = result.feasible;
     if (!result.feasible) continue;
     ++successes;
@@ -164,8 +173,16 @@ int main(int argc, char** argv) {
               slices, runs, bench::solver_name(bench::with_solver_from_environment({})));
   time_problem("from-start", world, from_start, runs);
   time_problem("holding", world, holding, runs);
+  Scene pushed = corner;
+  pushed.bodies[body].position = from_start.subgoal;
+  const World pushed_world(pushed);
+  PickAndPlaceProblem pushing_on = from_start;
+  pushing_on.agent_start = from_start.subgoal + Vec2(0.35, 0.0);
+  pushing_on.subgoal = from_start.subgoal + Vec2(-0.5, 0.0);
+  time_problem("pushing on", pushed_world, pushing_on, runs);
 
   std::printf("2. following object-as-agent RRT paths, %d slices per phase\n", slices);
+  std::vector<double> all_ms;
   for (const char* task : {"corner", "maze"}) {
     const Scene scene = load_scene(scenes / (std::string(task) + ".json"));
     const World rrt_world(scene);
@@ -180,10 +197,13 @@ int main(int argc, char** argv) {
       }
       std::printf("  %-10s seed %d: %zu waypoints\n", task, seed, path.waypoints.size());
       for (int stride : {3, 8, static_cast<int>(path.waypoints.size())}) {
-        follow_path(scene, path.waypoints, stride, slices, static_cast<std::uint64_t>(seed));
+        follow_path(scene, path.waypoints, stride, slices, static_cast<std::uint64_t>(seed),
+                    all_ms);
       }
     }
   }
+  std::printf("  all %zu pick-and-places: ms median %6.3f  90th percentile %6.3f\n",
+              all_ms.size(), percentile(all_ms, 0.5), percentile(all_ms, 0.9));
   std::printf("peak RSS %ld kB\n", peak_rss_kb());
   return 0;
 }

@@ -38,6 +38,18 @@ void require_dense_feasibility(const World& world, const PickAndPlaceResult& res
             .empty());
 }
 
+/// require_dense_feasibility, then the validator's verdict on the result's two segments.
+ValidationResult check_dense_and_validated(const Scene& scene, const World& world,
+                                           const PickAndPlaceProblem& problem,
+                                           const PickAndPlaceResult& result) {
+  require_dense_feasibility(world, result);
+  const ValidationResult validation = test::validate_segments(
+      scene, problem.agent_start, problem.subgoal, to_plan_segments(result, scene));
+  INFO(validation.summary);
+  CHECK(validation.valid);
+  return validation;
+}
+
 }  // namespace
 
 TEST_CASE("pick-and-place moves the Corner object 0.5 m to a free subgoal and validates",
@@ -93,12 +105,60 @@ TEST_CASE("pick-and-place from a held grasp moves diagonally and validates",
   CHECK(result.trajectory.size() == 61u);
   // The agent already touches the object where it is: the nearest grasp is kept.
   CHECK((result.trajectory[30] - problem.agent_start).norm() < 1e-2);
-  require_dense_feasibility(world, result);
-  const ValidationResult validation =
-      test::validate_segments(scene, problem.agent_start, problem.subgoal,
-                              to_plan_segments(result, scene));
-  INFO(validation.summary);
-  CHECK(validation.valid);
+  check_dense_and_validated(scene, world, problem, result);
+}
+
+TEST_CASE("a held object may be touched all along the reach that regrasps it",
+          "[optimization][pick_and_place]") {
+  const KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
+  const Scene scene = test::corner();
+  const World world(scene);
+  // bench_pick_and_place's holding problem: the agent touches the left face at (1.25, -1.6) and
+  // the object goes 0.35 m up and left. That grasp would pull, so the attempt starts from the
+  // push grasp at the face's lower end (1.25, -1.73), and the reach slides there and back.
+  const PickAndPlaceProblem problem =
+      goal_object_problem(scene, Vec2(1.25, -1.6), Vec2(1.25, -1.25));
+
+  const PickAndPlaceResult result = solve_pick_and_place(world, problem, params);
+  INFO(result.reason);
+  REQUIRE(result.feasible);
+  // The reach stays on the face: kept collision_margin (2 mm) off the object it starts
+  // touching, every reach step of the initial guess would be violated, and the augmented
+  // Lagrangian spent 22 evaluations moving them off and back, against 10 now.
+  const double radius = scene.agent.radius;
+  for (int t = 0; t <= result.grasp_step; ++t) {
+    INFO("step " << t);
+    CHECK(std::abs(world.disc_body_distance(result.trajectory[t], radius, problem.body).distance) <=
+          1e-3);
+    CHECK(result.trajectory[t].x() == Approx(1.25).margin(1e-3));
+  }
+  if (params.solver == KomoParameters::Solver::AugmentedLagrangian) CHECK(result.evaluations <= 12);
+  CHECK(result.placement_error <= 1e-3);
+  CHECK(check_dense_and_validated(scene, world, problem, result).pnp_count == 1);
+}
+
+TEST_CASE("a held grasp that cannot make the carry slides along the face",
+          "[optimization][pick_and_place]") {
+  KomoParameters params = test::with_solver(SEGMAN_EACH_SOLVER);
+  params.pick_and_place_retries = 0;  // only the held grasp: no other side to fall back on
+  Scene scene = test::corner();
+  scene.bodies[scene.goal_object_index()].position = Vec2(0.5, 0.0);
+  // A ledge under the carry, its top at y = -0.30 from x = 0.45 on: the agent held at the lower
+  // end of the left face (y = -0.13, its bottom at -0.33) cannot follow the object to (1.2, 0);
+  // at the middle of the face (its bottom at -0.2) it can.
+  scene.walls.push_back(NamedBox{"ledge", RoundedBox{Vec2(1.25, -0.4), Vec2(1.6, 0.2), 0.0}});
+  const World world(scene);
+  const PickAndPlaceProblem problem =
+      goal_object_problem(scene, Vec2(0.15, -0.13), Vec2(1.2, 0.0));
+
+  const PickAndPlaceResult result = solve_pick_and_place(world, problem, params);
+  INFO(result.reason);
+  REQUIRE(result.feasible);
+  CHECK(result.attempts == 1);
+  const Vec2 grasp = result.trajectory[result.grasp_step];
+  CHECK(grasp.y() >= -0.30 + 0.2 - 1e-3);  // the agent's bottom above the ledge
+  CHECK(result.offset.x() == Approx(0.35).margin(1e-3));
+  check_dense_and_validated(scene, world, problem, result);
 }
 
 TEST_CASE("soft placement toward a subgoal inside a wall stops next to the wall",
@@ -158,12 +218,7 @@ TEST_CASE("pick-and-place carries the object around a wall along an object path 
   INFO(result.reason);
   REQUIRE(result.feasible);
   CHECK(result.placement_error <= 1e-3);
-  require_dense_feasibility(world, result);
-  const ValidationResult validation =
-      test::validate_segments(scene, problem.agent_start, problem.subgoal,
-                              to_plan_segments(result, scene));
-  INFO(validation.summary);
-  CHECK(validation.valid);
+  check_dense_and_validated(scene, world, problem, result);
 }
 
 TEST_CASE("a carry whose initial guess runs through a wall is not started",
