@@ -15,6 +15,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -196,6 +197,8 @@ void check_parameters(const RrtParameters& p) {
   require(p.contact_exit_length <= 0 ||
               (p.contact_exit_directions >= 1 && p.contact_exit_check_step > 0),
           "contact exits need at least one direction and a positive check step");
+  require(p.contact_exit_search_radius <= 0 || p.contact_exit_check_step > 0,
+          "a lattice contact exit needs a positive check step");
 }
 
 /// True when q lies in the box the space ranges over (OMPL's state bounds).
@@ -224,26 +227,73 @@ bool wedged(const FreeSpace& space, const Vec2& q, const RrtParameters& p) {
   return true;
 }
 
-/// The exit point of a wedged endpoint q (RrtParameters::contact_exit_length), or q itself when
-/// there is none: the query then fails as it would have.
-Vec2 contact_exit(const FreeSpace& space, const Vec2& q, const Vec2& other,
-                  const RrtParameters& p) {
+/// The true shape at every point of a -> b within the endpoint tolerance: states at most
+/// contact_exit_check_step apart, both ends included, each grown by half of it.
+bool exit_segment_free(const FreeSpace& space, const Vec2& a, const Vec2& b,
+                       const RrtParameters& p) {
+  return path_is_free(space, {a, b}, p.contact_exit_check_step, p.contact_exit_check_step / 2,
+                      p.endpoint_tolerance);
+}
+
+/// The lattice exit of RrtParameters::contact_exit_search_radius: breadth-first over the
+/// 8-connected lattice q + motion_resolution (i, j), so the path found has the fewest steps.
+std::vector<Vec2> lattice_exit(const FreeSpace& space, const Vec2& q, const RrtParameters& p) {
+  const double cell = p.motion_resolution;
+  const int reach = static_cast<int>(std::floor(p.contact_exit_search_radius / cell));
+  const int side = 2 * reach + 1;
+  const auto at = [&](int i, int j) { return Vec2(q + cell * Vec2(i - reach, j - reach)); };
+  std::vector<int> parent(static_cast<std::size_t>(side) * side, -1);  // -1: not reached
+  std::vector<int> queue = {reach * side + reach};
+  parent[queue.front()] = queue.front();
+  for (std::size_t next = 0; next < queue.size(); ++next) {
+    const int index = queue[next];
+    const int i = index / side;
+    const int j = index % side;
+    const Vec2 a = at(i, j);
+    if (next > 0 && space.is_free(a, cell / 2, 0.0)) {
+      std::vector<Vec2> path;
+      for (int k = index; k != parent[k]; k = parent[k]) path.push_back(at(k / side, k % side));
+      path.push_back(q);
+      std::reverse(path.begin(), path.end());
+      return path;
+    }
+    for (int di = -1; di <= 1; ++di) {
+      for (int dj = -1; dj <= 1; ++dj) {
+        const int ni = i + di;
+        const int nj = j + dj;
+        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= side || nj >= side) continue;
+        const int neighbour = ni * side + nj;
+        if (parent[neighbour] >= 0) continue;
+        const Vec2 b = at(ni, nj);
+        if ((b - q).norm() > p.contact_exit_search_radius || !in_bounds(space, b)) continue;
+        if (!space.is_free(b, 0.0, p.endpoint_tolerance) || !exit_segment_free(space, a, b, p)) {
+          continue;
+        }
+        parent[neighbour] = index;
+        queue.push_back(neighbour);
+      }
+    }
+  }
+  return {};
+}
+
+/// The way out of a wedged endpoint q, from q to its exit point: a straight segment
+/// (RrtParameters::contact_exit_length), else a lattice path (contact_exit_search_radius); empty
+/// when there is none, and the query then fails as it would have.
+std::vector<Vec2> contact_exit(const FreeSpace& space, const Vec2& q, const Vec2& other,
+                               const RrtParameters& p) {
   const double margin = p.motion_resolution / 2;
   const Vec2 toward = other == q ? Vec2::UnitX() : Vec2(other - q);
-  // The true shape at every point of q -> c within the endpoint tolerance: states at most
-  // contact_exit_check_step apart, both ends included, each grown by half of it.
-  const auto segment_free = [&](const Vec2& c) {
-    return path_is_free(space, {q, c}, p.contact_exit_check_step, p.contact_exit_check_step / 2,
-                        p.endpoint_tolerance);
-  };
   for (double d = 2 * p.motion_resolution; d <= p.contact_exit_length + 1e-12;
        d += p.motion_resolution) {
     for (int k = 0; k < p.contact_exit_directions; ++k) {
       const Vec2 c = q + d * exit_direction(toward, k, p.contact_exit_directions);
-      if (in_bounds(space, c) && space.is_free(c, margin, 0.0) && segment_free(c)) return c;
+      if (in_bounds(space, c) && space.is_free(c, margin, 0.0) && exit_segment_free(space, q, c, p)) {
+        return {q, c};
+      }
     }
   }
-  return q;
+  return p.contact_exit_search_radius > 0 ? lattice_exit(space, q, p) : std::vector<Vec2>{};
 }
 
 PathResult make_result(PathResult::Status status, std::vector<Vec2> waypoints,
@@ -282,12 +332,16 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
     return make_result(PathResult::Status::GoalInvalid, {}, begin);
   if (start == goal) return make_result(PathResult::Status::Found, {start}, begin);
 
-  // A wedged endpoint is left along a checked straight segment; the search runs between the exits.
-  const Vec2 from = wedged(space, start, parameters) ? contact_exit(space, start, goal, parameters)
-                                                     : start;
-  const Vec2 to = wedged(space, goal, parameters) ? contact_exit(space, goal, from, parameters)
-                                                  : goal;
-  const int exits = (from != start ? 1 : 0) + (to != goal ? 1 : 0);
+  // A wedged endpoint is left along a checked exit path; the search runs between the exits.
+  const std::vector<Vec2> start_exit =
+      wedged(space, start, parameters) ? contact_exit(space, start, goal, parameters)
+                                       : std::vector<Vec2>{};
+  const Vec2 from = start_exit.empty() ? start : start_exit.back();
+  const std::vector<Vec2> goal_exit =
+      wedged(space, goal, parameters) ? contact_exit(space, goal, from, parameters)
+                                      : std::vector<Vec2>{};
+  const Vec2 to = goal_exit.empty() ? goal : goal_exit.back();
+  const int exits = (start_exit.empty() ? 0 : 1) + (goal_exit.empty() ? 0 : 1);
   run_profile().contact_exits += exits;
 
   long drawn = 0;
@@ -311,8 +365,8 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
     waypoints = std::move(fallback.waypoints);
   }
   if (!waypoints.empty()) {
-    if (from != start) waypoints.insert(waypoints.begin(), start);
-    if (to != goal) waypoints.push_back(goal);
+    if (!start_exit.empty()) waypoints.insert(waypoints.begin(), start_exit.begin(), start_exit.end() - 1);
+    if (!goal_exit.empty()) waypoints.insert(waypoints.end(), goal_exit.rbegin() + 1, goal_exit.rend());
   }
   const auto status =
       waypoints.empty() ? PathResult::Status::NoPathWithinBudget : PathResult::Status::Found;

@@ -45,7 +45,8 @@ struct PathResult {
   bool disproved = false;         ///< a lattice test proved there is no path (lattice_path.hpp)
   long samples = 0;               ///< uniform samples drawn over all tries
   int contact_exits = 0;          ///< wedged endpoints left by a contact exit (0-2;
-                                  ///< RrtParameters::contact_exit_length)
+                                  ///< RrtParameters::contact_exit_length and
+                                  ///< contact_exit_search_radius)
 };
 
 const char* to_string(PathResult::Status status);

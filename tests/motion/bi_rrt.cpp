@@ -60,6 +60,21 @@ RrtParameters small_budget() {
   return p;
 }
 
+/// The agent query start -> goal fails with `without` (no contact exit), and with small_budget()
+/// leaves its wedged start by one exit and ends at goal: the path found.
+PathResult left_by_one_exit(const World& world, const Vec2& start, const Vec2& goal,
+                            const RrtParameters& without) {
+  const PathResult stuck = plan_agent_path(world, start, goal, 0, without);
+  CHECK_FALSE(stuck.found);
+  CHECK(stuck.contact_exits == 0);
+  const PathResult left = plan_agent_path(world, start, goal, 0, small_budget());
+  REQUIRE(left.found);
+  CHECK(left.contact_exits == 1);
+  CHECK(left.waypoints.front() == start);
+  CHECK(left.waypoints.back() == goal);
+  return left;
+}
+
 const Vec2 kMazeAgentStart(0.0, 0.0);
 const Vec2 kMazeGoal(-1.5, 1.5);
 
@@ -170,7 +185,10 @@ TEST_CASE("nonsensical parameters are rejected") {
   parameters.contact_exit_check_step = 0.0;
   CHECK_THROWS_AS(plan_agent_path(world, Vec2::Zero(), Vec2(1, 1), 0, parameters),
                   std::invalid_argument);
-  parameters.contact_exit_length = 0.0;  // no exits: the step is not used
+  parameters.contact_exit_length = 0.0;  // no straight exits, but the lattice exit needs it
+  CHECK_THROWS_AS(plan_agent_path(world, Vec2::Zero(), Vec2(1, 1), 0, parameters),
+                  std::invalid_argument);
+  parameters.contact_exit_search_radius = 0.0;  // no exits at all: the step is not used
   CHECK(plan_agent_path(world, Vec2::Zero(), Vec2(1, 1), 0, parameters).found);
 }
 
@@ -293,19 +311,12 @@ TEST_CASE("a start wedged against a contact is left by a checked exit segment") 
   const Vec2 goal(0.0, 1.0);
   REQUIRE(world.disc_body_distance(start, 0.2, 1).distance == Approx(-0.0005).margin(1e-5));
 
-  RrtParameters parameters = small_budget();
-  parameters.contact_exit_length = 0.0;  // no exit: the query fails as before the exits existed
-  const PathResult stuck = plan_agent_path(world, start, goal, 0, parameters);
-  CHECK_FALSE(stuck.found);
-  CHECK(stuck.contact_exits == 0);
-
-  parameters = small_budget();
-  const PathResult left = plan_agent_path(world, start, goal, 0, parameters);
-  REQUIRE(left.found);
-  CHECK(left.contact_exits == 1);
+  RrtParameters without = small_budget();
+  without.contact_exit_length = 0.0;  // no exit: the query fails as before the exits existed
+  without.contact_exit_search_radius = 0.0;
+  const RrtParameters parameters = small_budget();
+  const PathResult left = left_by_one_exit(world, start, goal, without);
   REQUIRE(left.waypoints.size() >= 3);
-  CHECK(left.waypoints.front() == start);
-  CHECK(left.waypoints.back() == goal);
   // The exit segment: the nearest direction to the goal (straight up) at 2 cm, no deeper into the
   // box than the endpoint tolerance anywhere; the rest of the path collision-free.
   CHECK(left.waypoints[1].x() == Approx(0.0).margin(1e-12));
@@ -321,4 +332,30 @@ TEST_CASE("a start wedged against a contact is left by a checked exit segment") 
   CHECK(back.contact_exits == 1);
   CHECK(back.waypoints.back() == start);
   CHECK(back.waypoints[back.waypoints.size() - 2].y() == Approx(0.02));
+}
+
+TEST_CASE("a start wedged in a passage exactly its width is left along a lattice exit") {
+  // Wall (scenes/wall.json) as SeGMan left it at seed 16: the agent (r = 0.2) in the 0.4 m
+  // passage between the front wall (face x = -1.95) and the end of the lower wall (face x = -1.55,
+  // y -1.25..-1.15), touching both, with the object (0.3 m) pushed up against its top. No
+  // straight segment of 5 cm reaches a state that passes the grown check; 9 cm down the passage
+  // and 5 mm to the side one does.
+  Scene scene = load_scene(std::string(SEGMAN_SCENES_DIR) + "/wall.json");
+  scene.bodies[scene.goal_object_index()].position = Vec2(-1.761, -0.845);
+  const World world(scene);
+  const Vec2 start(-1.75, -1.195);
+  const Vec2 goal(0.0, -1.6);
+
+  RrtParameters straight_only = small_budget();
+  straight_only.contact_exit_search_radius = 0.0;
+  const RrtParameters parameters = small_budget();
+  const PathResult left = left_by_one_exit(world, start, goal, straight_only);
+  // Nowhere deeper than the endpoint tolerance; past the passage's end, clear of everything.
+  for (const Vec2& p : points_along(left.waypoints, 1e-4))
+    CHECK_FALSE(world.disc_collides(p, 0.2, 0, parameters.endpoint_tolerance));
+  std::vector<Vec2> below;
+  std::copy_if(left.waypoints.begin(), left.waypoints.end(), std::back_inserter(below),
+               [](const Vec2& p) { return p.y() < -1.3; });
+  REQUIRE(below.size() >= 2);
+  CHECK(agent_path_collision_free(world, below));
 }
