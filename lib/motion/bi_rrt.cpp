@@ -278,10 +278,11 @@ std::vector<Vec2> lattice_exit(const FreeSpace& space, const Vec2& q, const RrtP
 }
 
 /// The way out of a wedged endpoint q, from q to its exit point: a straight segment
-/// (RrtParameters::contact_exit_length), else a lattice path (contact_exit_search_radius); empty
-/// when there is none, and the query then fails as it would have.
+/// (RrtParameters::contact_exit_length), else, for a start (`lattice`), a lattice path
+/// (contact_exit_search_radius); empty when there is none, and the query then fails as it would
+/// have.
 std::vector<Vec2> contact_exit(const FreeSpace& space, const Vec2& q, const Vec2& other,
-                               const RrtParameters& p) {
+                               const RrtParameters& p, bool lattice) {
   const double margin = p.motion_resolution / 2;
   const Vec2 toward = other == q ? Vec2::UnitX() : Vec2(other - q);
   for (double d = 2 * p.motion_resolution; d <= p.contact_exit_length + 1e-12;
@@ -293,7 +294,8 @@ std::vector<Vec2> contact_exit(const FreeSpace& space, const Vec2& q, const Vec2
       }
     }
   }
-  return p.contact_exit_search_radius > 0 ? lattice_exit(space, q, p) : std::vector<Vec2>{};
+  return lattice && p.contact_exit_search_radius > 0 ? lattice_exit(space, q, p)
+                                                     : std::vector<Vec2>{};
 }
 
 PathResult make_result(PathResult::Status status, std::vector<Vec2> waypoints,
@@ -332,13 +334,16 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
     return make_result(PathResult::Status::GoalInvalid, {}, begin);
   if (start == goal) return make_result(PathResult::Status::Found, {start}, begin);
 
-  // A wedged endpoint is left along a checked exit path; the search runs between the exits.
+  // A wedged endpoint is left along a checked exit path; the search runs between the exits. Only
+  // a start takes a lattice exit: it is where the agent is, while a goal is one of the grasps or
+  // places the caller may choose, and one that is reached only by squeezing along a passage of the
+  // agent's own width is better replaced by another.
   const std::vector<Vec2> start_exit =
-      wedged(space, start, parameters) ? contact_exit(space, start, goal, parameters)
+      wedged(space, start, parameters) ? contact_exit(space, start, goal, parameters, true)
                                        : std::vector<Vec2>{};
   const Vec2 from = start_exit.empty() ? start : start_exit.back();
   const std::vector<Vec2> goal_exit =
-      wedged(space, goal, parameters) ? contact_exit(space, goal, from, parameters)
+      wedged(space, goal, parameters) ? contact_exit(space, goal, from, parameters, false)
                                       : std::vector<Vec2>{};
   const Vec2 to = goal_exit.empty() ? goal : goal_exit.back();
   const int exits = (start_exit.empty() ? 0 : 1) + (goal_exit.empty() ? 0 : 1);

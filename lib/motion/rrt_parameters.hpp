@@ -108,12 +108,14 @@ struct RrtParameters {
   double contact_exit_length = 0.05;
   int contact_exit_directions = 16;
   double contact_exit_check_step = 5e-4;
-  /// When no straight exit exists (the agent left in a passage exactly its width, touching both
-  /// sides), the exit is the shortest path on a lattice of motion_resolution spacing, within this
-  /// distance of the endpoint, whose states and edges keep the true shape within
-  /// endpoint_tolerance, to the first state that passes the grown check. This project's choice:
-  /// 0.3 m; the agent left in Wall's 0.4 m passage at the lower wall's end (Wall at seed 16) has
-  /// its first free state 9 cm down the passage and 5 mm to the side. 0 turns it off.
+  /// When a wedged start has no straight exit (the agent left in a passage exactly its width,
+  /// touching both sides), its exit is the shortest path on a lattice of motion_resolution
+  /// spacing, within this distance of the start, whose states and edges keep the true shape
+  /// within endpoint_tolerance, to the first state that passes the grown check. A goal gets none:
+  /// it is a grasp or place the caller chose and may replace. This project's choice: 0.3 m; the
+  /// agent left in Wall's 0.4 m passage at the lower wall's end (Wall at seed 16) has its first
+  /// free state 9 cm down the passage and 5 mm to the side. 0 turns it off (Phase I's way-back
+  /// check does: a way out that squeezes along such a passage is no way back).
   double contact_exit_search_radius = 0.3;
 
   /// The caller's deadline (a planning run's --timeout), polled with the sample cap and the time

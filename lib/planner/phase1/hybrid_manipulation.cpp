@@ -313,8 +313,10 @@ bool HybridManipulation::agent_can_get_to(const Vec2& agent, const Vec2& point) 
   rrt.seed = rng_();
   rrt.stop = deadline_.stop_condition();
   // The way must keep the clearance: a gap the agent fits through only to a millimetre is no
-  // way for the Bi-RRT and the optimizer to come back through.
+  // way for the Bi-RRT and the optimizer to come back through, nor is a lattice exit squeezing
+  // along such a gap.
   rrt.motion_resolution = 2.0 * params_.trap_clearance;
+  rrt.contact_exit_search_radius = 0.0;
   rrt.tries = params_.trap_tries;
   return plan_agent_path(world_, agent, point, 0, rrt).found;
 }
