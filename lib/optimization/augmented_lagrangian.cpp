@@ -236,6 +236,17 @@ class AugmentedLagrangian {
     return gradient;
   }
 
+  /// How precisely L is known at p: al_value_resolution times the sum of |dL/dc| over the
+  /// constraint rows in L (the weights gradient() gives their rows).
+  double lagrangian_resolution(const Point& p) const {
+    double weights = 0.0;
+    for (std::size_t i = 0; i < p.h.size(); ++i) weights += std::abs(lambda_[i] + 2.0 * mu_ * p.h[i]);
+    for (std::size_t j = 0; j < p.g.size(); ++j) {
+      if (active(p, j)) weights += std::abs(kappa_[j] + 2.0 * mu_ * p.g[j]);
+    }
+    return params_.al_value_resolution * weights;
+  }
+
   /// The linearised value g_j + J_j d of inequality j.
   double predicted(const Point& p, std::size_t j, const Eigen::VectorXd& d) const {
     const SparseRow& r = p.g_rows[j];
@@ -281,6 +292,7 @@ class AugmentedLagrangian {
   Inner minimise(Point& current, int& iterations) {
     for (int step = 0; step < params_.al_newton_steps; ++step) {
       const Eigen::VectorXd grad = gradient(current, active_rows(current));
+      const double resolution = lagrangian_resolution(current);
       bool accepted = false;
       for (int trial = 0; trial < params_.al_line_search_steps; ++trial) {
         Eigen::VectorXd direction;
@@ -308,6 +320,11 @@ class AugmentedLagrangian {
           accepted = true;
           damping_ = std::max(params_.al_damping, damping_ * params_.al_damping_decrease);
           break;
+        }
+        // Refused by less than L's resolution: rounding decides, not the model, and a shorter
+        // step cannot do better.
+        if (std::abs(trial_.lagrangian - current.lagrangian) < resolution && -slope < resolution) {
+          return Inner::Converged;
         }
         damping_ *= params_.al_damping_increase;
       }

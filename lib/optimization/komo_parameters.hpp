@@ -110,6 +110,13 @@ struct KomoParameters {
   /// this fraction: the promise is ~2 (L - L*), and along the cost's flattest directions a
   /// looser value (1e-6, or SLSQP's cost_tolerance 1e-4) leaves steps ~1e-4 m off the optimum.
   double al_decrease_tolerance = 1e-8;
+  /// How precisely a constraint value is known, metres: Box2D computes distances in float, one
+  /// float step at the shapes' scale is 1.2e-7 m (narrow_phase.hpp), and a distance between two
+  /// rounded positions is off by up to two. L is then known to this times the sum of the rows'
+  /// weights |dL/dc|; a step refused although both its promise and its actual change of L are
+  /// below that is refused by rounding, and the inner minimisation ends there instead of
+  /// raising the damping for nothing.
+  double al_value_resolution = 2.4e-7;
   /// Levenberg-Marquardt damping of the Newton matrix's diagonal (cost units per m^2): the
   /// smallest, which only keeps H positive definite where rows are degenerate ...
   double al_damping = 1e-6;
