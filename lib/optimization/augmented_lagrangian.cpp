@@ -42,6 +42,29 @@ class AugmentedLagrangian {
     }
   }
 
+  /// Starts lambda and kappa from a previous run of the same program (see Multipliers). The
+  /// penalty starts afresh: the last run may have raised it up to 10^4-fold, and carrying that
+  /// over gave worse plans (docs/design.md, "Measurements").
+  void warm_start(const KOrderProgram::Multipliers& previous) {
+    if (previous.equality.size() == lambda_.size()) lambda_ = previous.equality;
+    for (std::size_t j = 0; j < kappa_.size(); ++j) {
+      const auto c = static_cast<std::size_t>(terms_.inequality_checkpoint(static_cast<int>(j)));
+      kappa_[j] = c < previous.checkpoint.size() ? previous.checkpoint[c] : 0.0;
+    }
+  }
+
+  /// The multipliers now, per checkpoint of the program.
+  KOrderProgram::Multipliers multipliers() const {
+    KOrderProgram::Multipliers m;
+    m.equality = lambda_;
+    m.checkpoint.assign(static_cast<std::size_t>(terms_.checkpoint_count()), 0.0);
+    for (std::size_t j = 0; j < kappa_.size(); ++j) {
+      m.checkpoint[static_cast<std::size_t>(terms_.inequality_checkpoint(static_cast<int>(j)))] =
+          kappa_[j];
+    }
+    return m;
+  }
+
   KOrderProgram::Outcome run(std::vector<Vec2>& trajectory) {
     KOrderProgram::Outcome outcome;
     Point current;
@@ -357,8 +380,13 @@ class AugmentedLagrangian {
 
 KOrderProgram::Outcome solve_augmented_lagrangian(KOrderEvaluation& terms,
                                                   const KomoParameters& params,
-                                                  std::vector<Vec2>& trajectory) {
-  return AugmentedLagrangian(terms, params).run(trajectory);
+                                                  std::vector<Vec2>& trajectory,
+                                                  KOrderProgram::Multipliers* multipliers) {
+  AugmentedLagrangian solver(terms, params);
+  if (multipliers != nullptr && !multipliers->empty()) solver.warm_start(*multipliers);
+  const KOrderProgram::Outcome outcome = solver.run(trajectory);
+  if (multipliers != nullptr) *multipliers = solver.multipliers();
+  return outcome;
 }
 
 }  // namespace segman

@@ -21,8 +21,10 @@ namespace segman {
 /// Runs the augmented Lagrangian from `trajectory` (T + 1 points; fixed steps kept) and writes
 /// its last iterate back. Stops early, with SolverStatus::Stalled, when the violation stays above
 /// params.abandon_violation without shrinking (an infeasible problem, the common case).
-KOrderProgram::Outcome solve_augmented_lagrangian(KOrderEvaluation& terms,
-                                                  const KomoParameters& params,
-                                                  std::vector<Vec2>& trajectory);
+/// With `multipliers` (not empty), lambda and kappa start from them instead of 0 (mu from
+/// params.al_initial_penalty either way); the last ones are written back there.
+KOrderProgram::Outcome solve_augmented_lagrangian(
+    KOrderEvaluation& terms, const KomoParameters& params, std::vector<Vec2>& trajectory,
+    KOrderProgram::Multipliers* multipliers = nullptr);
 
 }  // namespace segman

@@ -45,8 +45,16 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
                                            const World& world, const KomoParameters& params) {
   RefinementOutcome outcome;
   const std::vector<Vec2> initial = trajectory;
+  // A run from the last one's solution with checkpoints added starts from its multipliers too
+  // (a warm start): the constraints it met hold at once, where fresh multipliers let the first
+  // steps drift off them and pull them back over the next outer iterations.
+  KOrderProgram::Multipliers multipliers;
+  const auto restart = [&] {
+    trajectory = initial;
+    multipliers = KOrderProgram::Multipliers{};
+  };
   for (int round = 0;; ++round) {
-    const KOrderProgram::Outcome run = profiled_optimize(program, trajectory, params);
+    const KOrderProgram::Outcome run = profiled_optimize(program, trajectory, params, &multipliers);
     ++outcome.solver_runs;
     outcome.evaluations += run.evaluations;
     outcome.last_nlopt_code = run.nlopt_code;
@@ -58,8 +66,12 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
       return outcome;
     }
     // The solver stopped short of feasibility at its own constraints: run it again from there
-    // (its quasi-Newton matrix restarts; that alone often finishes the job).
-    if (run.violation > params.resolve_violation && round < params.refinement_rounds) continue;
+    // with fresh multipliers (SLSQP with a fresh quasi-Newton matrix): a fresh start alone often
+    // finishes the job.
+    if (run.violation > params.resolve_violation && round < params.refinement_rounds) {
+      multipliers = KOrderProgram::Multipliers{};
+      continue;
+    }
     outcome.left_arena = !inside_arena(world, trajectory);
     if (outcome.left_arena) {
       // Diverged where no checkpoint was active (pruned): retry from the initial guess with all
@@ -68,7 +80,7 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
       if (round >= params.refinement_rounds || program.activate_edges(0, program.steps()) == 0) {
         return outcome;
       }
-      trajectory = initial;
+      restart();
       continue;
     }
 
@@ -102,8 +114,9 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
     if (!penetrates || activated + added == 0 || round >= params.refinement_rounds) return outcome;
     // Pruned checkpoints came back: the solver went where its constraints did not reach (e.g. it
     // switched to another grasp), so its solution is no better a start than the initial guess.
-    // Only new checkpoints between steps: the solution is nearly right, start from it.
-    if (activated > 0) trajectory = initial;
+    // Only new checkpoints between steps: the solution is nearly right, start from it (and, above,
+    // from its multipliers).
+    if (activated > 0) restart();
   }
 }
 

@@ -51,7 +51,8 @@ struct RefinementOutcome {
 ///     one at each penetrating sample and at the penetrating edge's 1/refinement_subdivision
 ///     points; start again from the initial guess when pruned ones had to come back (the
 ///     solver went where its constraints did not reach, e.g. to another grasp),
-///     else from the solution (it only cut a corner between checkpoints).
+///     else from the solution and the augmented Lagrangian's multipliers (it only cut a corner
+///     between checkpoints).
 /// `trajectory` holds the final solution.
 RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<Vec2>& trajectory,
                                            const std::vector<TrajectoryMotion>& motions,

@@ -53,6 +53,11 @@ class KOrderEvaluation {
   int variable(int step) const { return step >= 1 && step <= variables_ ? step - 1 : -1; }
   int equality_count() const { return equality_count_; }
   int inequality_count() const { return static_cast<int>(active_.size()); }
+  /// The program's index of the checkpoint behind inequality j (in the order they were added).
+  int inequality_checkpoint(int j) const {
+    return static_cast<int>(active_[static_cast<std::size_t>(j)] - program_.checkpoints_.data());
+  }
+  int checkpoint_count() const { return static_cast<int>(program_.checkpoints_.size()); }
 
   /// The cost at `x`; with `step_gradient`, also d cost / d x_t for every t (size T + 1).
   double cost(const std::vector<Vec2>& x, std::vector<Vec2>* step_gradient) const;

@@ -211,14 +211,15 @@ Vec2 KOrderProgram::shape_offset(int shape, const std::vector<Vec2>& trajectory)
   return s.grasp_step >= 0 ? Vec2(s.body_start - trajectory[s.grasp_step]) : s.shape.body_offset;
 }
 
-KOrderProgram::Outcome KOrderProgram::optimize(std::vector<Vec2>& trajectory) const {
+KOrderProgram::Outcome KOrderProgram::optimize(std::vector<Vec2>& trajectory,
+                                               Multipliers* multipliers) const {
   if (static_cast<int>(trajectory.size()) != steps_ + 1) {
     throw std::invalid_argument("KOrderProgram::optimize: trajectory must have steps + 1 points");
   }
   KOrderEvaluation terms(*this);
   if (terms.variables() == 0) return Outcome{};
   if (params_.solver == KomoParameters::Solver::AugmentedLagrangian) {
-    return solve_augmented_lagrangian(terms, params_, trajectory);
+    return solve_augmented_lagrangian(terms, params_, trajectory, multipliers);
   }
   return optimize_slsqp(terms, trajectory);
 }

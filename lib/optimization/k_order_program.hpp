@@ -113,9 +113,19 @@ class KOrderProgram {
     /// convergence (FTOL_REACHED) at a point that violates its constraints.
     double violation = 0.0;
   };
+  /// The augmented Lagrangian's multipliers at the end of a run, kept to start the next run of
+  /// the same program from them (a warm start): lambda per equality, kappa per checkpoint in the
+  /// order they were added (0 where one was inactive or has been added since).
+  struct Multipliers {
+    std::vector<double> equality;
+    std::vector<double> checkpoint;
+    bool empty() const { return equality.empty() && checkpoint.empty(); }
+  };
   /// Runs the solver chosen by KomoParameters::solver from `trajectory` (T + 1 points, x_0 and a
-  /// fixed x_T kept) and writes the best point the solver found back into it.
-  Outcome optimize(std::vector<Vec2>& trajectory) const;
+  /// fixed x_T kept) and writes the best point the solver found back into it. With
+  /// `multipliers`, the augmented Lagrangian starts from them unless they are empty, and leaves
+  /// its last ones there; SLSQP ignores them.
+  Outcome optimize(std::vector<Vec2>& trajectory, Multipliers* multipliers = nullptr) const;
 
  private:
   Outcome optimize_slsqp(KOrderEvaluation& terms, std::vector<Vec2>& trajectory) const;

@@ -6,11 +6,12 @@ namespace segman {
 
 KOrderProgram::Outcome profiled_optimize(const KOrderProgram& program,
                                          std::vector<Vec2>& trajectory,
-                                         const KomoParameters& params) {
+                                         const KomoParameters& params,
+                                         KOrderProgram::Multipliers* multipliers) {
   KOrderProgram::Outcome outcome;
   {
     const ScopedTimer timer(&RunProfile::optimizer_s);
-    outcome = program.optimize(trajectory);
+    outcome = program.optimize(trajectory, multipliers);
   }
   RunProfile& profile = run_profile();
   ++profile.solver_runs;

@@ -11,10 +11,11 @@
 
 namespace segman {
 
-/// program.optimize(trajectory), its whole wall time added to RunProfile::optimizer_s; counts a
+/// program.optimize(trajectory, multipliers), its whole wall time added to RunProfile::optimizer_s; counts a
 /// solver run, and a feasible one when its violation is at most params.resolve_violation.
 KOrderProgram::Outcome profiled_optimize(const KOrderProgram& program,
                                          std::vector<Vec2>& trajectory,
-                                         const KomoParameters& params);
+                                         const KomoParameters& params,
+                                         KOrderProgram::Multipliers* multipliers = nullptr);
 
 }  // namespace segman

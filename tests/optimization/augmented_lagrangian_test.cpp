@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace segman;
@@ -17,6 +18,23 @@ namespace {
 KomoParameters augmented_lagrangian() {
   return test::with_solver(KomoParameters::Solver::AugmentedLagrangian);
 }
+
+/// Corner's bottom wall: both fixed ends of a 6-step agent motion 1 cm too low for the agent
+/// (y = -1.76: its disc reaches -1.96, the wall's face is at -1.95), a checkpoint at every step
+/// between, so the steps must rise to y >= -1.95 + 0.2 + margin; `x` is the straight guess.
+struct WallProblem {
+  World world{test::corner()};
+  KomoParameters params = augmented_lagrangian();
+  KOrderProgram program{world, params, 6};
+  int agent = program.add_shape(MovingShape::agent(0.2));
+  std::vector<Vec2> x;
+
+  WallProblem() {
+    program.fix_end();
+    for (int t = 1; t <= 5; ++t) program.add_checkpoint(t - 1, 1.0, agent);
+    for (int t = 0; t <= 6; ++t) x.emplace_back(-0.5 + t / 6.0, -1.76);
+  }
+};
 
 }  // namespace
 
@@ -46,17 +64,11 @@ TEST_CASE("augmented Lagrangian: a straight carry meets its touch and its hard t
 
 TEST_CASE("augmented Lagrangian: checkpoints next to a wall keep their clearance",
           "[optimization][augmented_lagrangian]") {
-  // Both fixed ends 1 cm too low for the agent (y = -1.76: its disc reaches -1.96, the bottom
-  // wall's face is at -1.95); the steps between must rise to y >= -1.95 + 0.2 + margin.
-  const World world(test::corner());
-  const KomoParameters params = augmented_lagrangian();
-  KOrderProgram program(world, params, 6);
-  program.fix_end();
-  const int agent = program.add_shape(MovingShape::agent(0.2));
-  for (int t = 1; t <= 5; ++t) program.add_checkpoint(t - 1, 1.0, agent);
-  std::vector<Vec2> x(7);
-  for (int t = 0; t <= 6; ++t) x[t] = Vec2(-0.5 + t / 6.0, -1.76);
-  const KOrderProgram::Outcome outcome = program.optimize(x);
+  WallProblem wall;
+  const World& world = wall.world;
+  const KomoParameters& params = wall.params;
+  std::vector<Vec2>& x = wall.x;
+  const KOrderProgram::Outcome outcome = wall.program.optimize(x);
   CHECK(outcome.violation <= 1e-6);
   ClearanceModel clearance(world, params);
   double lowest = 1.0;
@@ -87,4 +99,37 @@ TEST_CASE("augmented Lagrangian: an infeasible problem is given up early",
   CHECK(outcome.status == SolverStatus::Stalled);
   // Well inside the budget: the early exit, not the budget, ended it.
   CHECK(outcome.evaluations < params.al_max_evaluations / 2);
+}
+
+TEST_CASE("augmented Lagrangian: a re-run from the last solution starts from its multipliers",
+          "[optimization][augmented_lagrangian]") {
+  // The wall problem above, solved once; then a checkpoint joins at an edge midpoint (as the
+  // dense refinement adds one where a motion cut a corner) and the program is solved again from
+  // its solution, once with the first run's multipliers and once with fresh ones.
+  WallProblem wall;
+  KOrderProgram& program = wall.program;
+  std::vector<Vec2>& x = wall.x;
+  KOrderProgram::Multipliers multipliers;
+  const KOrderProgram::Outcome first = program.optimize(x, &multipliers);
+  REQUIRE(first.violation <= 1e-6);
+  // One kappa per checkpoint; the clearances are active at the optimum, so some are positive.
+  REQUIRE(multipliers.checkpoint.size() == 5);
+  CHECK(*std::max_element(multipliers.checkpoint.begin(), multipliers.checkpoint.end()) > 0.0);
+  CHECK(multipliers.equality.empty());
+
+  program.add_checkpoint(2, 0.5, wall.agent);
+  std::vector<Vec2> warm_x = x;
+  std::vector<Vec2> cold_x = x;
+  KOrderProgram::Multipliers warm = multipliers;
+  KOrderProgram::Multipliers cold;
+  const KOrderProgram::Outcome warm_run = program.optimize(warm_x, &warm);
+  const KOrderProgram::Outcome cold_run = program.optimize(cold_x, &cold);
+  CHECK(warm_run.violation <= 1e-6);
+  CHECK(cold_run.violation <= 1e-6);
+  CHECK(warm.checkpoint.size() == 6);
+  // Fresh multipliers let the first Newton steps pull the steps off the wall's clearance and
+  // back; the kept ones hold them there from the start.
+  CHECK(warm_run.evaluations < cold_run.evaluations);
+  INFO("warm " << warm_run.evaluations << " cold " << cold_run.evaluations);
+  CHECK(warm_run.evaluations <= 3);
 }
