@@ -289,7 +289,8 @@ std::vector<Vec2> contact_exit(const FreeSpace& space, const Vec2& q, const Vec2
        d += p.motion_resolution) {
     for (int k = 0; k < p.contact_exit_directions; ++k) {
       const Vec2 c = q + d * exit_direction(toward, k, p.contact_exit_directions);
-      if (in_bounds(space, c) && space.is_free(c, margin, 0.0) && exit_segment_free(space, q, c, p)) {
+      if (in_bounds(space, c) && space.is_free(c, margin, 0.0) &&
+          exit_segment_free(space, q, c, p)) {
         return {q, c};
       }
     }
@@ -370,8 +371,11 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
     waypoints = std::move(fallback.waypoints);
   }
   if (!waypoints.empty()) {
-    if (!start_exit.empty()) waypoints.insert(waypoints.begin(), start_exit.begin(), start_exit.end() - 1);
-    if (!goal_exit.empty()) waypoints.insert(waypoints.end(), goal_exit.rbegin() + 1, goal_exit.rend());
+    // The exits' points up to the search's own ends (their last points), the goal's reversed.
+    if (!start_exit.empty())
+      waypoints.insert(waypoints.begin(), start_exit.begin(), start_exit.end() - 1);
+    if (!goal_exit.empty())
+      waypoints.insert(waypoints.end(), goal_exit.rbegin() + 1, goal_exit.rend());
   }
   const auto status =
       waypoints.empty() ? PathResult::Status::NoPathWithinBudget : PathResult::Status::Found;

@@ -126,6 +126,16 @@ class AugmentedLagrangian {
   }
 
   bool active(const Point& p, std::size_t j) const { return p.g[j] > 0.0 || kappa_[j] > 0.0; }
+
+  /// dL/dh_i and, for an active row, dL/dg_j: the weights of the rows' gradients in grad L, and
+  /// the multipliers' next values (before kappa's clamp at 0).
+  double equality_weight(const Point& p, std::size_t i) const {
+    return lambda_[i] + 2.0 * mu_ * p.h[i];
+  }
+  double inequality_weight(const Point& p, std::size_t j) const {
+    return kappa_[j] + 2.0 * mu_ * p.g[j];
+  }
+
   std::vector<char> active_rows(const Point& p) const {
     std::vector<char> rows(p.g.size());
     for (std::size_t j = 0; j < rows.size(); ++j) rows[j] = active(p, j) ? 1 : 0;
@@ -144,10 +154,8 @@ class AugmentedLagrangian {
   double violation(const Point& p) const { return largest_violation(p.h, p.g); }
 
   void update_multipliers(const Point& p) {
-    for (std::size_t i = 0; i < p.h.size(); ++i) lambda_[i] += 2.0 * mu_ * p.h[i];
-    for (std::size_t j = 0; j < p.g.size(); ++j) {
-      kappa_[j] = std::max(0.0, kappa_[j] + 2.0 * mu_ * p.g[j]);
-    }
+    for (std::size_t i = 0; i < p.h.size(); ++i) lambda_[i] = equality_weight(p, i);
+    for (std::size_t j = 0; j < p.g.size(); ++j) kappa_[j] = std::max(0.0, inequality_weight(p, j));
   }
 
   /// Visits the entries (row, column, value) of H = H_f + damping + 2 mu J^T J over the rows in
@@ -252,20 +260,20 @@ class AugmentedLagrangian {
     for (int t = 1; t <= terms_.variables(); ++t) {
       gradient.segment<2>(index(t)) = p.cost_gradient[t];
     }
-    for (std::size_t i = 0; i < p.h.size(); ++i) add(p.h_rows[i], lambda_[i] + 2.0 * mu_ * p.h[i]);
+    for (std::size_t i = 0; i < p.h.size(); ++i) add(p.h_rows[i], equality_weight(p, i));
     for (std::size_t j = 0; j < p.g.size(); ++j) {
-      if (rows[j]) add(p.g_rows[j], kappa_[j] + 2.0 * mu_ * p.g[j]);
+      if (rows[j]) add(p.g_rows[j], inequality_weight(p, j));
     }
     return gradient;
   }
 
   /// How precisely L is known at p: al_value_resolution times the sum of |dL/dc| over the
-  /// constraint rows in L (the weights gradient() gives their rows).
+  /// constraint rows in L.
   double lagrangian_resolution(const Point& p) const {
     double weights = 0.0;
-    for (std::size_t i = 0; i < p.h.size(); ++i) weights += std::abs(lambda_[i] + 2.0 * mu_ * p.h[i]);
+    for (std::size_t i = 0; i < p.h.size(); ++i) weights += std::abs(equality_weight(p, i));
     for (std::size_t j = 0; j < p.g.size(); ++j) {
-      if (active(p, j)) weights += std::abs(kappa_[j] + 2.0 * mu_ * p.g[j]);
+      if (active(p, j)) weights += std::abs(inequality_weight(p, j));
     }
     return params_.al_value_resolution * weights;
   }

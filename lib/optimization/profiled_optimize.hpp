@@ -11,8 +11,9 @@
 
 namespace segman {
 
-/// program.optimize(trajectory, multipliers), its whole wall time added to RunProfile::optimizer_s; counts a
-/// solver run, and a feasible one when its violation is at most params.resolve_violation.
+/// program.optimize(trajectory, multipliers), its whole wall time added to
+/// RunProfile::optimizer_s; counts a solver run, and a feasible one when its violation is at most
+/// params.resolve_violation.
 KOrderProgram::Outcome profiled_optimize(const KOrderProgram& program,
                                          std::vector<Vec2>& trajectory,
                                          const KomoParameters& params,
