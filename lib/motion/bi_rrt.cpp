@@ -1,6 +1,7 @@
 #include "motion/bi_rrt.hpp"
 
 #include "motion/lattice_path.hpp"
+#include "motion/plane_nearest_neighbors.hpp"
 #include "plan/polyline.hpp"
 #include "profile/run_profile.hpp"
 
@@ -76,13 +77,16 @@ class SeededStateSampler final : public ob::RealVectorStateSampler {
 
 /// RRTConnect whose own generator is seeded by the query too. OMPL 1.5's RRTConnect draws every
 /// random number through sampler_, but its rng_ member exists: seeding it keeps the call
-/// deterministic should a version use it. (Its nearest-neighbour structure, GNAT, picks pivots
-/// from an unseeded generator; that changes the tree's layout, not the exact nearest neighbour,
-/// so results could only differ on exact distance ties.)
+/// deterministic should a version use it. Its trees are plane k-d trees instead of OMPL's
+/// default GNAT: the same exact nearest neighbours (GNAT's unseeded pivots could only change
+/// exact ties), without a std::function and a virtual call per distance.
 class SeededRRTConnect final : public og::RRTConnect {
  public:
   SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint32_t seed) : RRTConnect(si) {
     rng_.setLocalSeed(seed);
+    // setup() keeps trees that are already there; setNearestNeighbors() would set up twice.
+    tStart_ = std::make_shared<PlaneNearestNeighbors<Motion*>>();
+    tGoal_ = std::make_shared<PlaneNearestNeighbors<Motion*>>();
   }
 };
 
