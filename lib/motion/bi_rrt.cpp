@@ -52,11 +52,6 @@ std::uint32_t derive_seed(std::uint64_t seed, std::uint64_t stream) {
   return static_cast<std::uint32_t>(z ^ (z >> 31));
 }
 
-Vec2 to_vec2(const ob::State* state) {
-  const double* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-  return {values[0], values[1]};
-}
-
 /// A uniform sampler with its own generator seeded by the query (OMPL's default samplers draw
 /// their seeds from a process-wide generator, so results would depend on every earlier query).
 /// It counts the samples: RRTConnect draws one per iteration, the deterministic budget.
@@ -113,7 +108,7 @@ class FreeSpaceValidityChecker final : public ob::StateValidityChecker {
         endpoint_tolerance_(parameters.endpoint_tolerance) {}
 
   bool isValid(const ob::State* state) const override {
-    const Vec2 q = to_vec2(state);
+    const Vec2 q = plane_point(state);
     if (q == start_ || q == goal_) return space_.is_free(q, 0.0, endpoint_tolerance_);
     return space_.is_free(q, margin_, 0.0);
   }
@@ -180,7 +175,7 @@ std::vector<Vec2> run_try(const FreeSpace& space, const Vec2& start, const Vec2&
   }
   std::vector<Vec2> waypoints;
   waypoints.reserve(path.getStateCount());
-  for (const ob::State* state : path.getStates()) waypoints.push_back(to_vec2(state));
+  for (const ob::State* state : path.getStates()) waypoints.push_back(plane_point(state));
   return waypoints;
 }
 

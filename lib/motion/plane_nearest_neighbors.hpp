@@ -13,7 +13,15 @@
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/Exception.h>
 
+#include "scene/scene.hpp"
+
 namespace segman {
+
+/// The point of a RealVectorStateSpace(2) state.
+inline Vec2 plane_point(const ompl::base::State* state) {
+  const double* values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+  return {values[0], values[1]};
+}
 
 /// Exact nearest neighbours in the plane, for OMPL's tree planners over a RealVectorStateSpace(2):
 /// a k-d tree grown as the elements arrive, its splits alternating x and y with the depth.
@@ -45,8 +53,7 @@ class PlaneNearestNeighbors final : public ompl::NearestNeighbors<T> {
   }
 
   void add(const T& data) override {
-    const std::array<double, 2> p = point_of(data);
-    const int depth = insert(Node{data, p});
+    const int depth = insert(Node{data, plane_point(data->state)});
     const std::size_t n = nodes_.size();
     if (n >= 2 * std::max<std::size_t>(rebuilt_at_, kMinRebuildSize) &&
         depth > kDepthFactor * std::log2(static_cast<double>(n)))
@@ -66,7 +73,7 @@ class PlaneNearestNeighbors final : public ompl::NearestNeighbors<T> {
     if (nodes_.empty())
       throw ompl::Exception("No elements found in nearest neighbors data structure");
     Nearest visitor;
-    search(point_of(data), visitor);
+    search(plane_point(data->state), visitor);
     return nodes_[visitor.index].data;
   }
 
@@ -98,21 +105,9 @@ class PlaneNearestNeighbors final : public ompl::NearestNeighbors<T> {
 
   struct Node {
     T data;
-    std::array<double, 2> point;
+    Vec2 point;
     std::array<int, 2> child{-1, -1};  // below and above (or on) the split, indices in nodes_
   };
-
-  static std::array<double, 2> point_of(const T& data) {
-    const double* values =
-        data->state->template as<ompl::base::RealVectorStateSpace::StateType>()->values;
-    return {values[0], values[1]};
-  }
-
-  static double squared_distance(const std::array<double, 2>& a, const std::array<double, 2>& b) {
-    const double dx = a[0] - b[0];
-    const double dy = a[1] - b[1];
-    return dx * dx + dy * dy;
-  }
 
   /// Links a new node under the existing ones; returns its depth (the root's is 0).
   int insert(Node node) {
@@ -122,7 +117,7 @@ class PlaneNearestNeighbors final : public ompl::NearestNeighbors<T> {
       root_ = index;
       return 0;
     }
-    const std::array<double, 2>& p = nodes_[index].point;
+    const Vec2& p = nodes_[index].point;
     int at = root_;
     for (int depth = 0;; ++depth) {
       const int axis = depth % 2;
@@ -176,15 +171,15 @@ class PlaneNearestNeighbors final : public ompl::NearestNeighbors<T> {
   /// skipped when the squared distance from q to its region already exceeds the bound: the
   /// region's per-axis gaps are kept along the way (Arya and Mount's incremental distance).
   template <typename Visitor>
-  void search(const std::array<double, 2>& q, Visitor& visitor) const {
+  void search(const Vec2& q, Visitor& visitor) const {
     stack_.clear();
-    stack_.push_back({root_, 0, {0.0, 0.0}, 0.0});
+    stack_.push_back({root_, 0, Vec2::Zero(), 0.0});
     while (!stack_.empty()) {
       const Pending p = stack_.back();
       stack_.pop_back();
       if (p.lower > visitor.bound()) continue;
       const Node& node = nodes_[p.node];
-      visitor.offer(squared_distance(q, node.point), p.node);
+      visitor.offer((q - node.point).squaredNorm(), p.node);
       const int axis = p.depth % 2;
       const double diff = q[axis] - node.point[axis];
       const int near = diff < 0.0 ? 0 : 1;
@@ -227,7 +222,7 @@ class PlaneNearestNeighbors final : public ompl::NearestNeighbors<T> {
     nbh.clear();
     if (k == 0 || nodes_.empty()) return;
     Nearests visitor{k, limit, {}};
-    search(point_of(data), visitor);
+    search(plane_point(data->state), visitor);
     nbh.resize(visitor.heap.size());
     for (auto at = nbh.rbegin(); at != nbh.rend(); ++at) {
       *at = nodes_[visitor.heap.top().second].data;
@@ -237,8 +232,8 @@ class PlaneNearestNeighbors final : public ompl::NearestNeighbors<T> {
 
   struct Pending {
     int node, depth;
-    std::array<double, 2> gap;  // per axis, from q to the node's region
-    double lower;               // gap[0]^2 + gap[1]^2: a lower bound on the distance squared
+    Vec2 gap;      // per axis, from q to the node's region
+    double lower;  // gap.squaredNorm(): a lower bound on the distance squared
   };
 
   std::vector<Node> nodes_;
