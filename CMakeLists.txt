@@ -34,7 +34,7 @@ add_compile_options(-Wall -Wextra)
 # the protocol's planning times within its cutoffs under the sanitizers' slowdown.
 option(SEGMAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # The micro-benchmarks (build/bench_*) time things; the sanitizer build has no use for them.
-option(SEGMAN_MICROBENCHMARKS "Build the micro-benchmarks (tests/bench, tools/plot/bench)" ON)
+option(SEGMAN_MICROBENCHMARKS "Build the micro-benchmarks (tests/microbenchmarks, tools/plot/microbenchmarks)" ON)
 if(SEGMAN_SANITIZE)
   set(segman_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
   add_compile_options(${segman_sanitizers} -fno-omit-frame-pointer -O1 -g1)

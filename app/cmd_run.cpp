@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "plot/plot.hpp"
 #include "planner/segman_planner.hpp"
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "scene/input_error.hpp"
 #include "world/scene_check.hpp"
 

@@ -1,7 +1,7 @@
 // validate: the independent plan validator on a plan file.
 #include "commands.hpp"
-#include "plan/plan_json.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/plan_json.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "scene/input_error.hpp"
 #include "world/scene_check.hpp"
 

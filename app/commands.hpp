@@ -15,6 +15,10 @@ namespace segman::app {
 
 using Action = std::function<int()>;
 
+/// The whole command line: parses argv, runs the subcommand, returns the exit code. main() of
+/// segman_bench is only this; the tests' diagnostic build registers its test planners first.
+int run_command_line(int argc, char** argv);
+
 /// Exit codes shared by every command.
 enum ExitCode : int { kExitOk = 0, kExitNegative = 1, kExitBadInput = 2 };
 

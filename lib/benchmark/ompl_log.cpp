@@ -1,8 +1,8 @@
 #include "benchmark/ompl_log.hpp"
 
 #include "benchmark/csv.hpp"
-#include "plan/plan_json.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/plan_json.hpp"
+#include "manipulation_plan/polyline.hpp"
 #include "planner/planner.hpp"
 #include "scene/input_error.hpp"
 
@@ -172,7 +172,7 @@ const std::vector<OmplRunProperty>& ompl_run_properties() {
       {"path length ratio", "REAL"},   {"simplification time", "REAL"}};
   static const std::vector<OmplRunProperty> with_profile = [] {
     std::vector<OmplRunProperty> all = properties;
-    for (const RunProfileField& field : run_profile_fields())
+    for (const TimeBreakdownField& field : time_breakdown_fields())
       all.push_back({field.ompl_property, field.clock ? "REAL" : "INTEGER"});
     return all;
   }();

@@ -1,7 +1,7 @@
 #include "benchmark/run_judgement.hpp"
 
 #include "benchmark/single_run.hpp"
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "scene/input_error.hpp"
 
 #include <fmt/format.h>

@@ -18,7 +18,7 @@ const std::vector<std::string>& runs_csv_columns() {
         "time_s", "wall_s",     "pnp",          "peak_rss_mib", "plan_file", "reason",
         "agent_path_m", "object_path_m", "obstacle_path_m", "agent_path_bound_m",
         "agent_path_ratio", "shortening_s"};
-    for (const RunProfileField& field : run_profile_fields()) c.emplace_back(field.column);
+    for (const TimeBreakdownField& field : time_breakdown_fields()) c.emplace_back(field.column);
     return c;
   }();
   return columns;
@@ -31,10 +31,10 @@ bool optional_column(const std::string& column) {
   static const std::vector<std::string> added{"agent_path_m", "object_path_m", "obstacle_path_m",
                                               "agent_path_bound_m", "agent_path_ratio",
                                               "shortening_s"};
-  const auto fields = run_profile_fields();
+  const auto fields = time_breakdown_fields();
   return std::find(added.begin(), added.end(), column) != added.end() ||
          std::any_of(fields.begin(), fields.end(),
-                     [&](const RunProfileField& field) { return column == field.column; });
+                     [&](const TimeBreakdownField& field) { return column == field.column; });
 }
 
 }  // namespace
@@ -95,9 +95,9 @@ std::string optional_number(const std::optional<double>& value) {
 
 }  // namespace
 
-std::vector<std::string> run_profile_texts(const std::optional<RunProfile>& p) {
+std::vector<std::string> run_profile_texts(const std::optional<TimeBreakdown>& p) {
   std::vector<std::string> out;
-  for (const RunProfileField& field : run_profile_fields()) {
+  for (const TimeBreakdownField& field : time_breakdown_fields()) {
     if (!p) out.emplace_back();
     else if (field.clock) out.push_back(fmt::format("{:.6f}", (*p).*field.clock));
     else out.push_back(std::to_string((*p).*field.count));
@@ -155,9 +155,9 @@ RunsCsvContents read_runs_csv(const std::filesystem::path& path) {
     r.shortening_s = field.optional_real(row, "shortening_s");
     // The profile's fields are written together: a run with the first has them all, except
     // those a folder written before they existed lacks (the refusal counters), which read as 0.
-    if (field.optional_real(row, run_profile_fields().front().column)) {
-      RunProfile p;
-      for (const RunProfileField& column : run_profile_fields()) {
+    if (field.optional_real(row, time_breakdown_fields().front().column)) {
+      TimeBreakdown p;
+      for (const TimeBreakdownField& column : time_breakdown_fields()) {
         if (!csv_has_column(doc, column.column)) continue;
         if (column.clock) p.*column.clock = field.real(row, column.column);
         else p.*column.count = field.integer<int>(row, column.column);

@@ -18,20 +18,20 @@
 // agent_path_ratio the agent's path over it (>= 1; empty for a plan that does not move the
 // agent). shortening_s is the part of time_s the run spent shortening its plan
 // (planner/plan_shortening.hpp), as the run reported it. The last ten are the run's time
-// breakdown as the child reported it (profile/run_profile.hpp), for every run with a report
+// breakdown as the child reported it (time_breakdown/time_breakdown.hpp), for every run with a report
 // (empty for a run cut off or crashed): optimizer_s, rrt_s and validation_s are the parts of
 // time_s spent inside KOrderProgram::optimize, the Bi-RRT and the dense checks of the optimizer's
 // results; validator_s is the final validator's time, after time_s stopped; solver_runs counts the
 // optimize calls and feasible_solver_runs those that ended within KomoParameters::
 // resolve_violation; the three refusal counts are the pick-and-place attempts and problems refused
 // before any solver run, and contact_exits the wedged Bi-RRT endpoints left by a contact exit
-// (profile/run_profile.hpp). Folders written before these columns existed read with them empty
+// (time_breakdown/time_breakdown.hpp). Folders written before these columns existed read with them empty
 // (the refusal and exit counts, added later, as 0).
 #pragma once
 
 #include "benchmark/run_list.hpp"
 #include "benchmark/run_status.hpp"
-#include "profile/run_profile.hpp"
+#include "time_breakdown/time_breakdown.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -59,12 +59,12 @@ struct RunRecord {
   std::optional<double> agent_path_ratio;
   std::optional<double> shortening_s;
   /// The time-breakdown columns, all or none.
-  std::optional<RunProfile> profile;
+  std::optional<TimeBreakdown> profile;
 };
 
-/// The time-breakdown fields of a run as text, in run_profile_fields() order (clocks to the
+/// The time-breakdown fields of a run as text, in time_breakdown_fields() order (clocks to the
 /// microsecond): runs.csv's columns and the OMPL logs' values; empty strings when it has none.
-std::vector<std::string> run_profile_texts(const std::optional<RunProfile>& profile);
+std::vector<std::string> run_profile_texts(const std::optional<TimeBreakdown>& profile);
 
 /// The header line of runs.csv.
 const std::vector<std::string>& runs_csv_columns();

@@ -2,7 +2,7 @@
 
 #include "benchmark/csv.hpp"
 #include "motion/shortest_path.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "planner/multi_object/goal_object_sequence.hpp"
 #include "scene/input_error.hpp"
 
@@ -62,7 +62,7 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
                           const PlanShorteningParameters& shortening) {
   using Clock = std::chrono::steady_clock;
   const Deadline deadline(timeout_s);
-  reset_run_profile();
+  reset_time_breakdown();
   const auto start = Clock::now();
   PlanningOutcome outcome = plan_goal_objects(planner, scene, seed, deadline);
   SingleRunResult result;
@@ -75,7 +75,7 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
   }
   const std::chrono::duration<double> elapsed = Clock::now() - start;
   result.planning_time_s = elapsed.count();
-  result.profile = run_profile();
+  result.profile = time_breakdown();
   switch (outcome.status) {
     case PlanningOutcome::Status::Failed:
       result.status = RunStatus::Failed;
@@ -99,7 +99,7 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
   };
   // The final validator's time is the profile's too, outside the planning time.
   const auto judge = [&](const Plan& claim) {
-    const ScopedTimer timer(&RunProfile::validator_s);
+    const ScopedTimer timer(&TimeBreakdown::validator_s);
     return judge_claimed_plan(scene, claim);
   };
   Plan& plan = outcome.plan;
@@ -114,7 +114,7 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
     }
   }
   if (!claimed || verdict.status == RunStatus::Solved) verdict = judge(plan);
-  result.profile->validator_s = run_profile().validator_s;
+  result.profile->validator_s = time_breakdown().validator_s;
   result.pnp = verdict.pnp;
   result.plan = std::move(plan);
   if (timeout_s > 0.0 && result.planning_time_s > timeout_s) {
@@ -136,7 +136,7 @@ void save_run_report(const SingleRunResult& result, const std::filesystem::path&
   j["pnp"] = result.pnp ? nlohmann::json(*result.pnp) : nlohmann::json(nullptr);
   j["shortening_s"] = result.shortening_s;
   if (const auto& p = result.profile) {
-    for (const RunProfileField& field : run_profile_fields()) {
+    for (const TimeBreakdownField& field : time_breakdown_fields()) {
       if (field.clock) j[field.column] = (*p).*field.clock;
       else j[field.column] = (*p).*field.count;
     }
@@ -157,9 +157,9 @@ SingleRunResult load_run_report(const std::filesystem::path& file) {
     result.planning_time_s = j.at("planning_time_s").get<double>();
     if (!j.at("pnp").is_null()) result.pnp = j.at("pnp").get<int>();
     result.shortening_s = j.value("shortening_s", 0.0);
-    if (j.contains(run_profile_fields().front().column)) {  // written together, or not at all
-      RunProfile p;
-      for (const RunProfileField& field : run_profile_fields()) {
+    if (j.contains(time_breakdown_fields().front().column)) {  // written together, or not at all
+      TimeBreakdown p;
+      for (const TimeBreakdownField& field : time_breakdown_fields()) {
         if (field.clock) p.*field.clock = j.at(field.column).get<double>();
         else p.*field.count = j.at(field.column).get<int>();
       }

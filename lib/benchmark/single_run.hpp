@@ -8,10 +8,10 @@
 #pragma once
 
 #include "benchmark/run_status.hpp"
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "planner/plan_shortening.hpp"
 #include "planner/planner.hpp"
-#include "profile/run_profile.hpp"
+#include "time_breakdown/time_breakdown.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
@@ -58,15 +58,15 @@ struct SingleRunResult {
   std::optional<ShorteningCounts> shortening;
   std::optional<PlanMeasures> measures;  ///< its measures, when solved (not in the run report:
                                          ///< see save_run_report)
-  /// Where the time went (profile/run_profile.hpp): the clocks and counters of the planning and
+  /// Where the time went (time_breakdown/time_breakdown.hpp): the clocks and counters of the planning and
   /// the shortening, and the final validator's time. None in a report of an older build.
-  std::optional<RunProfile> profile;
+  std::optional<TimeBreakdown> profile;
 };
 
 /// Runs `planner` once on `scene` with `seed` and a deadline of `timeout_s` (<= 0: none), shortens
 /// a solved plan (plan_shortening.hpp; the planning time includes it), then judges the outcome: a
 /// claimed plan is validated (judge_claimed_plan); a claimed plan delivered after the deadline is
-/// a timeout (the protocol counts runs past the cutoff as failures). The thread's RunProfile is
+/// a timeout (the protocol counts runs past the cutoff as failures). The thread's TimeBreakdown is
 /// reset when the run starts and copied into the result when it ends.
 SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::string& planner_name,
                           std::uint64_t seed, double timeout_s,

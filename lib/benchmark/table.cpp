@@ -1,7 +1,7 @@
 #include "benchmark/table.hpp"
 
 #include "benchmark/csv.hpp"
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "scene/input_error.hpp"
 
 #include <fmt/format.h>

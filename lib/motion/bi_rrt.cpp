@@ -2,8 +2,8 @@
 
 #include "motion/lattice_path.hpp"
 #include "motion/plane_nearest_neighbors.hpp"
-#include "plan/polyline.hpp"
-#include "profile/run_profile.hpp"
+#include "manipulation_plan/polyline.hpp"
+#include "time_breakdown/time_breakdown.hpp"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -323,7 +323,7 @@ const char* to_string(PathResult::Status status) {
 
 PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal,
                      const RrtParameters& parameters) {
-  const ScopedTimer timer(&RunProfile::rrt_s);
+  const ScopedTimer timer(&TimeBreakdown::rrt_s);
   const auto begin = Clock::now();
   check_parameters(parameters);
   quiet_ompl_console();
@@ -347,7 +347,7 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
                                       : std::vector<Vec2>{};
   const Vec2 to = goal_exit.empty() ? goal : goal_exit.back();
   const int exits = (start_exit.empty() ? 0 : 1) + (goal_exit.empty() ? 0 : 1);
-  run_profile().contact_exits += exits;
+  time_breakdown().contact_exits += exits;
 
   long drawn = 0;
   int tries = 0;
@@ -392,13 +392,13 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
 PathResult plan_agent_path(const World& world, const Vec2& start, const Vec2& goal,
                            BodyMask passable, const RrtParameters& parameters) {
   // Timed here as well: the free space is built before plan_path opens its timer.
-  const ScopedTimer timer(&RunProfile::rrt_s);
+  const ScopedTimer timer(&TimeBreakdown::rrt_s);
   return plan_path(AgentFreeSpace(world, passable), start, goal, parameters);
 }
 
 PathResult plan_object_path(const World& world, int body, const Vec2& goal,
                             const ObjectSpaceOptions& options, const RrtParameters& parameters) {
-  const ScopedTimer timer(&RunProfile::rrt_s);
+  const ScopedTimer timer(&TimeBreakdown::rrt_s);
   return plan_path(ObjectFreeSpace(world, body, goal, options, parameters),
                    world.body_position(body), goal, parameters);
 }

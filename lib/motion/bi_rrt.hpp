@@ -16,7 +16,7 @@
 // step; motion does not depend on optimization. A planner re-checks a modified path with
 // path_is_free (free_space.hpp) on the same FreeSpace.
 //
-// Each entry point adds its wall time to the run's RunProfile::rrt_s (profile/run_profile.hpp),
+// Each entry point adds its wall time to the run's TimeBreakdown::rrt_s (time_breakdown/time_breakdown.hpp),
 // once even when one calls another, so that a run report says how much of it went to paths.
 #pragma once
 

@@ -1,6 +1,6 @@
 #include "motion/shortest_path.hpp"
 
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 
 #include <algorithm>
 #include <cmath>

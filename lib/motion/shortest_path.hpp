@@ -18,7 +18,7 @@
 // validator.
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "scene/scene.hpp"
 
 #include <limits>

@@ -1,7 +1,7 @@
 #include "optimization/dense_refinement.hpp"
 
 #include "optimization/profiled_optimize.hpp"
-#include "profile/run_profile.hpp"
+#include "time_breakdown/time_breakdown.hpp"
 
 #include <algorithm>
 
@@ -32,7 +32,7 @@ std::vector<PenetrationSite> motion_penetrations(const KOrderProgram& program,
                                                  const std::vector<Vec2>& trajectory,
                                                  const TrajectoryMotion& motion,
                                                  const World& world, const KomoParameters& params) {
-  const ScopedTimer timer(&RunProfile::validation_s);
+  const ScopedTimer timer(&TimeBreakdown::validation_s);
   const int id = motion.check_shape >= 0 ? motion.check_shape : motion.shape;
   MovingShape shape = program.shape(id);
   shape.body_offset = program.shape_offset(id, trajectory);

@@ -62,7 +62,7 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
 std::string last_run_summary(const RefinementOutcome& outcome);
 
 /// The dense check of one motion of `program`'s trajectory (see find_penetrations). Its wall time
-/// is the run's RunProfile::validation_s (profile/run_profile.hpp); the optimizer runs above go
+/// is the run's TimeBreakdown::validation_s (time_breakdown/time_breakdown.hpp); the optimizer runs above go
 /// through profiled_optimize.
 std::vector<PenetrationSite> motion_penetrations(const KOrderProgram& program,
                                                  const std::vector<Vec2>& trajectory,

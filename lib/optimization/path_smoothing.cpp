@@ -2,7 +2,7 @@
 
 #include "optimization/dense_refinement.hpp"
 #include "optimization/k_order_program.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,8 +4,8 @@
 #include "optimization/dense_refinement.hpp"
 #include "optimization/grasp.hpp"
 #include "optimization/k_order_program.hpp"
-#include "plan/polyline.hpp"
-#include "profile/run_profile.hpp"
+#include "manipulation_plan/polyline.hpp"
+#include "time_breakdown/time_breakdown.hpp"
 #include "optimization/reach_guess.hpp"
 #include "scene/input_error.hpp"
 
@@ -109,7 +109,7 @@ class PickAndPlaceSolver {
     std::vector<Vec2> trajectory = initial_trajectory(grasp);
     const double carry_clearance = initial_carry_clearance(trajectory);
     if (carry_clearance < -params_.max_initial_penetration) {
-      ++run_profile().refused_penetrating_carries;
+      ++time_breakdown().refused_penetrating_carries;
       PickAndPlaceResult skipped;
       skipped.body = problem_.body;
       std::ostringstream reason;
@@ -308,7 +308,7 @@ PickAndPlaceResult solve(const World& world, const PickAndPlaceProblem& problem,
   const PickAndPlaceSolver solver(world, problem, params);
   const std::vector<Vec2> grasps = solver.ranked_grasps();
   if (problem.placement == Placement::Hard && grasps.empty()) {
-    ++run_profile().refused_without_free_grasp;
+    ++time_breakdown().refused_without_free_grasp;
     PickAndPlaceResult none;
     none.body = problem.body;
     none.reason = "no grasp leaves the agent free at both ends of the carry";
@@ -330,7 +330,7 @@ PickAndPlaceResult solve(const World& world, const PickAndPlaceProblem& problem,
     // no screen, and a screen may cost a grid of the World's configuration.
     const bool at_grasp = (grasp - problem.agent_start).norm() <= params.holding_distance;
     if (problem.reach_screen && !at_grasp && !problem.reach_screen(problem.agent_start, grasp)) {
-      ++run_profile().refused_unreachable_grasps;
+      ++time_breakdown().refused_unreachable_grasps;
       result = PickAndPlaceResult{};
       result.body = problem.body;
       std::ostringstream reason;

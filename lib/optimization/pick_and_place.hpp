@@ -16,7 +16,7 @@
 #pragma once
 
 #include "optimization/komo_parameters.hpp"
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "world/world.hpp"
 
 #include <functional>

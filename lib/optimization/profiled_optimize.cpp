@@ -1,6 +1,6 @@
 #include "optimization/profiled_optimize.hpp"
 
-#include "profile/run_profile.hpp"
+#include "time_breakdown/time_breakdown.hpp"
 
 namespace segman {
 
@@ -10,10 +10,10 @@ KOrderProgram::Outcome profiled_optimize(const KOrderProgram& program,
                                          KOrderProgram::Multipliers* multipliers) {
   KOrderProgram::Outcome outcome;
   {
-    const ScopedTimer timer(&RunProfile::optimizer_s);
+    const ScopedTimer timer(&TimeBreakdown::optimizer_s);
     outcome = program.optimize(trajectory, multipliers);
   }
-  RunProfile& profile = run_profile();
+  TimeBreakdown& profile = time_breakdown();
   ++profile.solver_runs;
   if (outcome.violation <= params.resolve_violation) ++profile.feasible_solver_runs;
   return outcome;

@@ -1,5 +1,5 @@
 // KOrderProgram::optimize as the planners call it: timed and counted in the run's profile
-// (profile/run_profile.hpp), so that a run's report says how much of its time the optimizer took
+// (time_breakdown/time_breakdown.hpp), so that a run's report says how much of its time the optimizer took
 // and how many of its runs ended feasible. Kept outside k_order_program.cpp so the solver itself
 // carries no bookkeeping.
 #pragma once
@@ -12,7 +12,7 @@
 namespace segman {
 
 /// program.optimize(trajectory, multipliers), its whole wall time added to
-/// RunProfile::optimizer_s; counts a solver run, and a feasible one when its violation is at most
+/// TimeBreakdown::optimizer_s; counts a solver run, and a feasible one when its violation is at most
 /// params.resolve_violation.
 KOrderProgram::Outcome profiled_optimize(const KOrderProgram& program,
                                          std::vector<Vec2>& trajectory,

@@ -1,6 +1,6 @@
 #include "planner/manipulation_state.hpp"
 
-#include "plan/validator.hpp"
+#include "manipulation_plan/validator.hpp"
 
 namespace segman {
 

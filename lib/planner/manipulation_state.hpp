@@ -5,7 +5,7 @@
 #pragma once
 
 #include "optimization/pick_and_place.hpp"
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "world/world.hpp"
 
 #include <string>

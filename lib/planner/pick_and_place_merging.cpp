@@ -2,7 +2,7 @@
 
 #include "motion/bi_rrt.hpp"
 #include "motion/reachability_grid.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "planner/manipulation_state.hpp"
 #include "planner/regrasp_placement.hpp"
 

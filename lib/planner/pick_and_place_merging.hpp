@@ -14,7 +14,7 @@
 // SegmanParameters::merge_pick_and_places switches it off.
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "planner/planner.hpp"
 #include "planner/segman_parameters.hpp"
 #include "world/world.hpp"

@@ -1,7 +1,7 @@
 #include "planner/plan_shortening.hpp"
 
-#include "plan/polyline.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/polyline.hpp"
+#include "manipulation_plan/validator.hpp"
 
 #include <spdlog/spdlog.h>
 

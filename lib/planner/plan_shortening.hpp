@@ -15,7 +15,7 @@
 #pragma once
 
 #include "motion/shortest_path.hpp"
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "planner/planner.hpp"
 #include "scene/scene.hpp"
 

@@ -2,7 +2,7 @@
 // Table I) implements, and the registry that `--planner NAME` looks names up in.
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "scene/scene.hpp"
 
 #include <chrono>

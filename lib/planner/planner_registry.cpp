@@ -1,7 +1,6 @@
 // The registry of planners and its built-in entries.
 #include "planner/baselines/hmap_planner.hpp"
 #include "planner/baselines/levit_planner.hpp"
-#include "planner/diagnostic_planners.hpp"
 #include "planner/planner.hpp"
 #include "planner/segman_planner.hpp"
 
@@ -12,7 +11,8 @@ namespace segman {
 namespace {
 
 /// Every built-in planner, listed explicitly (see planner.hpp: no static self-registration).
-/// The planners of Table I go first, in the table's order; the hidden diagnostics last.
+/// The planners of Table I, in the table's order. (The tests' diagnostic planners are registered
+/// by their own build, tests/support/diagnostic_planners.hpp, never here.)
 void register_builtin_planners(PlannerRegistry& registry) {
   registry.add("segman",
                "SeGMan: adaptive subgoal selection (Phase I) + guided obstacle removal (Phase II)",
@@ -27,19 +27,6 @@ void register_builtin_planners(PlannerRegistry& registry) {
   registry.add("hmap",
                "H-MaP [2]: every object-path waypoint a subgoal, simple obstacle relocation",
                [] { return std::make_unique<HmapPlanner>(); });
-  const auto diagnostic = [&registry](const char* name, const char* what, auto make) {
-    registry.add(name, what, make, /*hidden=*/true);
-  };
-  diagnostic("diag-crash", "test double: aborts (SIGABRT)",
-             [] { return std::make_unique<CrashingPlanner>(); });
-  diagnostic("diag-hang", "test double: sleeps forever, ignoring the deadline",
-             [] { return std::make_unique<HangingPlanner>(); });
-  diagnostic("diag-fail", "test double: fails at once with a reason",
-             [] { return std::make_unique<FailingPlanner>(); });
-  diagnostic("diag-invalid", "test double: claims a plan the validator rejects",
-             [] { return std::make_unique<InvalidPlanPlanner>(); });
-  diagnostic("diag-oom", "test double: allocates until memory runs out",
-             [] { return std::make_unique<OutOfMemoryPlanner>(); });
 }
 
 }  // namespace

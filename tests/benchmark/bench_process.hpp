@@ -58,8 +58,9 @@ class BenchProcess {
  public:
   BenchProcess(const std::vector<std::string>& args, const fs::path& capture_dir)
       : out_(capture_dir / "stdout.txt"), err_(capture_dir / "stderr.txt") {
-    REQUIRE(fs::is_regular_file(SEGMAN_BENCH_EXE));  // build the segman_bench target first
-    std::vector<std::string> argv{SEGMAN_BENCH_EXE};
+    // The shipped command line plus the diagnostic planners (tests/support/diagnostic_main.cpp).
+    REQUIRE(fs::is_regular_file(SEGMAN_BENCH_DIAGNOSTICS_EXE));
+    std::vector<std::string> argv{SEGMAN_BENCH_DIAGNOSTICS_EXE};
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<char*> c_argv;
     for (auto& a : argv) c_argv.push_back(a.data());

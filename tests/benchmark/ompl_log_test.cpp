@@ -9,7 +9,7 @@
 #include "benchmark/ompl_log.hpp"
 #include "benchmark/protocol.hpp"
 #include "benchmark/run_record.hpp"
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/plan_json.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -112,7 +112,7 @@ TEST_CASE("OMPL log: one experiment per task, every run a row whatever its statu
   records[0].agent_path_bound_m = 5.0;
   records[0].agent_path_ratio = 1.1;
   records[0].shortening_s = 0.002;
-  records[0].profile = segman::RunProfile{0.125, 0.0625, 0.03125, 0.004, 9, 7};
+  records[0].profile = segman::TimeBreakdown{0.125, 0.0625, 0.03125, 0.004, 9, 7};
   write_runs_csv(run_dir / "runs.csv", records);
   const std::string corner_scene = (fs::path(SEGMAN_SCENES_DIR) / "corner.json").string();
   nlohmann::json manifest = nlohmann::json::parse(R"({"format_version": 1, "seed": 1,

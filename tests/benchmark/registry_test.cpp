@@ -1,8 +1,8 @@
 // The planner registry and deadline (planner/planner.hpp) as the benchmark uses them, and the
 // single-run verdicts of the diagnostic planners (benchmark/single_run.hpp).
 #include "benchmark/single_run.hpp"
-#include "planner/diagnostic_planners.hpp"
-#include "plan/corner_plans.hpp"
+#include "support/diagnostic_planners.hpp"
+#include "manipulation_plan/corner_plans.hpp"
 #include "planner/planner.hpp"
 #include "scene/input_error.hpp"
 #include "world/scene_check.hpp"
@@ -15,8 +15,14 @@
 
 using namespace segman;
 
-TEST_CASE("registry: diagnostics are usable by name but never listed", "[benchmark]") {
-  auto& registry = PlannerRegistry::instance();
+TEST_CASE("registry: the shipped registry has no diagnostics; registered, they are hidden",
+          "[benchmark]") {
+  for (const char* diag : {"diag-crash", "diag-hang", "diag-fail", "diag-invalid", "diag-oom"})
+    CHECK(PlannerRegistry::instance().make(diag) == nullptr);
+  CHECK(PlannerRegistry::instance().names() ==
+        std::vector<std::string>{"segman", "levit-random", "levit-bottleneck", "hmap"});
+  PlannerRegistry registry = PlannerRegistry::instance();
+  register_diagnostic_planners(registry);
   const auto names = registry.names();
   for (const char* diag : {"diag-crash", "diag-hang", "diag-fail", "diag-invalid", "diag-oom"}) {
     CHECK(std::find(names.begin(), names.end(), diag) == names.end());
@@ -24,6 +30,7 @@ TEST_CASE("registry: diagnostics are usable by name but never listed", "[benchma
     REQUIRE(planner);
     CHECK(planner->name() == diag);
   }
+  CHECK(names == PlannerRegistry::instance().names());
   CHECK(registry.make("no-such-planner") == nullptr);
   CHECK_THROWS_WITH(benchmark::make_planner("no-such-planner"),
                     Catch::Contains("unknown planner 'no-such-planner'") &&

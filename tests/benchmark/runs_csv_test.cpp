@@ -26,7 +26,7 @@ RunRecord sample(int repeat, RunStatus status, std::string reason) {
   if (status == RunStatus::Solved) r.pnp = 3;
   r.peak_rss_mib = 12.5;
   if (status == RunStatus::Solved)
-    r.profile = segman::RunProfile{0.125, 0.0625, 0.03125, 0.004, 9, 7};
+    r.profile = segman::TimeBreakdown{0.125, 0.0625, 0.03125, 0.004, 9, 7};
   r.reason = std::move(reason);
   return r;
 }
@@ -56,7 +56,7 @@ TEST_CASE("runs.csv: rows written one by one read back equal", "[benchmark]") {
   CHECK(contents.records[0].peak_rss_mib == Approx(12.5));
   // The time breakdown: kept where there is one, empty where there is none.
   REQUIRE(contents.records[0].profile);
-  const segman::RunProfile& solved = *contents.records[0].profile;
+  const segman::TimeBreakdown& solved = *contents.records[0].profile;
   CHECK(solved.optimizer_s == Approx(0.125));
   CHECK(solved.rrt_s == Approx(0.0625));
   CHECK(solved.validation_s == Approx(0.03125));

@@ -2,7 +2,7 @@
 # build-fuzz/fuzz_<input>, seeded from tests/fuzz/corpus/<input>/. `ninja -C build-fuzz fuzz`
 # builds them and only what they link.
 set(fuzz_links_scene segman_scene)
-set(fuzz_links_plan segman_plan)
+set(fuzz_links_plan segman_manipulation_plan)
 set(fuzz_links_rai segman_scene)
 add_custom_target(fuzz)
 foreach(input scene plan rai)

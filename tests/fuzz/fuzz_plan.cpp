@@ -2,7 +2,7 @@
 // Every input either loads or is an InputError; a loaded plan written as JSON loads back to the
 // same JSON. Anything else (another exception, a sanitizer report, a differing round trip) is a
 // crash.
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "scene/input_error.hpp"
 #include "scene/input_file.hpp"
 

@@ -2,7 +2,7 @@
 // are collision-free between their waypoints, fail cleanly where no path exists, honour the
 // passable mask and the blockers, and depend on the seed alone.
 #include "motion/bi_rrt.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 #include "motion_scenes.hpp"
 
 #include <catch2/catch.hpp>

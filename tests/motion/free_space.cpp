@@ -1,7 +1,7 @@
 // The configuration spaces of Bi-RRT, the object-as-agent footprint rule and the polyline helpers,
 // against hand-worked numbers.
 #include "motion/free_space.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 #include "motion_scenes.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,7 +2,7 @@
 // analytic gradient against the geometry and finite differences.
 #include "optimization/clearance.hpp"
 #include "optimization/k_order_program.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 #include "optimization_scenes.hpp"
 #include "world/world.hpp"
 

@@ -7,8 +7,8 @@
 #pragma once
 
 #include "optimization/komo_parameters.hpp"
-#include "plan/plan.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/plan.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_json.hpp"
 

@@ -1,6 +1,6 @@
 // Smoothing of RRT-like paths: shorter and collision-free with fixed endpoints, or the input back.
 #include "optimization/path_smoothing.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 #include "optimization_scenes.hpp"
 #include "world/world.hpp"
 

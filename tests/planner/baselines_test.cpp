@@ -1,6 +1,6 @@
 // The baselines of Table I end to end: each solves Corner for a fixed seed with a plan
 // the independent validator accepts; H-MaP uses every waypoint of its object paths.
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "planner/baselines/hmap_planner.hpp"
 #include "planner/baselines/levit_planner.hpp"
 #include "planner_test_support.hpp"

@@ -4,9 +4,9 @@
 #include "planner/baselines/hmap_planner.hpp"
 #include "planner/multi_object/goal_object_sequence.hpp"
 #include "planner/segman_planner.hpp"
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "planner_test_support.hpp"
-#include "profile/run_profile.hpp"
+#include "time_breakdown/time_breakdown.hpp"
 #include "scene/scene_json.hpp"
 
 #include <catch2/catch.hpp>
@@ -178,12 +178,12 @@ TEST_CASE("goal objects: the agent left against obj2 at its goal still reaches o
       load_scene(std::string(SEGMAN_TEST_DATA_DIR) + "/scene/two-goals-corridor-wedged.json");
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
     SegmanPlanner segman;
-    reset_run_profile();
+    reset_time_breakdown();
     const PlanningOutcome outcome = segman.solve(scene, seed, Deadline(test::kTestDeadlineS));
     INFO("seed " << seed << ": " << outcome.reason);
     REQUIRE(outcome.status == PlanningOutcome::Status::Solved);
     CHECK(validate_plan(scene, outcome.plan).valid);
-    CHECK(run_profile().contact_exits >= 1);
+    CHECK(time_breakdown().contact_exits >= 1);
     for (const Segment& segment : outcome.plan.segments) CHECK(segment.object != "obj2");
   }
 }

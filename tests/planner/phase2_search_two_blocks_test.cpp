@@ -1,8 +1,8 @@
 // The forward search end to end (paper IV-B): Two Blocks through the SeGMan planner (Phase I
 // blocked by type 1, Phase II relocates a bar, Phase I finishes), its determinism, the search
 // record and its JSON dump; Phase II alone on Four Blocks' type-0 blockage.
-#include "plan/plan_json.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/plan_json.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "planner/phase1/pick_plan.hpp"
 #include "planner/phase2/obstacle_removal.hpp"
 #include "planner/segman_planner.hpp"

@@ -1,7 +1,7 @@
 // Merging pick-and-places (planner/pick_and_place_merging.hpp) on hand-made plans whose merged
 // form is worked out by hand: the object pushed along the bottom wall into the corner, then
 // pulled up along the right wall, in two pick-and-places with different grasps.
-#include "plan/validator.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "planner/pick_and_place_merging.hpp"
 #include "planner_test_support.hpp"
 #include "world/world.hpp"

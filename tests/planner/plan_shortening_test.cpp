@@ -1,8 +1,8 @@
 // Shortening solved plans (planner/plan_shortening.hpp): on a hand-made plan round one wall whose
 // shortest paths are worked out by hand, and on a real planner's plans, the shortened plan stays
 // valid, never gets longer, keeps its PnP count and ends in the same configuration.
-#include "plan/validator.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/validator.hpp"
+#include "manipulation_plan/polyline.hpp"
 #include "planner/plan_shortening.hpp"
 #include "planner/segman_planner.hpp"
 #include "planner_test_support.hpp"

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "generator/families.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "planner/planner.hpp"
 #include "scene/scene_json.hpp"
 

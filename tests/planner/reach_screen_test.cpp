@@ -4,7 +4,7 @@
 #include "optimization/pick_and_place.hpp"
 #include "planner/segman_parameters.hpp"
 #include "planner_test_support.hpp"
-#include "profile/run_profile.hpp"
+#include "time_breakdown/time_breakdown.hpp"
 #include "world/world.hpp"
 
 #include <catch2/catch.hpp>
@@ -50,16 +50,16 @@ TEST_CASE("reach screen: an attempt from a grasp the agent cannot get to costs n
   problem.subgoal = Vec2(1.6, -1.45);
   problem.grasp_guess = pocket_grasp;
 
-  reset_run_profile();
+  reset_time_breakdown();
   std::mt19937_64 rng(1);
   const PickAndPlaceResult unscreened = solve_pick_and_place(world, problem, rng, params);
-  const RunProfile without = run_profile();
+  const TimeBreakdown without = time_breakdown();
 
   problem.reach_screen = [&grid](const Vec2& a, const Vec2& b) { return grid.may_connect(a, b); };
-  reset_run_profile();
+  reset_time_breakdown();
   std::mt19937_64 rng_screened(1);
   const PickAndPlaceResult screened = solve_pick_and_place(world, problem, rng_screened, params);
-  const RunProfile with = run_profile();
+  const TimeBreakdown with = time_breakdown();
 
   // Without the screen the first attempt is solved for and fails (the reach cannot enter the
   // pocket); with it, the first costs nothing. The retry is the same either way.

@@ -1,8 +1,8 @@
 // SeGMan end to end: Phase I on no-obstacle tasks, every plan replayed by the
 // independent validator; the same seed gives the same plan; a task that cannot be solved fails
 // cleanly before its deadline.
-#include "plan/plan_json.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/plan_json.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "planner/segman_planner.hpp"
 #include "planner_test_support.hpp"
 #include "scene/scene_json.hpp"

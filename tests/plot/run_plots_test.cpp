@@ -1,7 +1,7 @@
 // A run folder's pictures: which plan each task shows, the montage's layout, and everything
 // render_run_plots writes, on a hand-made folder with Corner solved and Two Blocks not.
-#include "plan/corner_plans.hpp"
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/corner_plans.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "plot/montage.hpp"
 #include "plot/plot.hpp"
 #include "plot/run_folder.hpp"

@@ -4,7 +4,7 @@
 // x, y = +-2, agent r = 0.2 at the origin, goal object 0.3 x 0.3 at (1.6, -1.6), goal 0.2 x 0.2 at
 // (-1.6, 1.6). At 100 px/m without a title the picture is 410 x 410 and the world point (x, y)
 // lies in pixel (floor(100 (x + 2.05)), floor(100 (2.05 - y))).
-#include "plan/corner_plans.hpp"
+#include "manipulation_plan/corner_plans.hpp"
 #include "plot/scene_picture.hpp"
 #include "plot_test_support.hpp"
 #include "scene/input_error.hpp"

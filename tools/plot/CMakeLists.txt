@@ -9,7 +9,7 @@ add_library(segman_plot_lib STATIC ${plot_sources})
 # Headers are included as "plot/....hpp" (tools/ is the include root, like lib/ for the libraries).
 target_include_directories(segman_plot_lib PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(segman_plot_lib
-  PUBLIC segman_plan segman_scene segman_csv nlohmann_json::nlohmann_json
+  PUBLIC segman_manipulation_plan segman_scene segman_csv nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
 # Defaults for finding a run's scenes and the paper's figures (both can be overridden).
 target_compile_definitions(segman_plot_lib PRIVATE
@@ -19,9 +19,9 @@ target_compile_definitions(segman_plot_lib PRIVATE
 add_executable(segman_plot cli/segman_plot.cpp)
 target_link_libraries(segman_plot PRIVATE segman_plot_lib CLI11::CLI11)
 
-# A micro-benchmark like tests/bench/ (which links only lib/): built, never run by ctest.
+# A micro-benchmark like tests/microbenchmarks/ (which links only lib/): built, never run by ctest.
 if(SEGMAN_MICROBENCHMARKS)
-  add_executable(bench_plot bench/plot_render.cpp)
+  add_executable(bench_plot microbenchmarks/plot_render.cpp)
   target_link_libraries(bench_plot PRIVATE segman_plot_lib)
   target_compile_definitions(bench_plot PRIVATE SEGMAN_BENCH_SCENES_DIR="${SEGMAN_SCENES_DIR}")
 endif()

@@ -6,7 +6,7 @@
 // configuration veiled, captioned "no solved run".
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "plot/drawing.hpp"
 #include "plot/fonts.hpp"
 #include "plot/plot_parameters.hpp"

@@ -3,7 +3,7 @@
 // the configuration at the end, and the configuration at any point along the way (animation).
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "scene/scene.hpp"
 
 #include <vector>

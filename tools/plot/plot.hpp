@@ -6,7 +6,7 @@
 // the pictures it writes; render_run_plots() writes everything a run folder's plots/ holds.
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "plot/plot_parameters.hpp"
 #include "plot/search_pictures.hpp"
 #include "scene/scene.hpp"

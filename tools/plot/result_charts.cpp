@@ -1,6 +1,6 @@
 #include "plot/result_charts.hpp"
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,6 +1,6 @@
 #include "plot/run_folder.hpp"
 
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "scene/input_error.hpp"
 #include "scene/input_file.hpp"
 #include "scene/scene_json.hpp"

@@ -8,7 +8,7 @@
 // `scenes_dir`/<task>.json.
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "plot/result_files.hpp"
 #include "scene/scene.hpp"
 

@@ -12,7 +12,7 @@
 // from where the carried body was picked up to where it was released.
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "plot/drawing.hpp"
 #include "plot/fonts.hpp"
 #include "plot/plan_trace.hpp"

@@ -1,7 +1,7 @@
 #include "planner/baselines/hmap_planner.hpp"
 
 #include "motion/free_space.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 #include "planner/blockage_rounds.hpp"
 #include "planner/manipulation_state.hpp"
 #include "planner/phase2/blocked_path.hpp"

@@ -1,7 +1,7 @@
 #include "planner/multi_object/goal_object_sequence.hpp"
 
-#include "plan/plan.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/plan.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "scene/input_error.hpp"
 
 #include <spdlog/spdlog.h>

@@ -2,7 +2,7 @@
 
 #include "motion/free_space.hpp"
 #include "motion/lattice_path.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 #include "world/world.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #include "planner/phase1/hybrid_manipulation.hpp"
 
 #include "motion/bi_rrt.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 #include "motion/reachability_grid.hpp"
 #include "optimization/clearance.hpp"
 #include "optimization/grasp.hpp"

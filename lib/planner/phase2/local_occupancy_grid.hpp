@@ -16,7 +16,7 @@
 // once per tree (LogBlueRegion) and, for the fixed scoring window around an object's initial
 // position, clipped once (LogBlueRegion::clipped_to) and then shared, not copied. A scoring LOG
 // then costs the union of the node's red footprints and one difference (about 1 ms on Four
-// Blocks, tests/bench/log_areas.cpp).
+// Blocks, tests/microbenchmarks/log_areas.cpp).
 //
 // Not thread-safe: CGAL's lazy exact numbers are shared between copies.
 #pragma once

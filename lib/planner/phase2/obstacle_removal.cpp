@@ -3,13 +3,13 @@
 #include "motion/reachability_grid.hpp"
 #include "optimization/grasp.hpp"
 #include "optimization/pick_and_place.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "planner/phase1/pick_plan.hpp"
 #include "planner/phase2/local_occupancy_grid.hpp"
 #include "planner/phase2/node_score.hpp"
 #include "planner/phase2/object_set_selection.hpp"
 #include "planner/relocation.hpp"
-#include "profile/run_profile.hpp"
+#include "time_breakdown/time_breakdown.hpp"
 
 #include <spdlog/spdlog.h>
 

@@ -1,7 +1,7 @@
 // segman_plot: the off-screen pictures of segman-bench from the command line. Parsing
 // and dispatch only; the pictures are tools/plot/plot.hpp. Exit codes: 0 written, 2 bad input
 // (one line on stderr naming the file and the field), 1 rendering failed (OSMesa, fonts).
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "plot/plot.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_json.hpp"

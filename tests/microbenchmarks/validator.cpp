@@ -5,8 +5,8 @@
 //   build/bench_validator [--repeats N] [RUN_FOLDER ...]
 //
 // Wall time on a shared machine: compare builds interleaved, on the same plans.
-#include "plan/plan_json.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/plan_json.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "scene/scene_json.hpp"
 
 #include <algorithm>

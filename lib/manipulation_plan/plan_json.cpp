@@ -1,4 +1,4 @@
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "scene/input_file.hpp"
 
 #include "scene/input_error.hpp"

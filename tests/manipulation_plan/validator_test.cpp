@@ -1,7 +1,7 @@
 // The independent plan validator on Corner: the hand-worked valid plan of corner_plans.hpp, and
 // one hand-built broken plan per check, each rejected with the right violation.
 #include "corner_plans.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "world/world.hpp"
 
 #include <catch2/catch.hpp>

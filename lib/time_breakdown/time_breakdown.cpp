@@ -1,4 +1,4 @@
-#include "profile/run_profile.hpp"
+#include "time_breakdown/time_breakdown.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -7,17 +7,17 @@ namespace segman {
 
 namespace {
 
-thread_local RunProfile profile;
+thread_local TimeBreakdown profile;
 /// The clocks with a timer open on this thread (at most one per clock).
-thread_local std::vector<double RunProfile::*> open_clocks;
+thread_local std::vector<double TimeBreakdown::*> open_clocks;
 
 }  // namespace
 
-RunProfile& run_profile() { return profile; }
+TimeBreakdown& time_breakdown() { return profile; }
 
-void reset_run_profile() { profile = RunProfile{}; }
+void reset_time_breakdown() { profile = TimeBreakdown{}; }
 
-ScopedTimer::ScopedTimer(double RunProfile::*clock) : start_(std::chrono::steady_clock::now()) {
+ScopedTimer::ScopedTimer(double TimeBreakdown::*clock) : start_(std::chrono::steady_clock::now()) {
   if (std::find(open_clocks.begin(), open_clocks.end(), clock) != open_clocks.end()) return;
   open_clocks.push_back(clock);
   clock_ = clock;

@@ -1,4 +1,4 @@
-#include "planner/diagnostic_planners.hpp"
+#include "support/diagnostic_planners.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -65,6 +65,22 @@ PlanningOutcome OutOfMemoryPlanner::solve(const Scene&, std::uint64_t, const Dea
     blocks.emplace_back(new char[kBlockBytes]);  // throws std::bad_alloc at the cap
     std::memset(blocks.back().get(), 1, kBlockBytes);  // touch: count in the RSS
   }
+}
+
+void register_diagnostic_planners(PlannerRegistry& registry) {
+  const auto diagnostic = [&registry](const char* name, const char* what, auto make) {
+    registry.add(name, what, make, /*hidden=*/true);
+  };
+  diagnostic("diag-crash", "test double: aborts (SIGABRT)",
+             [] { return std::make_unique<CrashingPlanner>(); });
+  diagnostic("diag-hang", "test double: sleeps forever, ignoring the deadline",
+             [] { return std::make_unique<HangingPlanner>(); });
+  diagnostic("diag-fail", "test double: fails at once with a reason",
+             [] { return std::make_unique<FailingPlanner>(); });
+  diagnostic("diag-invalid", "test double: claims a plan the validator rejects",
+             [] { return std::make_unique<InvalidPlanPlanner>(); });
+  diagnostic("diag-oom", "test double: allocates until memory runs out",
+             [] { return std::make_unique<OutOfMemoryPlanner>(); });
 }
 
 }  // namespace segman

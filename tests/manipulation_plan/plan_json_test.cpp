@@ -1,6 +1,6 @@
 // JSON plan format: exact round trip and the InputError of every kind of malformed file.
 #include "corner_plans.hpp"
-#include "plan/plan_json.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "scene/input_error.hpp"
 
 #include <catch2/catch.hpp>

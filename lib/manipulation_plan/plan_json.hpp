@@ -21,7 +21,7 @@
 // load(save(plan)) == plan exactly.
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include "plan/validator.hpp"
+#include "manipulation_plan/validator.hpp"
 
 #include "scene/input_error.hpp"
 #include "world/world.hpp"

@@ -21,7 +21,7 @@
 // Agent path length: |(1.6,-1)| + 0.25 + 2|(1.6,1.6)| + 0.1 + 0.45 + 0.45 + 0.1 = 7.7622 m.
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_json.hpp"
 

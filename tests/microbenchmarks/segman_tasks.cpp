@@ -9,8 +9,8 @@
 //
 // Default: the 7 with-obstacle tasks, seeds 1-10, 120 s per run. Wall time, one run
 // at a time; the shared 2-core machine makes the absolute figures noisy.
-#include "bench/komo_solver_choice.hpp"
-#include "plan/validator.hpp"
+#include "microbenchmarks/komo_solver_choice.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "planner/segman_planner.hpp"
 #include "scene/scene_json.hpp"
 

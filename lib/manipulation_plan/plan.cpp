@@ -1,6 +1,6 @@
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -7,7 +7,7 @@
 //
 // The pictures: Corner's initial scene and a plan on it at 100 px/m, the 15-task montage, the
 // three result charts of the paper's Table I, and a LOG and a forest from a synthetic dump.
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "plot/bar_chart.hpp"
 #include "plot/montage.hpp"
 #include "plot/plot.hpp"

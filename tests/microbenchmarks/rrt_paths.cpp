@@ -12,7 +12,7 @@
 // Each query runs in a forked child so that its peak RSS (getrusage ru_maxrss) is its own.
 // Targets: median <= 10 ms for agent-across-maze and object-to-goal.
 #include "motion/bi_rrt.hpp"
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 #include "scene/scene_json.hpp"
 #include "world/world.hpp"
 

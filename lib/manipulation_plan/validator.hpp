@@ -15,7 +15,7 @@
 // The checks run in plan order and the first failure is reported.
 #pragma once
 
-#include "plan/plan.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>

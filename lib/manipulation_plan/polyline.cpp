@@ -1,4 +1,4 @@
-#include "plan/polyline.hpp"
+#include "manipulation_plan/polyline.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -12,7 +12,7 @@
 
 namespace segman {
 
-struct RunProfile {
+struct TimeBreakdown {
   /// Wall time inside KOrderProgram::optimize, whole calls (seconds).
   double optimizer_s = 0.0;
   /// Wall time inside the Bi-RRT entry points (motion/bi_rrt.hpp: plan_path, plan_agent_path,
@@ -43,37 +43,37 @@ struct RunProfile {
   int contact_exits = 0;
 };
 
-/// One field of RunProfile as the run report, runs.csv (`column`) and the OMPL benchmark logs
-/// (`ompl_property`) name it: every writer and reader goes through run_profile_fields(), so a
-/// field added to RunProfile is added in one place.
-struct RunProfileField {
+/// One field of TimeBreakdown as the run report, runs.csv (`column`) and the OMPL benchmark logs
+/// (`ompl_property`) name it: every writer and reader goes through time_breakdown_fields(), so a
+/// field added to TimeBreakdown is added in one place.
+struct TimeBreakdownField {
   const char* column;
   const char* ompl_property;
-  double RunProfile::*clock = nullptr;  ///< a clock (seconds), or
-  int RunProfile::*count = nullptr;     ///< a counter
+  double TimeBreakdown::*clock = nullptr;  ///< a clock (seconds), or
+  int TimeBreakdown::*count = nullptr;     ///< a counter
 };
 /// The fields in their column order.
-inline constexpr std::array<RunProfileField, 10> run_profile_fields() {
-  return {{{"optimizer_s", "optimizer time", &RunProfile::optimizer_s, nullptr},
-           {"rrt_s", "rrt time", &RunProfile::rrt_s, nullptr},
-           {"validation_s", "validation time", &RunProfile::validation_s, nullptr},
-           {"validator_s", "validator time", &RunProfile::validator_s, nullptr},
-           {"solver_runs", "solver runs", nullptr, &RunProfile::solver_runs},
+inline constexpr std::array<TimeBreakdownField, 10> time_breakdown_fields() {
+  return {{{"optimizer_s", "optimizer time", &TimeBreakdown::optimizer_s, nullptr},
+           {"rrt_s", "rrt time", &TimeBreakdown::rrt_s, nullptr},
+           {"validation_s", "validation time", &TimeBreakdown::validation_s, nullptr},
+           {"validator_s", "validator time", &TimeBreakdown::validator_s, nullptr},
+           {"solver_runs", "solver runs", nullptr, &TimeBreakdown::solver_runs},
            {"feasible_solver_runs", "feasible solver runs", nullptr,
-            &RunProfile::feasible_solver_runs},
+            &TimeBreakdown::feasible_solver_runs},
            {"refused_penetrating_carries", "refused penetrating carries", nullptr,
-            &RunProfile::refused_penetrating_carries},
+            &TimeBreakdown::refused_penetrating_carries},
            {"refused_without_free_grasp", "refused without free grasp", nullptr,
-            &RunProfile::refused_without_free_grasp},
+            &TimeBreakdown::refused_without_free_grasp},
            {"refused_unreachable_grasps", "refused unreachable grasps", nullptr,
-            &RunProfile::refused_unreachable_grasps},
-           {"contact_exits", "contact exits", nullptr, &RunProfile::contact_exits}}};
+            &TimeBreakdown::refused_unreachable_grasps},
+           {"contact_exits", "contact exits", nullptr, &TimeBreakdown::contact_exits}}};
 }
 
 /// The calling thread's profile.
-RunProfile& run_profile();
+TimeBreakdown& time_breakdown();
 /// Zeroes the calling thread's profile: a run starts.
-void reset_run_profile();
+void reset_time_breakdown();
 
 /// Adds the wall time of its scope to one clock of the calling thread's profile, or to any
 /// other total (e.g. Phase II's search effort). A profile timer opened while another one of the
@@ -81,14 +81,14 @@ void reset_run_profile();
 /// plan_path) is counted once.
 class ScopedTimer {
  public:
-  explicit ScopedTimer(double RunProfile::*clock);
+  explicit ScopedTimer(double TimeBreakdown::*clock);
   explicit ScopedTimer(double& total);
   ~ScopedTimer();
   ScopedTimer(const ScopedTimer&) = delete;
   ScopedTimer& operator=(const ScopedTimer&) = delete;
 
  private:
-  double RunProfile::*clock_ = nullptr;  ///< the profile clock, if it is one
+  double TimeBreakdown::*clock_ = nullptr;  ///< the profile clock, if it is one
   double* total_ = nullptr;              ///< what the time is added to; null: an inner timer
   std::chrono::steady_clock::time_point start_;
 };

@@ -28,11 +28,11 @@
 //    again (pick problem), so every stride sees every part of the path. Reported: successes,
 //    median and max wall time; every feasible result is also checked by validate_plan. Last,
 //    the median and 90th percentile of all of section 2's pick-and-places together.
-#include "bench/komo_solver_choice.hpp"
+#include "microbenchmarks/komo_solver_choice.hpp"
 #include "motion/bi_rrt.hpp"
 #include "optimization/pick.hpp"
 #include "optimization/pick_and_place.hpp"
-#include "plan/validator.hpp"
+#include "manipulation_plan/validator.hpp"
 #include "scene/scene_json.hpp"
 #include "world/world.hpp"
 

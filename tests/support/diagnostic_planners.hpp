@@ -1,8 +1,10 @@
-// Diagnostic planners: test doubles for the benchmark runner's isolation (README, "Isolation"). Each one
-// misbehaves in exactly one documented way so that the runner's statuses (crashed, timeout,
-// failed, invalid) can be exercised end to end. None of them plans: they never return a valid
-// plan. They are registered hidden (planner_registry.cpp): usable by name, never listed and never
-// part of `--planner all`.
+// Diagnostic planners: test doubles for the benchmark runner's isolation (docs/design.md,
+// "Isolation"). Each one misbehaves in exactly one documented way so that the runner's statuses
+// (crashed, timeout, failed, invalid) can be exercised end to end. None of them plans: they never
+// return a valid plan. They are not part of the shipped segman_bench: the tests register them
+// (register_diagnostic_planners) in their own build of the command line,
+// build/segman_bench_diagnostics, hidden there too (usable by name, never listed, never part of
+// `--planner all`).
 #pragma once
 
 #include "planner/planner.hpp"
@@ -54,5 +56,8 @@ class OutOfMemoryPlanner final : public Planner {
   std::string name() const override { return "diag-oom"; }
   PlanningOutcome solve(const Scene& scene, std::uint64_t seed, const Deadline& deadline) override;
 };
+
+/// Adds the five diagnostics above to `registry`, hidden.
+void register_diagnostic_planners(PlannerRegistry& registry);
 
 }  // namespace segman
