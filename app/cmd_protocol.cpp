@@ -109,7 +109,7 @@ std::vector<std::string> own_command_line() {
 
 fs::path paper_table_path() {
   if (const char* env = std::getenv("SEGMAN_PAPER_TABLE"); env && *env) return env;
-  return scenes_directory().parent_path() / "results" / "paper" / "table1.csv";
+  return scenes_directory() / "paper" / "table1.csv";
 }
 
 benchmark::SessionOptions session_options(const ProtocolOptions& o) {

@@ -101,11 +101,12 @@ TEST_CASE("csv: an unterminated last row is dropped, or kept when asked and comp
   CHECK(short_row.truncated_last_row);
 }
 
-TEST_CASE("runs.csv: a committed one from before the path and time columns reads, without them",
+TEST_CASE("runs.csv: one written before the path and time columns reads, without them",
           "[benchmark]") {
-  const auto results = std::filesystem::path(SEGMAN_SCENES_DIR).parent_path() / "results";
-  const auto contents = read_runs_csv(results / "2026-12-18-full-protocol" / "runs.csv");
-  REQUIRE(contents.records.size() == 150);
+  // 20 runs (Wall Easy, Corner) of a protocol run folder written before those columns existed.
+  const auto fixture = std::filesystem::path(SEGMAN_TEST_DATA_DIR) / "runs-before-time-columns";
+  const auto contents = read_runs_csv(fixture / "runs.csv");
+  REQUIRE(contents.records.size() == 20);
   for (const RunRecord& r : contents.records) {
     CHECK(r.status == RunStatus::Solved);
     CHECK_FALSE(r.agent_path_m);
@@ -117,7 +118,7 @@ TEST_CASE("runs.csv: a committed one from before the path and time columns reads
   TempDir dir;
   write_runs_csv(dir / "runs.csv", contents.records);
   const auto again = read_runs_csv(dir / "runs.csv");
-  REQUIRE(again.records.size() == 150);
+  REQUIRE(again.records.size() == 20);
   CHECK(runs_csv_line(again.records[7]) == runs_csv_line(contents.records[7]));
   CHECK(runs_csv_line(again.records[7]).find(",,,,,,\n") != std::string::npos);
 }

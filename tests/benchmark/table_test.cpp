@@ -140,7 +140,7 @@ TEST_CASE("table: mean path lengths and ratio over the solved runs that have the
 TEST_CASE("table: `table DIR` rebuilds table.csv and table.md beside a runs.csv", "[benchmark]") {
   TempDir dir;
   { std::ofstream(dir / "runs.csv") << kRunsCsv; }
-  const fs::path paper = fs::path(SEGMAN_SCENES_DIR).parent_path() / "results/paper/table1.csv";
+  const fs::path paper = fs::path(SEGMAN_SCENES_DIR) / "paper/table1.csv";
   build_tables({dir.path()}, std::nullopt, paper);
   // No manifest: rows in the order the tasks first appear.
   const auto rows = read_table_csv(dir / "table.csv");
@@ -183,7 +183,7 @@ TEST_CASE("table: sample statistics of one value and of none", "[benchmark]") {
 }
 
 TEST_CASE("table: the paper's table1.csv reads in the same layout", "[benchmark]") {
-  const fs::path paper = fs::path(SEGMAN_SCENES_DIR).parent_path() / "results/paper/table1.csv";
+  const fs::path paper = fs::path(SEGMAN_SCENES_DIR) / "paper/table1.csv";
   const auto rows = read_table_csv(paper);
   REQUIRE(rows.size() == 60);  // 15 tasks x 4 planners
   CHECK(rows[0].task == "maze-easy");

@@ -5,6 +5,7 @@
 
 #include "benchmark/run_record.hpp"
 #include "benchmark/single_run.hpp"
+#include "support/diagnostic_planners.hpp"
 #include "world/scene_check.hpp"
 
 #include <catch2/catch.hpp>
@@ -52,8 +53,8 @@ TEST_CASE("time breakdown: a real Corner run reports its optimizer, Bi-RRT and c
   CHECK_FALSE(load_run_report(dir / "old.result.json").profile);
 
   // The next run starts from zero: a planner that optimizes nothing reports nothing.
-  const auto failing = make_planner("diag-fail");
-  const SingleRunResult failed = plan_once(scene, *failing, "diag-fail", 1, 60.0);
+  FailingPlanner failing;
+  const SingleRunResult failed = plan_once(scene, failing, "diag-fail", 1, 60.0);
   REQUIRE(failed.profile);
   CHECK(failed.profile->solver_runs == 0);
   CHECK(failed.profile->optimizer_s == 0.0);
@@ -92,11 +93,10 @@ TEST_CASE("time breakdown: a protocol run's row and OMPL log carry it", "[benchm
                                               p.refused_unreachable_grasps, p.contact_exits)));
 }
 
-TEST_CASE("time breakdown: `table` regenerates a committed folder from before the columns",
+TEST_CASE("time breakdown: `table` regenerates a run folder from before the columns",
           "[benchmark]") {
   namespace fs = std::filesystem;
-  const fs::path source =
-      fs::path(SEGMAN_SCENES_DIR).parent_path() / "results" / "2026-12-18-full-protocol";
+  const fs::path source = fs::path(SEGMAN_TEST_DATA_DIR) / "runs-before-time-columns";
   TempDir tmp;
   const fs::path folder = tmp / "old";
   fs::create_directory(folder);
@@ -107,7 +107,7 @@ TEST_CASE("time breakdown: `table` regenerates a committed folder from before th
   REQUIRE(result.exit_code == 0);
   CHECK(fs::is_regular_file(folder / "table.md"));
   const auto records = read_runs_csv(folder / "runs.csv").records;
-  REQUIRE(records.size() == 150);
+  REQUIRE(records.size() == 20);
   CHECK_FALSE(records[0].profile);
   // The log lists the properties; the old runs leave them empty.
   const std::string log = read_text(folder / "logs" / "ompl" / "corner.log");

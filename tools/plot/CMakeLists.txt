@@ -14,7 +14,7 @@ target_link_libraries(segman_plot_lib
 # Defaults for finding a run's scenes and the paper's figures (both can be overridden).
 target_compile_definitions(segman_plot_lib PRIVATE
   SEGMAN_SCENES_DIR="${SEGMAN_SCENES_DIR}"
-  SEGMAN_PAPER_TABLE="${PROJECT_SOURCE_DIR}/results/paper/table1.csv")
+  SEGMAN_PAPER_TABLE="${SEGMAN_SCENES_DIR}/paper/table1.csv")
 
 add_executable(segman_plot cli/segman_plot.cpp)
 target_link_libraries(segman_plot PRIVATE segman_plot_lib CLI11::CLI11)

@@ -23,10 +23,10 @@ struct PlotPaths {
   /// A task's scene file when the run's manifest does not name an existing one:
   /// scenes_dir/<task>.json.
   std::filesystem::path scenes_dir;
-  /// The paper's Table I (results/paper/table1.csv); empty: charts without the paper's series.
+  /// The paper's Table I (scenes/paper/table1.csv); empty: charts without the paper's series.
   std::filesystem::path paper_table;
   /// scenes_dir: $SEGMAN_SCENES_DIR if set, else the source tree's scenes/; paper_table: the
-  /// source tree's results/paper/table1.csv if it exists.
+  /// source tree's scenes/paper/table1.csv if it exists.
   static PlotPaths defaults();
 };
 

@@ -1,5 +1,5 @@
 // Reading what the benchmark writes, for the charts and the montage: table.csv (and the paper's
-// results/paper/table1.csv, same columns) and runs.csv of a run folder.
+// scenes/paper/table1.csv, same columns) and runs.csv of a run folder.
 //
 // This reader depends on the column names only (extra columns are ignored, order is free), so
 // the plots do not link the benchmark library and keep working when it adds a column:
