@@ -1,11 +1,11 @@
-// The JSON scene format (format_version 1, units metres), documented in scenes/FORMAT.md.
+// The JSON scene format (format_version 1, units metres), documented in docs/formats.md.
 //
 // Reading is strict: a missing, mistyped or unknown field, a wrong format_version or any rule of
 // scene_validation.hpp broken is an InputError "FILE: FIELD: problem" with FIELD the JSON path
 // (e.g. `bodies[2].parts[0].size`). Geometric overlap in the initial state is NOT checked here
 // (that needs the collision world: see world/scene_check.hpp).
 //
-// Writing is deterministic: fixed key order (the order of FORMAT.md), two-space indentation,
+// Writing is deterministic: fixed key order (the order of docs/formats.md), two-space indentation,
 // numeric arrays on one line, numbers printed so that they parse back to the same double, so
 // parse_scene(scene_to_json(s)) == s exactly and save/load/save is byte-identical.
 #pragma once

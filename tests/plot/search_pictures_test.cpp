@@ -11,7 +11,7 @@
 // scene panel the window's top-left corner is at pixel (margin, margin + header) and the world
 // point (x, y) at (margin + 150 (x - min x), margin + header + 150 (max y - y))
 // (LogStyle: 150 px/m, margin 12, header 52).
-#include "plot/search_dump.hpp"
+#include "plot/search_trace_reader.hpp"
 #include "plot/search_pictures.hpp"
 #include "plot_test_support.hpp"
 #include "scene/input_error.hpp"

@@ -175,9 +175,9 @@ TEST_CASE("load_scene reports unreadable paths and save_scene unwritable ones", 
   REQUIRE_THROWS_AS(save_scene(s, "/nonexistent/dir/scene.json"), InputError);
 }
 
-TEST_CASE("the example in scenes/FORMAT.md is the hand-written test scene, verbatim",
+TEST_CASE("the scene example in docs/formats.md is the hand-written test scene, verbatim",
           "[scene][json]") {
-  const std::string doc = test::read_text(std::filesystem::path(SEGMAN_SCENES_DIR) / "FORMAT.md");
+  const std::string doc = test::read_text(std::filesystem::path(SEGMAN_SCENES_DIR).parent_path() / "docs" / "formats.md");
   const std::string open = "```json\n";
   const auto begin = doc.find(open);
   REQUIRE(begin != std::string::npos);

@@ -5,7 +5,7 @@
 #include "plot/result_charts.hpp"
 #include "plot/run_folder.hpp"
 #include "plot/scene_picture.hpp"
-#include "plot/search_dump.hpp"
+#include "plot/search_trace_reader.hpp"
 #include "scene/input_error.hpp"
 
 #include <algorithm>

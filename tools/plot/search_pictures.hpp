@@ -13,7 +13,7 @@
 #include "plot/drawing.hpp"
 #include "plot/fonts.hpp"
 #include "plot/plot_parameters.hpp"
-#include "plot/search_dump.hpp"
+#include "plot/search_trace_reader.hpp"
 #include "scene/scene.hpp"
 
 #include <optional>

@@ -1,4 +1,4 @@
-#include "plot/search_dump.hpp"
+#include "plot/search_trace_reader.hpp"
 
 #include "scene/input_error.hpp"
 #include "scene/input_file.hpp"
