@@ -3,6 +3,7 @@
 // (and the shared --seed, --timeout, --planner), and the `table DIR...` subcommand. Parsing and
 // selection only; the protocol lives in lib/benchmark.
 #include "benchmark/child_process.hpp"
+#include "benchmark/external_planner.hpp"
 #include "benchmark/ompl_log.hpp"
 #include "benchmark/protocol.hpp"
 #include "benchmark/protocol_parameters.hpp"
@@ -39,6 +40,7 @@ struct ProtocolOptions {
   bool all = false;
   std::string suite;  ///< a generated suite's folder; empty: the 15 tasks
   std::string tasks, filter, out, shard, resume;
+  std::string planners_file;  ///< --planners: external planners' definitions
   int repeats = benchmark::ProtocolParameters{}.repeats;
   int jobs = 0;  ///< 0: the number of cores
   bool no_plots = false;
@@ -89,14 +91,48 @@ std::vector<benchmark::ProtocolConfig::Task> select_tasks(const ProtocolOptions&
   return tasks;
 }
 
-/// The planners of --planner: one name, a comma-separated list, or `all` (every listed planner).
-std::vector<std::string> select_planners(const std::string& text) {
-  std::vector<std::string> planners =
-      text == "all" ? PlannerRegistry::instance().names() : split_list(text);
+/// The planners of --planner: one name, a comma-separated list, or `all` (every registered
+/// planner and every one of --planners). Names of --planners and one `exec:NAME=COMMAND`, which
+/// runs to the end of the text (its command may hold commas), are external planners: their
+/// definitions go to `external`.
+std::vector<std::string> select_planners(const std::string& text, const std::string& planners_file,
+                                         std::vector<benchmark::ExternalPlanner>& external) {
+  std::vector<benchmark::ExternalPlanner> defined;
+  if (!planners_file.empty()) defined = benchmark::load_planners_file(planners_file);
+  std::string names_text = text;
+  std::optional<benchmark::ExternalPlanner> exec;
+  const auto exec_at = text.rfind("exec:", 0) == 0 ? 0 : text.find(",exec:");
+  if (exec_at != std::string::npos) {
+    const auto start = exec_at == 0 ? 0 : exec_at + 1;
+    exec = benchmark::parse_exec_planner(text.substr(start));
+    names_text = text.substr(0, exec_at);
+  }
+  std::vector<std::string> planners;
+  if (names_text == "all") {
+    planners = PlannerRegistry::instance().names();
+    for (const auto& p : defined) planners.push_back(p.name);
+  } else {
+    planners = split_list(names_text);
+  }
+  if (exec) {
+    defined.push_back(*exec);
+    planners.push_back(exec->name);
+  }
   if (planners.empty())
     throw InputError("--planner", "", text == "all" ? "no planner is registered yet" : "no planner given");
   reject_duplicates(planners, "--planner");
-  for (const auto& p : planners) benchmark::make_planner(p);  // unknown names: InputError
+  const auto registered = PlannerRegistry::instance().names();
+  for (const auto& p : defined)
+    if (std::find(registered.begin(), registered.end(), p.name) != registered.end())
+      throw InputError("--planner", "", "external planner " + quote(p.name) + " has the name of a built-in planner");
+  for (const auto& p : planners) {
+    const auto found = std::find_if(defined.begin(), defined.end(),
+                                    [&p](const benchmark::ExternalPlanner& d) { return d.name == p; });
+    if (found != defined.end())
+      external.push_back(*found);
+    else
+      benchmark::make_planner(p);  // unknown names: InputError
+  }
   return planners;
 }
 
@@ -163,7 +199,7 @@ int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
 
   benchmark::ProtocolConfig config;
   config.shard = o.shard.empty() ? benchmark::Shard{} : benchmark::Shard::parse(o.shard);
-  config.planners = select_planners(planning.planner);
+  config.planners = select_planners(planning.planner, o.planners_file, config.external_planners);
   config.tasks = select_tasks(o);
   config.repeats = o.repeats;
   config.base_seed = planning.seed;
@@ -219,7 +255,12 @@ void add_protocol_options(CLI::App& app, Action& action,
       "--shard", o->shard, "K/N: run only the K-th of N disjoint slices of the run list");
   CLI::Option* no_plots =
       app.add_flag("--no-plots", o->no_plots, "do not draw plots/ (charts, montage, plans)");
-  for (CLI::Option* opt : {all, suite, tasks, filter, resume, repeats, jobs, out, shard, no_plots}) {
+  CLI::Option* planners_file = app.add_option(
+      "--planners", o->planners_file,
+      "a JSON file of external planners (name, command, description, working_dir, environment; "
+      "docs/external-planners.md) whose names --planner then accepts");
+  for (CLI::Option* opt : {all, suite, tasks, filter, resume, repeats, jobs, out, shard, no_plots,
+                           planners_file}) {
     opt->group(group);
     opt->excludes("--scene");
   }
@@ -228,7 +269,7 @@ void add_protocol_options(CLI::App& app, Action& action,
   filter->excludes(resume);
   suite->excludes(resume);
   // A resumed protocol is the one recorded in its manifest: nothing may redefine it.
-  resume->excludes(repeats, out, shard);
+  resume->excludes(repeats, out, shard, planners_file);
   resume->excludes(planning->seed_option, planning->timeout_option, planning->planner_option,
                    planning->no_shortening_option);
 }

@@ -1,6 +1,7 @@
 // The single run: `--scene NAME_OR_FILE [--seed S] [--timeout SECONDS] [--planner NAME]
 // [--no-shortening] [--plan-out FILE]`. Plans once, validates the plan before calling it solved, prints one line.
 // It is also what the protocol runs in a child process per run (with the hidden --result-json).
+#include "benchmark/external_planner.hpp"
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/single_run.hpp"
 #include "commands.hpp"
@@ -57,6 +58,9 @@ struct RunOptions {
 int run_once(const RunOptions& opts, const PlanningOptions& planning) {
   if (planning.planner == "all" || planning.planner.find(',') != std::string::npos)
     throw InputError("--planner", "", "a single run (--scene) takes one planner name");
+  if (benchmark::is_exec_planner(planning.planner))
+    throw InputError("--planner", "", "an external planner (exec:) runs in the protocol (--tasks, "
+                                      "--all, --suite); alone, run its command yourself");
   auto planner = benchmark::make_planner(planning.planner);
   if (!opts.dump_search.empty()) {
     auto* segman = dynamic_cast<SegmanPlanner*>(planner.get());

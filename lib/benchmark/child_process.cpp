@@ -7,8 +7,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <system_error>
+
+extern char** environ;
 
 namespace segman::benchmark {
 
@@ -22,7 +25,7 @@ std::string describe_signal(int signal) {
 
 ChildProcess ChildProcess::spawn(const std::vector<std::string>& argv,
                                  const std::filesystem::path& log_file,
-                                 const sigset_t& signal_mask) {
+                                 const sigset_t& signal_mask, const SpawnExtras& extras) {
   // Everything the child needs is prepared before fork: between fork and exec only
   // async-signal-safe calls are allowed.
   std::vector<char*> args;
@@ -31,6 +34,19 @@ ChildProcess ChildProcess::spawn(const std::vector<std::string>& argv,
   const int log = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) throw std::system_error(errno, std::generic_category(), "open " + log_file.string());
   const pid_t parent = ::getpid();
+  // The environment: the runner's, with the extras' variables added or replaced.
+  std::vector<std::string> environment;
+  for (char** e = environ; *e; ++e) {
+    const std::string entry = *e;
+    const std::string key = entry.substr(0, entry.find('=') + 1);
+    bool replaced = false;
+    for (const auto& extra : extras.environment) replaced = replaced || extra.rfind(key, 0) == 0;
+    if (!replaced) environment.push_back(entry);
+  }
+  environment.insert(environment.end(), extras.environment.begin(), extras.environment.end());
+  std::vector<char*> envp;
+  for (auto& e : environment) envp.push_back(e.data());
+  envp.push_back(nullptr);
 
   const pid_t pid = ::fork();
   if (pid < 0) {
@@ -48,9 +64,19 @@ ChildProcess ChildProcess::spawn(const std::vector<std::string>& argv,
     ::dup2(log, STDERR_FILENO);
     struct sigaction default_action {};
     default_action.sa_handler = SIG_DFL;
-    for (const int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGCHLD}) ::sigaction(s, &default_action, nullptr);
+    for (const int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGCHLD, SIGXFSZ})
+      ::sigaction(s, &default_action, nullptr);
     ::sigprocmask(SIG_SETMASK, &signal_mask, nullptr);
-    ::execv(args[0], args.data());
+    if (extras.max_file_bytes > 0) {
+      const rlimit limit{extras.max_file_bytes, extras.max_file_bytes};
+      ::setrlimit(RLIMIT_FSIZE, &limit);
+    }
+    if (!extras.working_dir.empty() && ::chdir(extras.working_dir.c_str()) != 0) {
+      static constexpr char kNoFolder[] = "segman_bench runner: cannot enter the working folder\n";
+      [[maybe_unused]] const auto ignored = ::write(STDERR_FILENO, kNoFolder, sizeof kNoFolder - 1);
+      ::_exit(127);
+    }
+    ::execve(args[0], args.data(), envp.data());
     static constexpr char kExecFailed[] = "segman_bench runner: exec failed\n";
     [[maybe_unused]] const auto ignored = ::write(STDERR_FILENO, kExecFailed, sizeof kExecFailed - 1);
     ::_exit(127);

@@ -127,6 +127,10 @@ Manifest::Manifest(const ProtocolConfig& protocol, const Session& session) : pro
            {"planners", protocol.planners},
            {"tasks", tasks},
            {"runs", protocol.run_list().size()}};
+  if (!protocol.external_planners.empty()) {
+    auto& external = json_["external_planners"] = nlohmann::ordered_json::array();
+    for (const auto& planner : protocol.external_planners) external.push_back(planner.to_json());
+  }
   json_.update(session_json(session));
   json_["resumes"] = nlohmann::ordered_json::array();
 }
@@ -159,6 +163,10 @@ Manifest Manifest::from_json(nlohmann::ordered_json json, const std::filesystem:
     p.timeout_s = m.json_.at("timeout_s").get<double>();
     p.shard = Shard::parse(m.json_.at("shard").get<std::string>());
     p.plan_shortening = m.json_.value("plan_shortening", false);
+    if (m.json_.contains("external_planners"))
+      for (std::size_t i = 0; i < m.json_["external_planners"].size(); ++i)
+        p.external_planners.push_back(ExternalPlanner::from_json(
+            m.json_["external_planners"][i], path.string(), "external_planners[" + std::to_string(i) + "]"));
     if (!m.json_.contains("resumes")) m.json_["resumes"] = nlohmann::ordered_json::array();
   } catch (const nlohmann::ordered_json::exception& e) {
     throw InputError(path.string(), "", std::string("malformed manifest: ") + e.what());

@@ -12,6 +12,7 @@
 //    "resumes": []}
 #pragma once
 
+#include "benchmark/external_planner.hpp"
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/run_list.hpp"
 
@@ -40,6 +41,9 @@ struct ProtocolConfig {
   /// turns it off). A manifest written before the shortening existed says nothing: its runs were
   /// not shortened, and a resume goes on without.
   bool plan_shortening = true;
+  /// The definitions of the external planners among `planners` (external_planner.hpp); in the
+  /// manifest as "external_planners" (absent when there is none).
+  std::vector<ExternalPlanner> external_planners;
 
   std::vector<std::string> task_names() const;
   std::vector<RunSpec> run_list() const;

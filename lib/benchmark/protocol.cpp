@@ -127,6 +127,8 @@ ProtocolOutcome run_session(const fs::path& run_dir, Manifest& manifest,
   runner_options.jobs = options.jobs;
   runner_options.timeout_s = config.timeout_s;
   runner_options.plan_shortening = config.plan_shortening;
+  for (const auto& planner : config.external_planners)
+    runner_options.external_planners.emplace(planner.name, planner);
   ProtocolRunner runner(runner_options, std::move(tasks));
 
   ProtocolOutcome outcome;

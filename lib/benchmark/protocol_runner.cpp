@@ -64,6 +64,7 @@ struct ActiveRun {
   std::optional<Clock::time_point> terminated;  ///< when SIGTERM was sent
   bool cut_off = false;                         ///< terminated because of the timeout
   bool killed = false;                          ///< SIGKILL sent: only its SIGCHLD is awaited
+  bool external = false;                        ///< an external planner's run
 };
 
 }  // namespace
@@ -102,10 +103,20 @@ RunnerSummary ProtocolRunner::run(const std::vector<RunSpec>& pending, RunsCsvWr
     // A leftover of an interrupted earlier attempt must not be mistaken for this run's output.
     std::error_code ignored;
     for (const auto& f : {files.plan, files.report, files.log}) std::filesystem::remove(f, ignored);
-    const auto argv = run_command(options_, run, task, files);
+    const auto external = options_.external_planners.find(run.planner);
+    const bool is_external = external != options_.external_planners.end();
+    SpawnExtras extras;
+    if (is_external) {
+      extras.working_dir = external->second.working_dir;
+      for (const auto& [key, value] : external->second.environment) extras.environment.push_back(key + "=" + value);
+      extras.max_file_bytes = ExternalPlannerParameters{}.max_file_bytes;
+    }
+    const auto argv = is_external ? external_command(external->second, task.scene_file, run.seed,
+                                                     options_.timeout_s, files.plan)
+                                  : run_command(options_, run, task, files);
     const auto start = Clock::now();
-    active.push_back({run, files, ChildProcess::spawn(argv, files.log, signals.child_mask()), start,
-                      std::nullopt, false, false});
+    active.push_back({run, files, ChildProcess::spawn(argv, files.log, signals.child_mask(), extras),
+                      start, std::nullopt, false, false, is_external});
   };
   const auto terminate = [](ActiveRun& a, Clock::time_point now) {
     a.process.signal_group(SIGTERM);
@@ -126,9 +137,10 @@ RunnerSummary ProtocolRunner::run(const std::vector<RunSpec>& pending, RunsCsvWr
         ++it;
         continue;
       }
+      it->process.signal_group(SIGKILL);  // whatever the run left running
       if (!summary.interrupted) {
         const EndedRun ended{*exit, it->cut_off, Seconds(Clock::now() - it->start).count(),
-                             options_.timeout_s};
+                             options_.timeout_s, it->external};
         const RunRecord record = judge_run(it->run, tasks_.at(it->run.task), it->files, ended);
         sink.write(record);
         ++summary.recorded;

@@ -10,8 +10,12 @@
 // Interruption: SIGINT, SIGTERM or SIGHUP stop the protocol. The runs in flight are stopped the
 // same way (SIGTERM, then SIGKILL after the grace) and are NOT recorded, so a resume runs them
 // again; every row already written stays.
+//
+// Leftovers: once a run's process is reaped, its process group gets SIGKILL, so nothing it
+// started (an external planner's helper, a grandchild ignoring SIGTERM) outlives the run.
 #pragma once
 
+#include "benchmark/external_planner.hpp"
 #include "benchmark/progress.hpp"
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/run_judgement.hpp"
@@ -33,6 +37,9 @@ struct RunnerOptions {
   double kill_grace_s = ProtocolParameters{}.kill_grace_s;
   double progress_refresh_s = ProtocolParameters{}.progress_refresh_s;
   bool plan_shortening = true;  ///< false: each run gets --no-shortening
+  /// The external planners by name: their runs execute their command (external_command)
+  /// instead of the single-run command.
+  std::map<std::string, ExternalPlanner> external_planners;
 };
 
 /// The command line of one run: the single-run command of segman_bench, plus the files through

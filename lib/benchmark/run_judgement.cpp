@@ -38,6 +38,31 @@ std::string with_log(std::string reason, const fs::path& log) {
   return reason;
 }
 
+/// Rule 6 (and an external planner's exit 0): the runner's own validation of the plan file.
+void judge_plan_file(const TaskInfo& task, const RunFiles& files, RunRecord& record) {
+  try {
+    const Plan plan = load_plan(files.plan);
+    const PlanVerdict verdict = judge_claimed_plan(task.scene, plan);
+    record.pnp = verdict.pnp;
+    record.status = verdict.status;
+    if (verdict.status != RunStatus::Solved) {
+      record.reason = "runner's re-validation: " + verdict.reason;
+    } else {
+      record.reason.clear();
+      // Measured on the plan the runner checked, like its PnP count.
+      const PlanMeasures measures = measure_plan(task.scene, plan);
+      record.agent_path_m = measures.lengths.agent_m;
+      record.object_path_m = measures.lengths.object_m;
+      record.obstacle_path_m = measures.lengths.obstacle_m;
+      record.agent_path_bound_m = measures.agent_bound_m;
+      record.agent_path_ratio = measures.agent_ratio;
+    }
+  } catch (const InputError& e) {
+    record.status = RunStatus::Invalid;
+    record.reason = std::string("runner's re-validation: unreadable plan: ") + e.what();
+  }
+}
+
 }  // namespace
 
 RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& files,
@@ -59,6 +84,22 @@ RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& fi
   if (ended.exit.signaled) {
     record.status = RunStatus::Crashed;
     record.reason = with_log("killed by " + describe_signal(ended.exit.signal), files.log);
+    return record;
+  }
+  if (ended.external) {
+    if (ended.exit.exit_code == 1) {
+      record.status = RunStatus::Failed;
+      record.reason = last_log_line(files.log);
+      if (record.reason.empty()) record.reason = "not solved (exit code 1, no reason printed)";
+    } else if (ended.exit.exit_code != 0) {
+      record.status = RunStatus::Crashed;
+      record.reason = with_log(fmt::format("exit code {}", ended.exit.exit_code), files.log);
+    } else if (!fs::is_regular_file(files.plan)) {
+      record.status = RunStatus::Invalid;
+      record.reason = "exit code 0 (a plan) but no plan file written";
+    } else {
+      judge_plan_file(task, files, record);
+    }
     return record;
   }
   if (ended.exit.exit_code != 0 && ended.exit.exit_code != 1) {
@@ -84,26 +125,7 @@ RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& fi
   if (report.status != RunStatus::Solved) return record;
 
   // The child says solved: check it independently on the plan file it wrote.
-  try {
-    const Plan plan = load_plan(files.plan);
-    const PlanVerdict verdict = judge_claimed_plan(task.scene, plan);
-    record.pnp = verdict.pnp;
-    record.status = verdict.status;
-    if (verdict.status != RunStatus::Solved) {
-      record.reason = "runner's re-validation: " + verdict.reason;
-    } else {
-      // Measured on the plan the runner checked, like its PnP count.
-      const PlanMeasures measures = measure_plan(task.scene, plan);
-      record.agent_path_m = measures.lengths.agent_m;
-      record.object_path_m = measures.lengths.object_m;
-      record.obstacle_path_m = measures.lengths.obstacle_m;
-      record.agent_path_bound_m = measures.agent_bound_m;
-      record.agent_path_ratio = measures.agent_ratio;
-    }
-  } catch (const InputError& e) {
-    record.status = RunStatus::Invalid;
-    record.reason = std::string("runner's re-validation: unreadable plan: ") + e.what();
-  }
+  judge_plan_file(task, files, record);
   return record;
 }
 

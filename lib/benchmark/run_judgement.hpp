@@ -9,6 +9,13 @@
 //   5. the report says invalid                            -> invalid
 //   6. the report says solved: the runner loads the plan file and validates it itself; only if
 //      that passes is the row solved, otherwise invalid.
+// An external planner's run (external_planner.hpp) has no report; rules 3-6 become:
+//   3. exit code 1                                        -> failed, the last line it printed
+//                                                            as the reason
+//   4. any other exit code but 0                          -> crashed
+//   5. exit code 0: it claims a plan; the runner loads and validates the plan file (a missing,
+//      unreadable or oversized file is invalid), solved only if that passes.
+// Its time_s is the runner's wall time (it reports no planning time).
 #pragma once
 
 #include "benchmark/child_process.hpp"
@@ -44,6 +51,7 @@ struct EndedRun {
   bool cut_off = false;  ///< the runner stopped it at the timeout
   double wall_s = 0.0;   ///< runner's clock, process start to reap
   double timeout_s = 0.0;
+  bool external = false;  ///< an external planner's run: no run report (rules above)
 };
 
 RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& files,
