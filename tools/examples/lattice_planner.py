@@ -11,7 +11,7 @@ of the four sides of the goal object (the agent disc touching it), searches a sq
 A* for the agent alone (start -> grasp) and for the agent with the object at the grasp offset
 (grasp -> the pose that puts the object's centre on the goal centre), and writes the two paths.
 Every other body stays where it is, so a task that needs an obstacle moved, a rotation or a
-re-grasp fails, honestly: "no carry path". With several goal objects it moves the first only, and
+re-grasp fails, honestly, saying how many grasps did not fit at the goal or found no path. With several goal objects it moves the first only, and
 says so. The seed is unused: the search is deterministic.
 
 Collision rules, exact for the scene's axis-aligned rounded boxes and the disc agent: every lattice
@@ -227,15 +227,17 @@ def plan(scene, deadline):
     if several:
         raise Fail("several goal objects: this example carries one")
     world = World(scene, obj)
-    tried = 0
+    tried, blocked_goal, no_carry, no_transit = 0, 0, 0, 0
     for grasp in grasps(world):
         tried += 1
         offset = (world.object_origin[0] - grasp[0], world.object_origin[1] - grasp[1])
         end = (goal[0] - offset[0], goal[1] - offset[1])
         if world.carry_clearance(end, offset) < EDGE_CLEARANCE:
+            blocked_goal += 1
             continue
         carry = lattice_search(end, grasp, end, lambda p: world.carry_clearance(p, offset), deadline)
         if carry is None:
+            no_carry += 1
             continue
         # The last edge ends touching the object: it may come as close as touching, no closer.
         transit = lattice_search(
@@ -243,10 +245,13 @@ def plan(scene, deadline):
             deadline, lambda p: min(world.agent_clearance(p, with_object=False) - EDGE_CLEARANCE,
                                     world.object_distance(p) + TOUCH_SLACK))
         if transit is None:
+            no_transit += 1
             continue
         return [{"kind": "transit", "agent_path": transit},
                 {"kind": "transfer", "object": obj, "offset": list(offset), "agent_path": carry}]
-    raise Fail(f"no carry path without moving an obstacle from any of {tried} side grasps")
+    raise Fail(f"no plan with one straight carry and no obstacle moved: of {tried} side grasps, "
+               f"{blocked_goal} do not fit at the goal, {no_carry} have no carry path, "
+               f"{no_transit} no transit path")
 
 
 def main():
