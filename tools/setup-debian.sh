@@ -21,6 +21,9 @@ packages=(
   # OMPL's ompl_benchmark_statistics turns the runs' OMPL logs into a benchmark database; the
   # tests read that database with sqlite3.
   ompl-demos sqlite3
+  # The JSON Schemas of docs/schema/ are checked against every committed scene and plan with a real
+  # validator (tools/check-json-schema.py; the tests print SKIPPED without it).
+  python3-jsonschema
 )
 case "${1:-}" in
   "") ;;
