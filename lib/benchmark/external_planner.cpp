@@ -40,6 +40,7 @@ void check_planner_name(const std::string& name, const std::string& where, const
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
       throw bad("may hold only letters, digits, '_', '-' and '.' (it names the run's files)");
   if (name.front() == '.' || name.front() == '-') throw bad("may not start with '.' or '-'");
+  if (name == "all") throw bad("is reserved (--planner all)");
 }
 
 nlohmann::ordered_json ExternalPlanner::to_json() const {

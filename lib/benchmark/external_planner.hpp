@@ -64,7 +64,7 @@ ExternalPlanner parse_exec_planner(const std::string& text);
 std::vector<ExternalPlanner> load_planners_file(const std::filesystem::path& file);
 
 /// Checks a planner name: 1 to max_name_length characters of [A-Za-z0-9_.-], not starting with
-/// '.' or '-'. InputError(where, field, ...) otherwise.
+/// '.' or '-', and not `all`. InputError(where, field, ...) otherwise.
 void check_planner_name(const std::string& name, const std::string& where, const std::string& field);
 
 /// The argv of one run (absolute paths, so the working folder does not matter).

@@ -93,7 +93,14 @@ RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& fi
       if (record.reason.empty()) record.reason = "not solved (exit code 1, no reason printed)";
     } else if (ended.exit.exit_code != 0) {
       record.status = RunStatus::Crashed;
-      record.reason = with_log(fmt::format("exit code {}", ended.exit.exit_code), files.log);
+      // The shell reports a command killed by signal N as exit code 128 + N.
+      const int signal = ended.exit.exit_code - 128;
+      const std::string code =
+          signal > 0 && signal < NSIG
+              ? fmt::format("exit code {} (a shell's code for a process killed by {})",
+                            ended.exit.exit_code, describe_signal(signal))
+              : fmt::format("exit code {}", ended.exit.exit_code);
+      record.reason = with_log(code, files.log);
     } else if (!fs::is_regular_file(files.plan)) {
       record.status = RunStatus::Invalid;
       record.reason = "exit code 0 (a plan) but no plan file written";

@@ -121,7 +121,7 @@ TEST_CASE("external planner: hostile planners each get a status and a one-line r
   CHECK(rows["hang"].status == RunStatus::Timeout);
   CHECK(rows["crash"].status == RunStatus::Crashed);
   // Killed by SIGSEGV, seen as the signal or as the shell's exit code 128 + 11.
-  CHECK_THAT(rows["crash"].reason, Catch::Contains("SIGSEGV") || Catch::Contains("exit code 139"));
+  CHECK_THAT(rows["crash"].reason, Catch::Contains("SIGSEGV"));
   CHECK_THAT(read_text(out / "logs" / (rows["crash"].run.stem() + ".log")), Catch::Contains("about to crash"));
   CHECK(rows["garbage"].status == RunStatus::Invalid);
   CHECK_THAT(rows["garbage"].reason, Catch::Contains("unreadable plan"));
@@ -190,6 +190,7 @@ TEST_CASE("external planner: bad definitions are one-line errors, exit code 2", 
   };
   expect_error({"--tasks", "corner", "--planner", "exec:a/b=true"}, "may hold only letters");
   expect_error({"--tasks", "corner", "--planner", "exec:x"}, "is not exec:NAME=COMMAND");
+  expect_error({"--tasks", "corner", "--planner", "exec:all=true"}, "is reserved");
   expect_error({"--tasks", "corner", "--planner", "exec:segman=true"}, "has the name of a built-in planner");
   expect_error({"--scene", "corner", "--planner", "exec:x=true"}, "runs in the protocol");
   write_json(tmp / "typo.json", {{"planners", {{{"name", "x"}, {"comand", "true"}}}}});
