@@ -116,10 +116,15 @@ TEST_CASE("json schema: every scene the reader accepts is valid, structural faul
 }
 
 TEST_CASE("json schema: every plan the reader accepts is valid, a malformed one is not", "[benchmark][schema]") {
+  // Beyond the schema: the reader's bounds on nesting depth, segment count and path length (and
+  // the 100,001 segments would take the Python validator half a minute).
+  const std::set<std::string> beyond_schema{"plan-segments-100001", "plan-path-too-long", "plan-depth-33"};
   std::vector<std::string> plans, refused;
   for (const auto& f : json_files({"tests/data"})) {
     if (accepted(f, [](const std::string& p) { return segman::load_plan(p); })) plans.push_back(f);
-    else if (fs::path(f).filename().string().rfind("plan-", 0) == 0) refused.push_back(f);
+    else if (fs::path(f).filename().string().rfind("plan-", 0) == 0 &&
+             !beyond_schema.count(fs::path(f).stem().string()))
+      refused.push_back(f);
   }
   REQUIRE(plans.size() >= 20);
   std::vector<std::string> all = plans;
@@ -136,10 +141,8 @@ TEST_CASE("json schema: every plan the reader accepts is valid, a malformed one 
     CHECK(verdicts.at(f) == "ok " + f);
   }
   for (const auto& f : refused) {
-    INFO(f << ": " << verdicts.at(f));
-    // Beyond the schema: the reader's bounds on nesting depth, segment count and path length.
-    const std::string stem = fs::path(f).stem().string();
-    if (stem == "plan-segments-100001" || stem == "plan-path-too-long" || stem == "plan-depth-33") continue;
+    INFO(f);
+    REQUIRE(verdicts.count(f));
     CHECK(verdicts.at(f).rfind("ok ", 0) != 0);
   }
 }
