@@ -383,9 +383,9 @@ class PlanReplay {
 
     const Body& body = scene_.bodies[carried];
     for (const NamedBox& part : body.parts) {
-      const RoundedBox box = part_at(part, position);
-      const Vec2 half = box.size / 2;
-      const double out = arena_overshoot(scene_, box.center - half, box.center + half);
+      // The exact extents of the (possibly turned) part: the arena is an axis-aligned box.
+      const Bounds bounds = shape_bounds(part_at(part, position));
+      const double out = arena_overshoot(scene_, bounds.lower, bounds.upper);
       if (out > tol_.penetration)
         return violation(at, violation_kind::kOutOfArena, body.name, out,
                          "carried body " + quote(body.name) + " leaves the arena by " +

@@ -174,6 +174,7 @@ Frame read_frame(const Definition& def, const std::map<std::string, int>& index_
   if (shape) frame.shape = word_value(*shape, def.file, field);
   if (const Node* joint = find_node(a, "joint")) frame.joint = word_value(*joint, def.file, field);
   if (const Node* size = find_node(a, "size")) frame.size = size_value(*size, def.file, field);
+  if (const Node* core = find_node(a, "core")) frame.core = size_value(*core, def.file, field);
   if (const Node* contact = find_node(a, "contact"))
     frame.contact = contact_value(*contact, def.file, field);
   if (const Node* q = find_node(a, "Q"))

@@ -41,6 +41,7 @@ struct Frame {
   int parent = -1;                 ///< index in FrameTree::frames(), -1 for a root
   std::string shape;               ///< e.g. "ssBox"; empty when the frame has no shape
   std::vector<double> size;        ///< as written (rai's layout depends on the shape)
+  std::vector<double> core;        ///< `core` of an ssCvx: its points, x y z each
   bool contact = false;            ///< rai `contact` non-zero: the shape collides
   std::string joint;               ///< e.g. "rigid", "transXY"; empty when none
   std::optional<Pose> relative;    ///< `Q`

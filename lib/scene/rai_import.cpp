@@ -17,14 +17,15 @@ using rai::Frame;
 using rai::FrameTree;
 using rai::Pose;
 
-enum class ShapeKind { kNone, kBox, kDisc, kUnsupported };
+enum class RaiShape { kNone, kBox, kDisc, kPolygon, kUnsupported };
 
 /// What a rai shape type is from above. Cameras and markers are drawing aids, never geometry.
-ShapeKind shape_kind(const std::string& shape) {
-  if (shape.empty() || shape == "camera" || shape == "marker") return ShapeKind::kNone;
-  if (shape == "ssBox" || shape == "box") return ShapeKind::kBox;
-  if (shape == "ssCylinder" || shape == "cylinder") return ShapeKind::kDisc;
-  return ShapeKind::kUnsupported;
+RaiShape shape_kind(const std::string& shape) {
+  if (shape.empty() || shape == "camera" || shape == "marker") return RaiShape::kNone;
+  if (shape == "ssBox" || shape == "box") return RaiShape::kBox;
+  if (shape == "ssCylinder" || shape == "cylinder") return RaiShape::kDisc;
+  if (shape == "ssCvx") return RaiShape::kPolygon;
+  return RaiShape::kUnsupported;
 }
 
 std::string number_text(double x) {
@@ -180,10 +181,10 @@ class SceneBuilder {
   bool is_collision_shape(int index) const {
     const Frame& f = tree_.frames()[index];
     if (!f.contact) return false;
-    const ShapeKind kind = shape_kind(f.shape);
-    if (kind == ShapeKind::kUnsupported)
-      fail(index, "shape " + quote(f.shape) + " is not supported (ssBox, box, ssCylinder, cylinder)");
-    return kind != ShapeKind::kNone;
+    const RaiShape kind = shape_kind(f.shape);
+    if (kind == RaiShape::kUnsupported)
+      fail(index, "shape " + quote(f.shape) + " is not supported (ssBox, box, ssCylinder, cylinder, ssCvx)");
+    return kind != RaiShape::kNone;
   }
 
   /// Rotation angle about z of a world rotation, rejecting any tilt of the z axis.
@@ -194,16 +195,19 @@ class SceneBuilder {
     return std::atan2(R(1, 0), R(0, 0));
   }
 
-  /// Whether a box's extents swap: the rotation about z must be a multiple of 90 degrees.
-  bool quarter_turns_swap(int index, const Eigen::Matrix3d& R) const {
+  /// A box's turn about z: a multiple of 90 degrees (within SceneLimits::rotation_tolerance) is
+  /// applied by swapping extents, so that an axis-aligned file stays an axis-aligned scene
+  /// (`swap`, angle 0); any other turn is kept as the box's angle.
+  struct BoxTurn {
+    bool swap = false;
+    double angle = 0.0;
+  };
+  BoxTurn box_turn(int index, const Eigen::Matrix3d& R) const {
     const double angle = planar_angle(index, R);
     const double quarter = std::numbers::pi / 2;
     const double turns = std::round(angle / quarter);
-    if (std::abs(angle - turns * quarter) > limits_.rotation_tolerance)
-      fail(index, "is rotated by " + number_text(angle * 180.0 / std::numbers::pi) +
-                      " degrees about z; the 2D world has no rotation, only multiples of 90 "
-                      "degrees can be represented (by swapping extents)");
-    return static_cast<long long>(std::abs(turns)) % 2 == 1;
+    if (std::abs(angle - turns * quarter) > limits_.rotation_tolerance) return BoxTurn{false, angle};
+    return BoxTurn{static_cast<long long>(std::abs(turns)) % 2 == 1, 0.0};
   }
 
   void need_size(int index, std::size_t n, const char* layout) const {
@@ -218,13 +222,11 @@ class SceneBuilder {
   RoundedBox footprint(int index, const Eigen::Matrix3d& R) const {
     const Frame& f = tree_.frames()[index];
     RoundedBox box;
-    if (shape_kind(f.shape) == ShapeKind::kDisc) {
+    if (shape_kind(f.shape) == RaiShape::kDisc) {
       planar_angle(index, R);
-      const double r = disc_radius(index);
-      box.size = Vec2(2 * r, 2 * r);
-      box.corner_radius = r;
-      return box;
+      return make_disc(Vec2::Zero(), disc_radius(index));
     }
+    if (shape_kind(f.shape) == RaiShape::kPolygon) return convex_footprint(index, R);
     if (f.shape == "ssBox") {
       need_size(index, 4, "[sx sy sz r]");
       box.corner_radius = f.size[3];
@@ -232,8 +234,35 @@ class SceneBuilder {
       need_size(index, 3, "[sx sy sz]");
     }
     box.size = Vec2(f.size[0], f.size[1]);
-    if (quarter_turns_swap(index, R)) box.size = Vec2(box.size.y(), box.size.x());
+    const BoxTurn turn = box_turn(index, R);
+    if (turn.swap) box.size = Vec2(box.size.y(), box.size.x());
+    box.angle = turn.angle;
     return box;
+  }
+
+  /// An ssCvx seen from above: the x, y of its `core` points (a prism's two layers give each
+  /// point twice: the first is kept), in the order written, counter-clockwise (a clockwise list is
+  /// reversed); `size` [r] its skin radius. Convexity is then validate_scene's rule.
+  RoundedBox convex_footprint(int index, const Eigen::Matrix3d& R) const {
+    const Frame& f = tree_.frames()[index];
+    if (f.core.empty() || f.core.size() % 3 != 0)
+      fail(index, "ssCvx needs core: [x y z ...] (3 numbers per point), got " + std::to_string(f.core.size()) +
+                      " numbers");
+    std::vector<Vec2> points;
+    for (std::size_t k = 0; k + 2 < f.core.size(); k += 3) {
+      const Vec2 p(f.core[k], f.core[k + 1]);
+      if (points.size() > limits_.max_polygon_vertices) break;  // validate_scene names the cap
+      if (std::find(points.begin(), points.end(), p) == points.end()) points.push_back(p);
+    }
+    double twice_area = 0.0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Vec2& a = points[k];
+      const Vec2& b = points[(k + 1) % points.size()];
+      twice_area += a.x() * b.y() - a.y() * b.x();
+    }
+    if (twice_area < 0.0) std::reverse(points.begin(), points.end());
+    return RoundedBox{Vec2::Zero(), Vec2::Zero(), f.size.empty() ? 0.0 : f.size.back(), planar_angle(index, R),
+                      segman::ShapeKind::Polygon, std::move(points)};
   }
 
   double disc_radius(int index) const {
@@ -246,7 +275,7 @@ class SceneBuilder {
   /// The floor and the goal are rectangles in the Scene: a disc there would silently change.
   void require_box(int index, const char* role) const {
     const Frame& f = tree_.frames()[index];
-    if (shape_kind(f.shape) != ShapeKind::kBox)
+    if (shape_kind(f.shape) != RaiShape::kBox)
       fail(index, std::string("the ") + role + " must be an ssBox or box, has shape " +
                       quote(f.shape));
   }
@@ -254,14 +283,17 @@ class SceneBuilder {
   void read_arena(Scene& scene) const {
     require_box(floor_, "floor");
     const Pose pose = tree_.world_pose(floor_);
-    const RoundedBox box = footprint(floor_, pose.linear());
-    scene.arena_min = pose.translation().head<2>() - box.size / 2;
-    scene.arena_max = pose.translation().head<2>() + box.size / 2;
+    RoundedBox box = footprint(floor_, pose.linear());
+    box.center = pose.translation().head<2>();
+    // A turned floor (a turned `world`): the arena is the sampling region, its bounding box.
+    const Bounds bounds = shape_bounds(box);
+    scene.arena_min = bounds.lower;
+    scene.arena_max = bounds.upper;
   }
 
   void read_agent(Scene& scene) const {
     const Frame& f = tree_.frames()[agent_];
-    if (shape_kind(f.shape) != ShapeKind::kDisc)
+    if (shape_kind(f.shape) != RaiShape::kDisc)
       fail(agent_, "the agent must be an ssCylinder or cylinder, has shape " + quote(f.shape));
     planar_angle(agent_, tree_.world_pose(agent_).linear());
     scene.agent.name = f.name;
@@ -279,7 +311,7 @@ class SceneBuilder {
     require_box(frame, "goal");
     const Pose pose = tree_.world_pose(frame);
     const RoundedBox box = footprint(frame, pose.linear());
-    return Goal{tree_.frames()[frame].name, pose.translation().head<2>(), box.size};
+    return Goal{tree_.frames()[frame].name, pose.translation().head<2>(), box.size, box.angle};
   }
 
   NamedBox world_box(int index) const {

@@ -21,14 +21,16 @@
 // `goal` frame of the same trailing number (obj1 with goal1, ...), make a multi-object scene whose
 // first goal object is the first such frame in the file.
 // Shapes: ssBox size [sx sy sz r] -> extents sx, sy and corner radius r; box [sx sy sz] -> r = 0;
-// a cylinder used as a wall or body part becomes the rounded box of size 2r x 2r and corner
-// radius r, which is exactly a disc. Heights (z) are ignored. Frames without a shape, camera and
+// a cylinder used as a wall or body part becomes a disc (shape "disc", scene format 4). Heights (z) are ignored. Frames without a shape, camera and
 // marker frames, and non-contact shapes (goal_visible, goalLarge, ...) are not geometry.
 //
-// Rotations: the 2D world has no orientation. A shape whose world rotation tilts its z axis is
-// rejected; a box rotated about z is accepted only by an exact multiple of 90 degrees (within
-// SceneLimits::rotation_tolerance), applied by swapping its x and y extents; a disc may have any
-// rotation about z. Anything else the importer cannot represent (unsupported shape, a joint other
+// Rotations: a shape may have any rotation about z however the file writes it (Q or X, a
+// quaternion, d(...) or t(...), through any chain of parents, a turned `world` included). A shape
+// whose world rotation tilts its z axis is rejected. A box turned by a multiple of 90 degrees
+// (within SceneLimits::rotation_tolerance) gets its x and y extents swapped and stays
+// axis-aligned; any other turn becomes its `angle` (scene format 4). A disc may have any rotation
+// about z. A turned floor gives the arena its bounding box. Anything else the importer cannot
+// represent (unsupported shape, a joint other
 // than rigid on a contact shape, unknown agent/object/goal/obstacle frame) is an InputError naming
 // the file and the frame. The result then passes validate_scene() (scene_validation.hpp); initial
 // overlaps are left to world/scene_check.hpp. Size caps (SceneLimits): at most max_rai_frames

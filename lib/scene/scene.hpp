@@ -1,7 +1,8 @@
 // The task description: a 2D world seen from above (docs/design.md, "The problem").
 //
-// Everything is in metres, world frame, axis-aligned (none of the 15 tasks rotates a body).
-// This is plain data; loading/saving lives in scene_json.hpp, the rai importer in rai_import.hpp.
+// Everything is in metres, world frame. A shape may be turned about z by its `angle` (scene format
+// 4, docs/planar-geometry.md); nothing rotates while a plan runs: a carried body keeps the angle
+// it starts with. This is plain data; loading/saving lives in scene_json.hpp, the rai importer in rai_import.hpp.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,24 +12,74 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace segman {
 
 using Vec2 = Eigen::Vector2d;
 
-/// An axis-aligned rectangle with rounded corners (rai `ssBox` seen from above): the Minkowski
-/// sum of a rectangle of extents `size - 2r` with a disc of radius r = `corner_radius`.
-struct RoundedBox {
-  Vec2 center = Vec2::Zero();  ///< world position (walls) or offset from the body origin (parts)
-  Vec2 size = Vec2::Zero();    ///< full extents along x and y, corners included
-  double corner_radius = 0.0;  ///< 0 <= r <= min(size)/2
+/// The three forms a wall or a body part can take.
+enum class ShapeKind {
+  Box,      ///< a rectangle with rounded corners (rai `ssBox` seen from above)
+  Disc,     ///< a disc (rai `cylinder`/`ssCylinder` standing upright)
+  Polygon,  ///< a convex polygon with an optional skin (rai `ssCvx` seen from above)
 };
+
+/// The footprint of a wall or a body part; named for its commonest form, the rounded box (every
+/// scene of format 1 to 3 has only those). In every form the shape is a convex core grown by a
+/// disc of radius `corner_radius` (Minkowski sum), then turned by `angle` about `center`:
+///   - Box: the core is a rectangle of extents `size - 2r` centred at `center`;
+///   - Disc: size = (2r, 2r) and corner_radius = r, i.e. exactly a box whose core is a point, so
+///     code that handles rounded boxes handles discs exactly (the angle of a disc is kept for
+///     export but changes nothing);
+///   - Polygon: the core is `vertices` (counter-clockwise, in the part's frame: relative to
+///     `center`, before the turn), `corner_radius` the skin radius; `size` is unused (zero).
+struct RoundedBox {
+  RoundedBox() = default;
+  RoundedBox(const Vec2& center_, const Vec2& size_, double corner_radius_, double angle_ = 0.0,
+             ShapeKind kind_ = ShapeKind::Box, std::vector<Vec2> vertices_ = {})
+      : center(center_), size(size_), corner_radius(corner_radius_), angle(angle_), kind(kind_),
+        vertices(std::move(vertices_)) {}
+
+  Vec2 center = Vec2::Zero();  ///< world position (walls) or offset from the body origin (parts)
+  Vec2 size = Vec2::Zero();    ///< Box/Disc: full extents in the shape's own frame, corners included
+  double corner_radius = 0.0;  ///< Box: 0 <= r <= min(size)/2; Disc: its radius; Polygon: skin radius
+  double angle = 0.0;          ///< radians about z, counter-clockwise
+  ShapeKind kind = ShapeKind::Box;
+  std::vector<Vec2> vertices;  ///< Polygon only: the core's vertices, counter-clockwise
+
+  bool operator==(const RoundedBox&) const = default;
+};
+
+/// A disc of `radius` at `center`, in the RoundedBox form described there.
+inline RoundedBox make_disc(const Vec2& center, double radius) {
+  return RoundedBox{center, Vec2::Constant(2 * radius), radius, 0.0, ShapeKind::Disc, {}};
+}
+
+/// Whether `shape` is a rounded box whose sides are parallel to the axes (a disc counts, at any
+/// angle): the only form scene formats 1 to 3 have, and the one every axis-aligned code path
+/// handles as it always did.
+bool is_axis_aligned(const RoundedBox& shape);
+
+/// The core polygon of `shape` in the world (or body) frame: its vertices turned by `angle` and
+/// placed at `center`, counter-clockwise; a box gives its 4 core corners, a disc its centre. The
+/// shape is this polygon grown by corner_radius.
+std::vector<Vec2> core_vertices(const RoundedBox& shape);
+
+/// The smallest axis-aligned rectangle holding `shape` (skin included): exact extents, e.g. for
+/// the arena containment test.
+struct Bounds {
+  Vec2 lower = Vec2::Zero();
+  Vec2 upper = Vec2::Zero();
+};
+Bounds shape_bounds(const RoundedBox& shape);
 
 /// A named box: a static wall/block, or one part of a movable body.
 struct NamedBox {
   std::string name;
   RoundedBox box;
+  bool operator==(const NamedBox&) const = default;
 };
 
 /// A movable rigid body: the goal object or an obstacle. Compound bodies (Lock's `obj1` with its
@@ -49,10 +100,25 @@ struct Agent {
 /// The goal region: solved when the goal object's centre is at `center` (within the validator's
 /// tolerance, see plan/validator.hpp).
 struct Goal {
+  Goal() = default;
+  Goal(std::string name_, const Vec2& center_, const Vec2& size_, double angle_ = 0.0)
+      : name(std::move(name_)), center(center_), size(size_), angle(angle_) {}
+
   std::string name = "goal";
   Vec2 center = Vec2::Zero();
   Vec2 size = Vec2(0.2, 0.2);
+  double angle = 0.0;  ///< radians about z: the region may be a turned box (format 4)
 };
+
+/// The goal region as a (sharp, possibly turned) box.
+inline RoundedBox goal_region(const Goal& goal) {
+  return RoundedBox{goal.center, goal.size, 0.0, goal.angle, ShapeKind::Box, {}};
+}
+
+/// Whether the interiors of two sharp boxes (corner radius ignored) overlap: touching is no
+/// overlap. Exactly the old axis-aligned test when both are at angle 0, else the separating axis
+/// test on their corners.
+bool regions_overlap(const RoundedBox& a, const RoundedBox& b);
 
 /// A goal object and the goal region it must end in. A multi-object scene has several, each
 /// object with its own goal.
@@ -85,9 +151,10 @@ struct GeneratorRecord {
 /// that happen to be movable in the reference scene.
 struct Scene {
   /// Newest version of the JSON scene format (scene_json.hpp). Version 2 adds the optional
-  /// `generator` record, version 3 the list `goal_objects` in place of `goal_object` and `goal`;
-  /// a scene is written in the lowest version that holds it.
-  static constexpr int kFormatVersion = 3;
+  /// `generator` record, version 3 the list `goal_objects` in place of `goal_object` and `goal`,
+  /// version 4 shape angles, discs and convex polygons; a scene is written in the lowest version
+  /// that holds it.
+  static constexpr int kFormatVersion = 4;
 
   // Task metadata.
   std::string task;        ///< file name, e.g. "maze-easy"
@@ -126,7 +193,9 @@ struct Scene {
 
 /// The world-frame footprint of a body part when the body origin is at `body_position`.
 inline RoundedBox part_at(const NamedBox& part, const Vec2& body_position) {
-  return RoundedBox{body_position + part.box.center, part.box.size, part.box.corner_radius};
+  RoundedBox box = part.box;
+  box.center += body_position;
+  return box;
 }
 
 }  // namespace segman

@@ -94,14 +94,44 @@ class ObjectReader {
   std::set<std::string> seen_;
 };
 
+/// A wall or a body part. Formats 1 to 3 know only the rounded box; format 4 adds `angle` and
+/// `shape` ("box", the default, "disc" or "polygon").
 NamedBox read_box(const json& j, const std::string& path, const std::string& file,
-                  const char* center_key) {
+                  const char* center_key, int version) {
   ObjectReader r(j, path, file);
   NamedBox box;
   box.name = r.string("name");
   box.box.center = r.vec2(center_key);
-  box.box.size = r.vec2("size");
-  box.box.corner_radius = r.number("corner_radius");
+  std::string shape = "box";
+  if (version >= 4) {
+    if (j.contains("angle")) box.box.angle = r.number("angle");
+    if (j.contains("shape")) shape = r.string("shape");
+  }
+  if (shape == "box") {
+    box.box.size = r.vec2("size");
+    box.box.corner_radius = r.number("corner_radius");
+  } else if (shape == "disc") {
+    box.box = make_disc(box.box.center, r.number("radius"));
+    if (j.contains("angle")) box.box.angle = r.number("angle");
+  } else if (shape == "polygon") {
+    box.box.kind = ShapeKind::Polygon;
+    const json& vertices = r.array("vertices");
+    // The cap before any work per vertex (the rules of scene_validation.hpp check it too).
+    const std::size_t cap = SceneLimits{}.max_polygon_vertices;
+    if (vertices.size() > cap)
+      throw InputError(file, r.field("vertices"),
+                       std::to_string(vertices.size()) + " vertices, more than the " + std::to_string(cap) +
+                           " a polygon may have (SceneLimits::max_polygon_vertices)");
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      const std::string where = indexed(r.field("vertices"), k);
+      const json& v = vertices[k];
+      if (!v.is_array() || v.size() != 2) throw InputError(file, where, "expected [x, y]");
+      box.box.vertices.emplace_back(r.as_number(v[0], indexed(where, 0)), r.as_number(v[1], indexed(where, 1)));
+    }
+    if (j.contains("skin_radius")) box.box.corner_radius = r.number("skin_radius");
+  } else {
+    throw InputError(file, r.field("shape"), "must be \"box\", \"disc\" or \"polygon\", got " + quote(shape));
+  }
   r.finish();
   return box;
 }
@@ -170,20 +200,53 @@ GeneratorRecord read_generator(const json& j, const std::string& file) {
 
 ordered_json vec2_json(const Vec2& v) { return ordered_json::array({v.x(), v.y()}); }
 
+/// Format 4's fields (`shape`, `angle`) only where they differ from the default, so that a
+/// scene of rounded boxes at angle 0 is written as it always was.
 ordered_json box_json(const NamedBox& b, const char* center_key) {
   ordered_json j;
   j["name"] = b.name;
-  j[center_key] = vec2_json(b.box.center);
-  j["size"] = vec2_json(b.box.size);
-  j["corner_radius"] = b.box.corner_radius;
+  const RoundedBox& shape = b.box;
+  if (shape.kind == ShapeKind::Disc) j["shape"] = "disc";
+  if (shape.kind == ShapeKind::Polygon) j["shape"] = "polygon";
+  j[center_key] = vec2_json(shape.center);
+  if (shape.angle != 0.0) j["angle"] = shape.angle;
+  switch (shape.kind) {
+    case ShapeKind::Box:
+      j["size"] = vec2_json(shape.size);
+      j["corner_radius"] = shape.corner_radius;
+      break;
+    case ShapeKind::Disc:
+      j["radius"] = shape.corner_radius;
+      break;
+    case ShapeKind::Polygon:
+      j["vertices"] = ordered_json::array();
+      for (const Vec2& v : shape.vertices) j["vertices"].push_back(vec2_json(v));
+      if (shape.corner_radius != 0.0) j["skin_radius"] = shape.corner_radius;
+      break;
+  }
   return j;
+}
+
+/// Whether the scene needs format 4: a shape that is not a rounded box at angle 0, or a turned
+/// goal region.
+bool needs_planar_format(const Scene& scene) {
+  const auto plain = [](const RoundedBox& b) { return b.kind == ShapeKind::Box && b.angle == 0.0; };
+  for (const NamedBox& w : scene.walls)
+    if (!plain(w.box)) return true;
+  for (const Body& body : scene.bodies)
+    for (const NamedBox& p : body.parts)
+      if (!plain(p.box)) return true;
+  for (const ObjectGoal& g : scene.object_goals())
+    if (g.goal.angle != 0.0) return true;
+  return false;
 }
 
 ordered_json to_ordered_json(const Scene& scene) {
   ordered_json j;
   // The lowest version that holds the scene, so that readers of version 1 keep reading every
   // scene without a generator record.
-  j["format_version"] = !scene.more_goals.empty() ? 3 : scene.generator ? 2 : 1;
+  const int version = needs_planar_format(scene) ? 4 : !scene.more_goals.empty() ? 3 : scene.generator ? 2 : 1;
+  j["format_version"] = version;
   j["units"] = kUnits;
   j["task"] = scene.task;
   j["paper_name"] = scene.paper_name;
@@ -205,11 +268,11 @@ ordered_json to_ordered_json(const Scene& scene) {
     j["bodies"].push_back(std::move(b));
   }
   const auto goal_json = [](const Goal& goal) {
-    return ordered_json{{"name", goal.name},
-                        {"center", vec2_json(goal.center)},
-                        {"size", vec2_json(goal.size)}};
+    ordered_json g{{"name", goal.name}, {"center", vec2_json(goal.center)}, {"size", vec2_json(goal.size)}};
+    if (goal.angle != 0.0) g["angle"] = goal.angle;
+    return g;
   };
-  if (scene.more_goals.empty()) {
+  if (version < 3) {
     j["goal_object"] = scene.goal_object;
     j["movable_obstacles"] = scene.movable_obstacles;
     j["goal"] = goal_json(scene.goal);
@@ -310,7 +373,7 @@ Scene parse_scene(const json& j, const std::string& file) {
 
   const json& walls = root.array("walls");
   for (std::size_t i = 0; i < walls.size(); ++i)
-    scene.walls.push_back(read_box(walls[i], indexed("walls", i), file, "center"));
+    scene.walls.push_back(read_box(walls[i], indexed("walls", i), file, "center", version));
 
   ObjectReader agent(root.get("agent"), "agent", file);
   scene.agent.name = agent.string("name");
@@ -327,7 +390,7 @@ Scene parse_scene(const json& j, const std::string& file) {
     body.position = b.vec2("position");
     const json& parts = b.array("parts");
     for (std::size_t k = 0; k < parts.size(); ++k)
-      body.parts.push_back(read_box(parts[k], indexed(path + ".parts", k), file, "center"));
+      body.parts.push_back(read_box(parts[k], indexed(path + ".parts", k), file, "center", version));
     b.finish();
     scene.bodies.push_back(std::move(body));
   }
@@ -338,6 +401,7 @@ Scene parse_scene(const json& j, const std::string& file) {
     out.name = goal.string("name");
     out.center = goal.vec2("center");
     out.size = goal.vec2("size");
+    if (version >= 4 && g.contains("angle")) out.angle = goal.number("angle");
     goal.finish();
     return out;
   };

@@ -14,6 +14,16 @@ struct SceneLimits {
   /// absurd: the reference arena is 4.1 m wide, so 1 km can only be a unit or typing mistake.
   double max_magnitude = 1e3;
 
+  /// Any angle (radians) whose magnitude exceeds this is rejected as absurd: a turn is at most a
+  /// few times 2 pi, and at 1e3 rad a double still holds the angle to ~1e-13 rad.
+  double max_angle_magnitude = 1e3;
+
+  /// Most vertices of a convex polygon (a wall or a body part of shape "polygon"). Box2D 2.4's
+  /// b2PolygonShape holds at most b2_maxPolygonVertices = 8, and the collision world represents
+  /// each polygon by exactly one of them (world.hpp asserts that the two agree), so that signed
+  /// distances and penetration depths are those of the whole polygon, not of pieces of it.
+  std::size_t max_polygon_vertices = 8;
+
   /// How far (metres) a footprint may stick out of the arena bounds and still count as inside.
   /// The outer walls end exactly on the floor's edge (2.0 + 0.1/2 vs 4.1/2), which differ in the
   /// last bit of a double; 1 nm absorbs that and nothing a planner could exploit.

@@ -119,13 +119,80 @@ class SceneValidator {
                       " (names and labels are one line of printable text)");
   }
 
-  /// A box given in world coordinates: numbers, extents, corner radius, inside the arena.
+  /// A shape given in world coordinates: numbers, extents, radii, polygon, inside the arena.
   void check_world_box(const RoundedBox& box, const std::string& path,
                        const std::string& what) const {
     check_point(box.center, path + ".center", what + " center");
-    check_extent(box.size, path + ".size", what + " size");
-    check_corner_radius(box, path + ".corner_radius", what);
-    check_inside_arena(box.center - box.size / 2, box.center + box.size / 2, path, what);
+    check_angle(box.angle, path + ".angle", what);
+    switch (box.kind) {
+      case ShapeKind::Box:
+        check_extent(box.size, path + ".size", what + " size");
+        check_corner_radius(box, path + ".corner_radius", what);
+        break;
+      case ShapeKind::Disc:
+        check_number(box.corner_radius, path + ".radius", what + " radius");
+        if (box.corner_radius <= 0.0)
+          fail(path + ".radius", what + " radius must be positive, got " + format_number(box.corner_radius));
+        break;
+      case ShapeKind::Polygon:
+        check_polygon(box, path, what);
+        break;
+    }
+    const Bounds bounds = shape_bounds(box);
+    check_inside_arena(bounds.lower, bounds.upper, path, what);
+  }
+
+  void check_angle(double angle, const std::string& field, const std::string& what) const {
+    if (!std::isfinite(angle)) fail(field, what + " angle is not a finite number");
+    if (std::abs(angle) > limits_.max_angle_magnitude)
+      fail(field, what + " angle has magnitude " + format_number(std::abs(angle)) + " rad, more than " +
+                      format_number(limits_.max_angle_magnitude) + " rad (absurd)");
+  }
+
+  /// A convex polygon: 3 to max_polygon_vertices finite vertices, counter-clockwise, every turn
+  /// strictly to the left and once around (a star whose turns are all left winds twice or more).
+  void check_polygon(const RoundedBox& box, const std::string& path, const std::string& what) const {
+    const std::string field = path + ".vertices";
+    const std::vector<Vec2>& v = box.vertices;
+    if (v.size() < 3) fail(field, what + " has " + std::to_string(v.size()) + " vertices, a polygon needs at least 3");
+    if (v.size() > limits_.max_polygon_vertices)
+      fail(field, std::to_string(v.size()) + " vertices, more than the " +
+                      std::to_string(limits_.max_polygon_vertices) +
+                      " a polygon may have (SceneLimits::max_polygon_vertices)");
+    for (std::size_t k = 0; k < v.size(); ++k)
+      check_point(v[k], field + "[" + std::to_string(k) + "]", what + " vertex");
+    const std::string skin = path + ".skin_radius";
+    check_number(box.corner_radius, skin, what + " skin radius");
+    if (box.corner_radius < 0.0) fail(skin, what + " skin radius " + format_number(box.corner_radius) + " is negative");
+
+    const std::size_t n = v.size();
+    double twice_area = 0.0, scale = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2& a = v[k];
+      const Vec2& b = v[(k + 1) % n];
+      twice_area += a.x() * b.y() - a.y() * b.x();
+      scale = std::max(scale, (b - a).norm());
+      if (a == b) fail(field, what + " repeats vertex " + std::to_string(k) + " (an edge of zero length)");
+    }
+    // Zero area relative to the polygon's size: collinear (or all but collinear) vertices.
+    if (std::abs(twice_area) <= 1e-12 * scale * scale) fail(field, what + " has zero area (its vertices are collinear)");
+    if (twice_area < 0.0) fail(field, what + " is clockwise; vertices must be counter-clockwise");
+    double turning = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 e0 = v[(k + 1) % n] - v[k];
+      const Vec2 e1 = v[(k + 2) % n] - v[(k + 1) % n];
+      const double cross = e0.x() * e1.y() - e0.y() * e1.x();
+      if (!(cross > 0.0))
+        fail(field, what + " is not convex at vertex " + std::to_string((k + 1) % n) +
+                        " (every turn must be to the left, counter-clockwise)");
+      turning += std::atan2(cross, e0.dot(e1));
+    }
+    // A simple convex polygon turns exactly once around; each term is in (0, pi), so a
+    // self-intersecting star turns by 4 pi or more.
+    if (turning > 3.0 * std::acos(-1.0))
+      fail(field, what + " is self-intersecting (its edges wind " +
+                      std::to_string(static_cast<int>(std::lround(turning / (2.0 * std::acos(-1.0))))) +
+                      " times around)");
   }
 
   void check_corner_radius(const RoundedBox& box, const std::string& field,
@@ -227,7 +294,9 @@ class SceneValidator {
     const std::string what = "goal " + quote(goal.name);
     check_point(goal.center, field + ".center", what + " center");
     check_extent(goal.size, field + ".size", what + " size");
-    check_inside_arena(goal.center - goal.size / 2, goal.center + goal.size / 2, field, what);
+    check_angle(goal.angle, field + ".angle", what);
+    const Bounds bounds = shape_bounds(goal_region(goal));
+    check_inside_arena(bounds.lower, bounds.upper, field, what);
   }
 
   /// One namespace for walls, bodies, parts, agent and goal: planners, plans and the validator
@@ -266,7 +335,7 @@ class SceneValidator {
         // Two objects cannot both end on one goal: their regions must be apart.
         const Goal& a = goals[m].goal;
         const Goal& b = goals[k].goal;
-        if (((a.center - b.center).cwiseAbs() - (a.size + b.size) / 2).maxCoeff() < 0.0)
+        if (regions_overlap(goal_region(a), goal_region(b)))
           fail(goal_path(scene, k), "goal " + quote(b.name) + " overlaps the goal " +
                                          quote(a.name) + " of " + quote(goals[m].object));
       }

@@ -138,4 +138,75 @@ std::optional<Proximity> polygon_polygon(const b2PolygonShape& query, const b2Po
   return result;
 }
 
+std::optional<Proximity> disc_disc(double radius, const b2CircleShape& circle, const Vec2& offset, double margin) {
+  const Vec2 centre = offset + from_b2(circle.m_p);
+  const double gap = centre.norm();
+  Proximity result;
+  result.distance = gap - radius - circle.m_radius;
+  if (result.distance > margin) return std::nullopt;
+  result.normal = direction_or(-centre, Vec2::UnitX());
+  result.point_on_query = -radius * result.normal;
+  result.point_on_other = centre + static_cast<double>(circle.m_radius) * result.normal;
+  return result;
+}
+
+std::optional<Proximity> polygon_disc(const b2PolygonShape& query, const b2CircleShape& circle, const Vec2& offset,
+                                      double margin, double core_contact_gap) {
+  const b2Transform circle_xf = translation(offset);
+  const b2DistanceOutput gjk = core_distance(query, circle, circle_xf);
+  if (gjk.distance - query.m_radius - circle.m_radius > margin) return std::nullopt;
+  const Vec2 centre_normal =
+      direction_or(from_b2(query.m_centroid) - offset - from_b2(circle.m_p), Vec2::UnitX());
+  if (gjk.distance > core_contact_gap) return from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal);
+
+  // The disc centre is in or at the core: the manifold's separation is its signed distance. Here
+  // Box2D's shape A is the query, so the manifold normal points from the query to the disc.
+  b2Transform query_xf;
+  query_xf.SetIdentity();
+  b2Manifold manifold;
+  b2CollidePolygonAndCircle(&manifold, &query, query_xf, &circle, circle_xf);
+  if (manifold.pointCount == 0) return from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal);
+  b2WorldManifold contact;
+  contact.Initialize(&manifold, query_xf, query.m_radius, circle_xf, circle.m_radius);
+  const Vec2 n = from_b2(contact.normal);
+  const double separation = contact.separations[0];
+  const Vec2 middle = from_b2(contact.points[0]);
+  Proximity result;
+  result.distance = separation;
+  result.normal = -n;
+  result.point_on_query = middle - 0.5 * separation * n;
+  result.point_on_other = middle + 0.5 * separation * n;
+  if (result.distance > margin) return std::nullopt;
+  return result;
+}
+
+std::optional<Proximity> shape_pair(const b2Shape& query, const b2Shape& other, const Vec2& offset, double margin,
+                                    double core_contact_gap) {
+  const bool other_is_circle = other.GetType() == b2Shape::e_circle;
+  if (query.GetType() == b2Shape::e_circle) {
+    // The query disc moved to the origin, the results moved back.
+    const auto& disc = static_cast<const b2CircleShape&>(query);
+    const Vec2 centre = from_b2(disc.m_p);
+    auto result = other_is_circle
+                      ? disc_disc(disc.m_radius, static_cast<const b2CircleShape&>(other), offset - centre, margin)
+                      : disc_polygon(disc.m_radius, static_cast<const b2PolygonShape&>(other), offset - centre, margin);
+    if (result) {
+      result->point_on_query += centre;
+      result->point_on_other += centre;
+    }
+    return result;
+  }
+  const auto& polygon = static_cast<const b2PolygonShape&>(query);
+  if (other_is_circle)
+    return polygon_disc(polygon, static_cast<const b2CircleShape&>(other), offset, margin, core_contact_gap);
+  return polygon_polygon(polygon, static_cast<const b2PolygonShape&>(other), offset, margin, core_contact_gap);
+}
+
+bool disc_penetrates_shape(double radius, const b2Shape& other, const Vec2& offset, double tolerance) {
+  if (other.GetType() != b2Shape::e_circle)
+    return disc_penetrates(radius, static_cast<const b2PolygonShape&>(other), offset, tolerance);
+  const auto& circle = static_cast<const b2CircleShape&>(other);
+  return (offset + from_b2(circle.m_p)).norm() - radius - circle.m_radius < -tolerance;
+}
+
 }  // namespace segman::narrow_phase

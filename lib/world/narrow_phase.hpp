@@ -14,12 +14,18 @@
 //   - polygon vs polygon: b2Distance between the cores; when the cores overlap (gap below
 //     WorldParameters::core_contact_gap, where GJK's witness points carry no direction) the
 //     penetration comes from b2CollidePolygons (separating-axis depth of the deepest clip point).
+//   - disc vs disc: in closed form (|c| - r1 - r2), in double.
+//   - polygon vs disc: b2Distance between the core and the disc centre while apart by more than
+//     core_contact_gap, else b2CollidePolygonAndCircle (the centre's signed distance to the core).
+// Every shape is convex and may be turned: the routines take the polygon's vertices and normals
+// as they are, so a turned box or a convex polygon is as exact as an axis-aligned box.
 // Both pairs of formulas agree where they meet, so the distance is continuous across 0 and the
 // normal is its gradient with respect to the query's position.
 #pragma once
 
 #include "world/world.hpp"
 
+#include <box2d/b2_circle_shape.h>
 #include <box2d/b2_polygon_shape.h>
 
 #include <optional>
@@ -40,5 +46,20 @@ bool disc_penetrates(double radius, const b2PolygonShape& polygon, const Vec2& o
 /// it exceeds `margin`. `core_contact_gap`: see WorldParameters.
 std::optional<Proximity> polygon_polygon(const b2PolygonShape& query, const b2PolygonShape& other,
                                          const Vec2& offset, double margin, double core_contact_gap);
+
+/// Signed distance between two discs: `radius` at the origin and `circle` translated by `offset`.
+std::optional<Proximity> disc_disc(double radius, const b2CircleShape& circle, const Vec2& offset, double margin);
+
+/// Signed distance between `query` at the origin and the disc `circle` translated by `offset`.
+std::optional<Proximity> polygon_disc(const b2PolygonShape& query, const b2CircleShape& circle, const Vec2& offset,
+                                      double margin, double core_contact_gap);
+
+/// Any pair of the world's shapes (each a b2PolygonShape or a b2CircleShape, a circle's centre
+/// m_p anywhere in its frame): `query` at the origin, `other` translated by `offset`.
+std::optional<Proximity> shape_pair(const b2Shape& query, const b2Shape& other, const Vec2& offset, double margin,
+                                    double core_contact_gap);
+
+/// disc_penetrates for any world shape.
+bool disc_penetrates_shape(double radius, const b2Shape& other, const Vec2& offset, double tolerance);
 
 }  // namespace segman::narrow_phase

@@ -24,7 +24,12 @@ class ScaledCopy {
   b2Vec2 point(const Vec2& p) const { return to_b2(scale_ * p); }
 
   RoundedBox box(const RoundedBox& b) const {
-    return RoundedBox{scale_ * b.center, scale_ * b.size, scale_ * b.corner_radius};
+    RoundedBox scaled = b;
+    scaled.center *= scale_;
+    scaled.size *= scale_;
+    scaled.corner_radius *= scale_;
+    for (Vec2& v : scaled.vertices) v *= scale_;
+    return scaled;
   }
 
   double length(double l) const { return l / scale_; }  // back to scene metres
@@ -37,14 +42,14 @@ b2Body* add_body(b2World& world, b2BodyType type, const b2Vec2& position) {
   b2BodyDef def;
   def.type = type;
   def.position = position;
-  def.fixedRotation = true;  // no task rotates a body (docs/design.md)
+  def.fixedRotation = true;  // nothing rotates while a plan runs (docs/planar-geometry.md)
   return world.CreateBody(&def);
 }
 
 void add_box(b2Body& body, const RoundedBox& box, const WorldParameters& parameters) {
-  const b2PolygonShape polygon = rounded_box_polygon(box, parameters);
+  const Box2dShape shape = box2d_shape(box, parameters);
   b2FixtureDef fixture;
-  fixture.shape = &polygon;
+  fixture.shape = &shape.shape();
   fixture.density = 0.0f;  // mass is set per body below, never from the (possibly zero) core area
   body.CreateFixture(&fixture);
 }

@@ -16,8 +16,8 @@ namespace segman {
 /// One shape of the world.
 struct World::ShapeEntry {
   ShapeRef ref;
-  b2PolygonShape polygon;     ///< in its owner's frame (a wall's centre, a body's origin)
-  Vec2 lower = Vec2::Zero();  ///< bounds of the rounded box in its owner's frame
+  Box2dShape shape;           ///< in its owner's frame (a wall's centre, a body's origin)
+  Vec2 lower = Vec2::Zero();  ///< bounds of the shape in its owner's frame
   Vec2 upper = Vec2::Zero();
 };
 
@@ -69,6 +69,13 @@ bool query_tree(const b2DynamicTree& tree, const Vec2& lower, const Vec2& upper,
   return go_on;
 }
 
+b2CircleShape disc_at_origin(double radius) {
+  b2CircleShape disc;
+  disc.m_p.SetZero();
+  disc.m_radius = static_cast<float>(radius);
+  return disc;
+}
+
 bool boxes_overlap(const Vec2& lower_a, const Vec2& upper_a, const Vec2& lower_b, const Vec2& upper_b) {
   return (lower_a.array() <= upper_b.array()).all() && (lower_b.array() <= upper_a.array()).all();
 }
@@ -92,9 +99,10 @@ World::World(const Scene& scene, const WorldParameters& parameters)
                           ShapeRef ref) -> const ShapeEntry& {
     ShapeEntry& entry = shapes_.emplace_back();
     entry.ref = ref;
-    entry.polygon = rounded_box_polygon(local_box, parameters_);
-    entry.lower = local_box.center - 0.5 * local_box.size;
-    entry.upper = local_box.center + 0.5 * local_box.size;
+    entry.shape = box2d_shape(local_box, parameters_);
+    const Bounds local_bounds = shape_bounds(local_box);
+    entry.lower = local_bounds.lower;
+    entry.upper = local_bounds.upper;
     const auto index = static_cast<std::uintptr_t>(shapes_.size() - 1);
     // CreateProxy fattens the bounds it is given by b2_aabbExtension (10 cm) for proxies that
     // move; ours never do, so it is handed bounds shrunk by as much and stores tight ones.
@@ -107,9 +115,9 @@ World::World(const Scene& scene, const WorldParameters& parameters)
   };
 
   for (int i = 0; i < static_cast<int>(scene_.walls.size()); ++i) {
-    const RoundedBox& box = scene_.walls[i].box;
-    add_shape(*wall_tree_, RoundedBox{Vec2::Zero(), box.size, box.corner_radius}, box.center,
-              ShapeRef{ShapeRef::Kind::Wall, i, 0});
+    RoundedBox local = scene_.walls[i].box;
+    local.center = Vec2::Zero();
+    add_shape(*wall_tree_, local, scene_.walls[i].box.center, ShapeRef{ShapeRef::Kind::Wall, i, 0});
   }
   bodies_.resize(scene_.bodies.size());
   for (int i = 0; i < body_count(); ++i) {
@@ -181,12 +189,12 @@ void World::for_each_shape_near(const Vec2& lower, const Vec2& upper, BodyMask i
 /// with its frame origin at `origin`, [lower, upper] being its bounds in the world; stops when
 /// `on` returns false.
 template <class OnProximity>
-void World::for_each_polygon_proximity(const b2PolygonShape& polygon, const Vec2& lower, const Vec2& upper,
+void World::for_each_polygon_proximity(const b2Shape& query, const Vec2& lower, const Vec2& upper,
                                        const Vec2& origin, BodyMask ignore, double margin, OnProximity&& on) const {
   const Vec2 extent = Vec2::Constant(std::max(margin, 0.0));
   for_each_shape_near(lower - extent, upper + extent, ignore, [&](const ShapeEntry& entry, const Vec2& other_origin) {
-    const auto proximity = narrow_phase::polygon_polygon(polygon, entry.polygon, other_origin - origin, margin,
-                                                         parameters_.core_contact_gap);
+    const auto proximity = narrow_phase::shape_pair(query, entry.shape.shape(), other_origin - origin, margin,
+                                                    parameters_.core_contact_gap);
     return !proximity || on(in_world_frame(*proximity, entry.ref, origin));
   });
 }
@@ -204,7 +212,7 @@ void World::for_each_part_proximity(int body, const Vec2& position, BodyMask ign
   for (std::size_t k = 0; go_on && k < scene_.bodies.at(body).parts.size(); ++k) {
     query_part = static_cast<int>(k);
     const ShapeEntry& part = shapes_[bodies_[body].first + k];
-    for_each_polygon_proximity(part.polygon, position + part.lower, position + part.upper, position, ignore, margin,
+    for_each_polygon_proximity(part.shape.shape(), position + part.lower, position + part.upper, position, ignore, margin,
                                until_stopped);
   }
 }
@@ -222,7 +230,7 @@ bool World::disc_collides(const Vec2& center, double radius, BodyMask ignore, do
   bool collides = false;
   const Vec2 extent = Vec2::Constant(radius);
   for_each_shape_near(center - extent, center + extent, ignore, [&](const ShapeEntry& entry, const Vec2& origin) {
-    collides = narrow_phase::disc_penetrates(radius, entry.polygon, origin - center, tolerance);
+    collides = narrow_phase::disc_penetrates_shape(radius, entry.shape.shape(), origin - center, tolerance);
     return !collides;
   });
   return collides;
@@ -238,10 +246,12 @@ bool World::body_collides(int body, const Vec2& position, BodyMask ignore, doubl
 }
 
 bool World::box_collides(const RoundedBox& box, BodyMask ignore, double tolerance) const {
-  const b2PolygonShape polygon = rounded_box_polygon(RoundedBox{Vec2::Zero(), box.size, box.corner_radius}, parameters_);
-  const Vec2 half = 0.5 * box.size;
+  RoundedBox local = box;
+  local.center = Vec2::Zero();
+  const Box2dShape shape = box2d_shape(local, parameters_);
+  const Bounds bounds = shape_bounds(box);
   bool collides = false;
-  for_each_polygon_proximity(polygon, box.center - half, box.center + half, box.center, ignore, -tolerance,
+  for_each_polygon_proximity(shape.shape(), bounds.lower, bounds.upper, box.center, ignore, -tolerance,
                              [&](const Proximity& proximity) {
                                collides = proximity.distance < -tolerance;
                                return !collides;
@@ -255,7 +265,8 @@ void World::disc_proximities(const Vec2& center, double radius, BodyMask ignore,
                              std::vector<Proximity>& out) const {
   const Vec2 extent = Vec2::Constant(radius + margin);
   for_each_shape_near(center - extent, center + extent, ignore, [&](const ShapeEntry& entry, const Vec2& origin) {
-    if (auto proximity = narrow_phase::disc_polygon(radius, entry.polygon, origin - center, margin)) {
+    if (auto proximity = narrow_phase::shape_pair(disc_at_origin(radius), entry.shape.shape(), origin - center, margin,
+                                                  parameters_.core_contact_gap)) {
       out.push_back(in_world_frame(*proximity, entry.ref, center));
     }
     return true;
@@ -277,8 +288,8 @@ Proximity World::disc_body_distance(const Vec2& center, double radius, int body)
   const Vec2 origin = body_positions_.at(body);
   for (std::size_t k = 0; k < scene_.bodies[body].parts.size(); ++k) {
     const ShapeEntry& part = shapes_[bodies_[body].first + k];
-    const auto proximity = narrow_phase::disc_polygon(radius, part.polygon, origin - center,
-                                                      std::numeric_limits<double>::infinity());
+    const auto proximity = narrow_phase::shape_pair(disc_at_origin(radius), part.shape.shape(), origin - center,
+                                                    std::numeric_limits<double>::infinity(), parameters_.core_contact_gap);
     if (proximity && proximity->distance < closest.distance) closest = in_world_frame(*proximity, part.ref, center);
   }
   return closest;

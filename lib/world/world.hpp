@@ -36,6 +36,7 @@
 
 class b2DynamicTree;
 class b2PolygonShape;
+class b2Shape;
 
 namespace segman {
 
@@ -138,7 +139,7 @@ class World {
   template <class Visit>
   void for_each_shape_near(const Vec2& lower, const Vec2& upper, BodyMask ignore, Visit&& visit) const;
   template <class OnProximity>
-  void for_each_polygon_proximity(const b2PolygonShape& polygon, const Vec2& lower, const Vec2& upper,
+  void for_each_polygon_proximity(const b2Shape& query, const Vec2& lower, const Vec2& upper,
                                   const Vec2& origin, BodyMask ignore, double margin, OnProximity&& on) const;
   template <class OnProximity>
   void for_each_part_proximity(int body, const Vec2& position, BodyMask ignore, double margin,

@@ -471,3 +471,53 @@ TEST_CASE("the agent disc grazing a post between two samples is caught", "[plan]
   const Violation v = caught_between_samples(scene, plan, 0, "agent, wall 'post'", 1.02e-3);
   CHECK_THAT(v.message, Catch::Contains("agent penetrates wall 'post' by 0.001"));
 }
+
+namespace {
+
+/// The agent's 9.98 mm transit edge S -> E of the disc-post case above, past a post whose lowest
+/// point P is q = r + skin - 1.02 mm above the edge's middle M = (0.3, 0.3): the agent disc
+/// (r = 0.2) is 1.02 mm deep at M and sqrt(q^2 + 4.99 mm^2) - (r + skin) = -0.958 mm at both
+/// samples (P is the nearest feature all along the path: the agent stays in its vertex region).
+Plan graze_plan() {
+  const Vec2 m(0.3, 0.3);
+  const double half_edge = 0.00499;
+  Plan plan;
+  plan.task = "corner";
+  plan.segments = {transit({{0.0, 0.0}, m - Vec2(half_edge, 0.0), m + Vec2(half_edge, 0.0), {0.0, 0.0}})};
+  return plan;
+}
+
+constexpr double kGrazeDepth = 1.02e-3;
+
+}  // namespace
+
+TEST_CASE("the agent grazing a turned box's corner between two samples is caught", "[plan][validator][planar]") {
+  // A sharp 0.02 x 0.02 square turned by 45 degrees: its lowest corner is 0.01 sqrt 2 below its
+  // centre.
+  Scene scene = test::corner_scene();
+  const double q = 0.2 - kGrazeDepth;
+  const Vec2 centre = Vec2(0.3, 0.3 + q + 0.01 * std::sqrt(2.0));
+  scene.walls.push_back(NamedBox{"post", RoundedBox{centre, Vec2(0.02, 0.02), 0.0, std::acos(-1.0) / 4}});
+  const Violation v = caught_between_samples(scene, graze_plan(), 0, "agent, wall 'post'", kGrazeDepth);
+  CHECK_THAT(v.message, Catch::Contains("agent penetrates wall 'post' by 0.001"));
+}
+
+TEST_CASE("the agent grazing a disc wall between two samples is caught", "[plan][validator][planar]") {
+  Scene scene = test::corner_scene();
+  const double radius = 0.01;
+  scene.walls.push_back(NamedBox{"post", make_disc(Vec2(0.3, 0.3 + 0.2 + radius - kGrazeDepth), radius)});
+  const Violation v = caught_between_samples(scene, graze_plan(), 0, "agent, wall 'post'", kGrazeDepth);
+  CHECK_THAT(v.message, Catch::Contains("agent penetrates wall 'post' by 0.001"));
+}
+
+TEST_CASE("the agent grazing a polygon's vertex through its skin between two samples is caught",
+          "[plan][validator][planar]") {
+  // A triangle with its lowest vertex at its frame's origin, edges rising at 45 degrees, skin 2 mm.
+  Scene scene = test::corner_scene();
+  const double skin = 0.002;
+  const Vec2 vertex(0.3, 0.3 + 0.2 + skin - kGrazeDepth);
+  scene.walls.push_back(NamedBox{"post", RoundedBox{vertex, Vec2::Zero(), skin, 0.0, ShapeKind::Polygon,
+                                                    {Vec2(0.0, 0.0), Vec2(0.01, 0.01), Vec2(-0.01, 0.01)}}});
+  const Violation v = caught_between_samples(scene, graze_plan(), 0, "agent, wall 'post'", kGrazeDepth);
+  CHECK_THAT(v.message, Catch::Contains("agent penetrates wall 'post' by 0.001"));
+}

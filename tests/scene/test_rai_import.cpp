@@ -132,25 +132,61 @@ TEST_CASE("import options choose the frames and the category defaults from the o
   CHECK(renamed.goal.size == Vec2(0.3, 0.2));
 }
 
-TEST_CASE("rotations the 2D world cannot represent are errors naming the frame",
-          "[rai][import][rotation]") {
+TEST_CASE("rotations out of the plane are errors naming the frame", "[rai][import][rotation]") {
   REQUIRE_THROWS_WITH(
       import_text("tilted (world) { shape:ssBox, Q:\"t(0 0.2 0.1) d(10 1 0 0)\", "
                   "size:[.1 .1 .1 .01], contact:1 }\n"),
       Contains("scene.g: frame 'tilted': is rotated out of the plane"));
-  REQUIRE_THROWS_WITH(
-      import_text("spun (world) { shape:ssBox, Q:\"t(0 0.2 0.1) d(30 0 0 1)\", "
-                  "size:[.1 .1 .1 .01], joint:rigid, contact:1 }\n"),
-      Contains("frame 'spun': is rotated by 30 degrees about z"));
   // A tilted parent tilts its children.
   REQUIRE_THROWS_WITH(
       import_text("tilt (world) { Q:\"d(90 0 1 0)\" }\n"
                   "block (tilt) { shape:box, Q:[0 0.2 0], size:[.1 .1 .1], contact:1 }\n"),
       Contains("frame 'block': is rotated out of the plane"));
-  REQUIRE_THROWS_WITH(
-      import_text("goal2 (world) { shape:box, Q:\"d(45 0 0 1)\", size:[.1 .1 .1] }\n",
-                  [] { RaiImportOptions o; o.goal = "goal2"; return o; }()),
-      Contains("frame 'goal2': is rotated by 45 degrees"));
+}
+
+TEST_CASE("boxes turned about z by any angle keep it, however rai writes the turn",
+          "[rai][import][rotation][planar]") {
+  const double kPi = std::acos(-1.0);
+  const Scene s = import_text(
+      "spun (world) { shape:ssBox, Q:\"t(0 0.2 0.1) d(30 0 0 1)\", size:[.1 .1 .1 .01], joint:rigid, contact:1 }\n"
+      // The same 30 degrees as a quaternion [x y z qw qx qy qz], through a parent turned by 10.
+      "parent (world) { Q:\"d(10 0 0 1)\" }\n"
+      "quat (parent) { shape:box, Q:[0.5 0.5 0.1 0.98480775301 0 0 0.17364817766], size:[.2 .1 .1], contact:1 }\n"
+      "goal2 (world) { shape:box, Q:\"d(45 0 0 1)\", size:[.1 .1 .1] }\n",
+      [] { RaiImportOptions o; o.goal = "goal2"; return o; }());
+  CHECK(s.bodies.at(s.body_index("spun")).parts[0].box.angle == Approx(kPi / 6));
+  CHECK(wall(s, "quat").box.angle == Approx(kPi / 6));  // 20 degrees + 10 of the parent
+  CHECK(wall(s, "quat").box.size == Vec2(0.2, 0.1));
+  CHECK(s.goal.angle == Approx(kPi / 4));
+}
+
+TEST_CASE("a world turned by 30 degrees turns the whole scene, arena included", "[rai][import][rotation][planar]") {
+  const double kPi = std::acos(-1.0);
+  // base.g's frames hang from `world` (at X:[0 0 .1]); the same file with `world` turned by 30
+  // degrees about z, as the quaternion [cos 15, 0, 0, sin 15], turns everything about the origin.
+  test::ScratchDir dir;
+  std::string base = test::read_text(test::test_data("rai/base.g"));
+  const std::string plain_world = "world { X:[0 0 .1] }";
+  REQUIRE(base.find(plain_world) != std::string::npos);
+  const auto scene_text = [&](const std::string& world) {
+    std::string text = base;
+    text.replace(text.find(plain_world), plain_world.size(), world);
+    const std::string rest = scene_with("");
+    return text + rest.substr(rest.find('\n') + 1);  // scene_with's frames without its Include
+  };
+  const Scene plain = import_rai(dir.write("plain.g", scene_text(plain_world)), {});
+  const Scene turned =
+      import_rai(dir.write("turned.g", scene_text("world { X:[0 0 .1 0.96592582628 0 0 0.2588190451] }")), {});
+  REQUIRE(turned.walls.size() == plain.walls.size());
+  const double c = std::cos(kPi / 6), n = std::sin(kPi / 6);
+  const auto turn = [&](const Vec2& p) { return Vec2(c * p.x() - n * p.y(), n * p.x() + c * p.y()); };
+  for (std::size_t w = 0; w < plain.walls.size(); ++w) {
+    CHECK((turned.walls[w].box.center - turn(plain.walls[w].box.center)).norm() < 1e-9);
+    CHECK(turned.walls[w].box.angle == Approx(kPi / 6));
+  }
+  CHECK((turned.agent.position - turn(plain.agent.position)).norm() < 1e-9);
+  CHECK((turned.goal.center - turn(plain.goal.center)).norm() < 1e-9);
+  CHECK(turned.arena_max.x() > plain.arena_max.x());  // the bounding box of the turned floor
 }
 
 TEST_CASE("rotations that are harmless are accepted", "[rai][import][rotation]") {

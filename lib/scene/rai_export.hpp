@@ -1,0 +1,31 @@
+// Writes a Scene as a rai `.g` file that import_rai (rai_import.hpp) reads back to the same scene
+// (`segman_bench export-rai`), so that rai-based tools can run the project's scenes.
+//
+// The file: a `world` root; `floor` (an ssBox whose extents are the arena); every wall as a
+// contact shape under `world`; the agent as a cylinder with joint transXY marked `gripper`; each
+// body as a frame with `joint: rigid` carrying its first part (when that part bears the body's
+// name) and the other parts as child frames; the goal as a non-contact box marked `goal`. The goal
+// object is marked `movable_go`, the movable obstacles `movable_o`. Shapes: a box is an ssBox
+// [sx sy h r], a disc a cylinder [h r], a polygon an ssCvx whose `core` lists its vertices (z = 0)
+// and `size` [r] its skin; a turn is the quaternion of the pose [x y z qw 0 0 qz]. Numbers are
+// written with 17 significant digits: positions come back exactly, angles within ~1e-15 rad.
+//
+// What the importer cannot read back is refused (InputError naming the field): a name that rai
+// cannot hold (blank, brackets, quotes, comma, braces), and a scene of several goal objects whose
+// names do not pair (objK with goalK, as import_rai pairs them).
+#pragma once
+
+#include "scene/scene.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace segman {
+
+/// The .g text of `scene`; `file` names the output in errors.
+std::string scene_to_rai(const Scene& scene, const std::string& file);
+
+/// Writes scene_to_rai(scene) to `path`.
+void export_rai(const Scene& scene, const std::filesystem::path& path);
+
+}  // namespace segman
