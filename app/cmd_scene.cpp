@@ -1,17 +1,22 @@
-// Scene commands: --list, import-rai, inspect.
+// Scene commands: --list, import-rai, export-rai, inspect, transform.
 #include "commands.hpp"
 #include "planner/multi_object/placement_facts.hpp"
 #include "scene/input_error.hpp"
+#include "scene/scene_validation.hpp"
+#include "scene/rai_export.hpp"
 #include "scene/rai_import.hpp"
 #include "scene/scene_json.hpp"
+#include "scene/scene_transform.hpp"
 #include "world/scene_check.hpp"
 #include "world/world.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <sstream>
 
 namespace segman::app {
@@ -86,6 +91,19 @@ void add_inspect_command(CLI::App& app, Action& action) {
       std::cout << fmt::format("  arena [{:.3f}, {:.3f}] x [{:.3f}, {:.3f}] m, {} walls\n",
                                scene.arena_min.x(), scene.arena_max.x(), scene.arena_min.y(),
                                scene.arena_max.y(), scene.walls.size());
+      // Scene format 4's forms, when the scene has any (an axis-aligned scene prints as before).
+      int turned = 0, discs = 0, polygons = 0;
+      const auto count = [&](const RoundedBox& s) {
+        discs += s.kind == ShapeKind::Disc;
+        polygons += s.kind == ShapeKind::Polygon;
+        turned += s.kind == ShapeKind::Box && s.angle != 0.0;
+      };
+      for (const NamedBox& w : scene.walls) count(w.box);
+      for (const Body& b : scene.bodies)
+        for (const NamedBox& p : b.parts) count(p.box);
+      if (turned + discs + polygons > 0)
+        std::cout << fmt::format("  shapes: {} turned boxes, {} discs, {} convex polygons (walls and parts)\n",
+                                 turned, discs, polygons);
       std::cout << fmt::format("  agent '{}' at ({:.3f}, {:.3f}), radius {:.3f} m\n",
                                scene.agent.name, scene.agent.position.x(),
                                scene.agent.position.y(), scene.agent.radius);
@@ -105,8 +123,10 @@ void add_inspect_command(CLI::App& app, Action& action) {
       if (goals.size() > 1)
         std::cout << fmt::format("  {} goal objects, each with its own goal\n", goals.size());
       for (const ObjectGoal& g : goals)
-        std::cout << fmt::format("  goal '{}' at ({:.3f}, {:.3f}) for '{}'\n", g.goal.name,
-                                 g.goal.center.x(), g.goal.center.y(), g.object);
+        std::cout << fmt::format("  goal '{}' at ({:.3f}, {:.3f}){} for '{}'\n", g.goal.name, g.goal.center.x(),
+                                 g.goal.center.y(),
+                                 g.goal.angle != 0.0 ? fmt::format(", turned {:.1f} deg", g.goal.angle * 180.0 / std::numbers::pi) : "",
+                                 g.object);
       if (goals.size() > 1) {
         // The order every planner places them in, and the check that it is the best one.
         std::vector<int> all(goals.size());
@@ -130,6 +150,62 @@ void add_inspect_command(CLI::App& app, Action& action) {
                                  world.body_collides(scene.body_index(g.object), g.goal.center)
                                      ? "no (a body lies there)"
                                      : "yes");
+      return kExitOk;
+    };
+  });
+}
+
+void add_transform_command(CLI::App& app, Action& action) {
+  struct Options {
+    std::string scene, output;
+    double rotate = 0.0;
+    bool mirror = false;
+    std::vector<double> shift;
+  };
+  auto opts = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "transform", "write the same puzzle turned, mirrored or moved (every wall, body, goal and the agent)");
+  sub->add_option("--scene", opts->scene, "task name or scene file")->required();
+  sub->add_option("--rotate", opts->rotate, "turn by DEG degrees, counter-clockwise about the arena's centre");
+  sub->add_flag("--mirror", opts->mirror, "mirror x about the arena's centre (before the turn)");
+  sub->add_option("--shift", opts->shift, "move by DX,DY metres (after the turn)")->delimiter(',')->expected(2);
+  sub->add_option("--out", opts->output, "the JSON scene to write")->required();
+  sub->callback([&action, opts] {
+    action = [opts] {
+      if (!std::isfinite(opts->rotate) || std::abs(opts->rotate) > 1e6)
+        throw InputError("(command line)", "--rotate", "expected a finite angle in degrees");
+      for (const double d : opts->shift)
+        if (!std::isfinite(d)) throw InputError("(command line)", "--shift", "expected finite numbers");
+      const auto path = resolve_scene(opts->scene);
+      const Scene scene = load_task_scene(path);
+      PlaneTransform t;
+      t.rotate_degrees = opts->rotate;
+      t.mirror = opts->mirror;
+      if (opts->shift.size() == 2) t.shift = Vec2(opts->shift[0], opts->shift[1]);
+      const Scene moved = transform_scene(scene, t);
+      // The rules of a loaded scene (arena bounds, magnitudes) and the initial state, as for any
+      // scene segman_bench writes.
+      validate_scene(moved, opts->output);
+      check_initial_state(moved, opts->output);
+      save_scene(moved, opts->output);
+      std::cout << fmt::format("{} -> {} ({}) -> {}\n", one_line(path.string()), moved.task, moved.source,
+                               one_line(opts->output));
+      return kExitOk;
+    };
+  });
+}
+
+void add_export_rai_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<std::pair<std::string, std::string>>();
+  CLI::App* sub = app.add_subcommand("export-rai", "write a scene as a rai .g file that import-rai reads back");
+  sub->add_option("scene", opts->first, "task name or scene file")->required();
+  sub->add_option("--out", opts->second, "the .g file to write")->required();
+  sub->callback([&action, opts] {
+    action = [opts] {
+      const auto path = resolve_scene(opts->first);
+      const Scene scene = load_task_scene(path);
+      export_rai(scene, opts->second, path.string());
+      std::cout << fmt::format("{} -> {}\n", one_line(path.string()), one_line(opts->second));
       return kExitOk;
     };
   });

@@ -37,7 +37,9 @@ int run_command_line(int argc, char** argv) {
   Action action;
   add_list_option(app, action);
   add_import_rai_command(app, action);
+  add_export_rai_command(app, action);
   add_inspect_command(app, action);
+  add_transform_command(app, action);
   add_validate_command(app, action);
   add_generate_command(app, action);
   const auto planning = add_planning_options(app);

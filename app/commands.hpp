@@ -42,7 +42,11 @@ std::vector<std::string> task_names();
 
 void add_list_option(CLI::App& app, Action& action);
 void add_import_rai_command(CLI::App& app, Action& action);
+/// `export-rai SCENE --out FILE.g` (cmd_scene.cpp).
+void add_export_rai_command(CLI::App& app, Action& action);
 void add_inspect_command(CLI::App& app, Action& action);
+/// `transform --scene S --rotate DEG [--mirror] [--shift DX,DY] --out S2` (cmd_scene.cpp).
+void add_transform_command(CLI::App& app, Action& action);
 void add_validate_command(CLI::App& app, Action& action);
 /// `generate --family F --count N --seed S --out DIR ...`: a procedural suite (cmd_generate.cpp).
 void add_generate_command(CLI::App& app, Action& action);

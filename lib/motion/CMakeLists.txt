@@ -7,4 +7,5 @@ endif()
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(segman_motion STATIC ${sources})
 target_include_directories(segman_motion PUBLIC ${PROJECT_SOURCE_DIR}/lib)
-target_link_libraries(segman_motion PUBLIC segman_manipulation_plan segman_time_breakdown ompl_imported)
+# CGAL: the convex hulls of the configuration-space obstacles of turned shapes (shortest_path.cpp).
+target_link_libraries(segman_motion PUBLIC segman_manipulation_plan segman_time_breakdown ompl_imported CGAL::CGAL)

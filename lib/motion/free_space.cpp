@@ -24,15 +24,37 @@ RoundedBox object_as_agent_footprint(const Scene& scene, int body,
   Vec2 low = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 high = -low;
   double corner_radius = std::numeric_limits<double>::infinity();
-  for (const NamedBox& part : scene.bodies[body].parts) {
-    low = low.cwiseMin(part.box.center - part.box.size / 2);
-    high = high.cwiseMax(part.box.center + part.box.size / 2);
-    corner_radius = std::min(corner_radius, part.box.corner_radius);
-  }
+  const std::vector<NamedBox>& parts = scene.bodies[body].parts;
   const double min_side = min_side_in_agent_diameters * 2.0 * scene.agent.radius;
+  if (parts.size() == 1 && parts[0].box.kind == ShapeKind::Box && parts[0].box.angle != 0.0) {
+    // A single turned box: the same rule in its own frame (each side at least min_side), so that
+    // a turned scene gets the turned footprint of the unturned one.
+    RoundedBox turned = parts[0].box;
+    turned.size = turned.size.cwiseMax(Vec2::Constant(min_side));
+    return turned;
+  }
+  // Other turned or polygonal parts by their bounding boxes (axis_aligned_cover).
+  for (const NamedBox& part : parts) {
+    const RoundedBox box = axis_aligned_cover(part.box);
+    low = low.cwiseMin(box.center - box.size / 2);
+    high = high.cwiseMax(box.center + box.size / 2);
+    corner_radius = std::min(corner_radius, box.corner_radius);
+  }
   return RoundedBox{(low + high) / 2, (high - low).cwiseMax(Vec2::Constant(min_side)),
                     corner_radius};
 }
+
+namespace {
+
+/// The body's own footprint relative to its origin: a single turned or polygonal part as it is
+/// (the World tests it exactly), else object_as_agent_footprint with no inflation.
+RoundedBox own_footprint(const Scene& scene, int body) {
+  const std::vector<NamedBox>& parts = scene.bodies.at(body).parts;
+  if (parts.size() == 1 && !is_axis_aligned(parts[0].box)) return parts[0].box;
+  return object_as_agent_footprint(scene, body, 0.0);
+}
+
+}  // namespace
 
 ObjectFreeSpace::ObjectFreeSpace(const World& world, int body, const Vec2& goal,
                                  const ObjectSpaceOptions& options, const RrtParameters& parameters)
@@ -43,7 +65,7 @@ ObjectFreeSpace::ObjectFreeSpace(const World& world, int body, const Vec2& goal,
       goal_(goal),
       own_zone_radius_(parameters.object_own_footprint_zone_in_agent_diameters * 2.0 *
                        world.scene().agent.radius),
-      own_(object_as_agent_footprint(world.scene(), body, 0.0)),
+      own_(own_footprint(world.scene(), body)),
       inflated_(object_as_agent_footprint(world.scene(), body,
                                           parameters.object_min_side_in_agent_diameters)),
       ignore_(options.passable | body_bit(body)),
@@ -75,8 +97,11 @@ RoundedBox ObjectFreeSpace::footprint_at(const Vec2& q, double margin) const {
 bool ObjectFreeSpace::box_is_free(const RoundedBox& box, double tolerance) const {
   // The blockers are few plain boxes outside the World: an exact analytic test is cheaper and
   // simpler than a second Box2D world built from a modified Scene copy.
-  for (const RoundedBox& blocker : blockers_)
-    if (rounded_box_distance(box, blocker) < -tolerance) return false;
+  if (!blockers_.empty()) {
+    const RoundedBox cover = axis_aligned_cover(box);  // box itself unless turned
+    for (const RoundedBox& blocker : blockers_)
+      if (rounded_box_distance(cover, blocker) < -tolerance) return false;
+  }
   return !world_.box_collides(box, ignore_, tolerance);
 }
 
@@ -107,7 +132,20 @@ double rounded_box_distance(const RoundedBox& a, const RoundedBox& b) {
 }
 
 RoundedBox grown(const RoundedBox& box, double margin) {
-  return RoundedBox{box.center, box.size + Vec2::Constant(2 * margin), box.corner_radius + margin};
+  RoundedBox out = box;  // angle, kind and vertices kept: the skin grows, for every form
+  if (out.kind != ShapeKind::Polygon) out.size += Vec2::Constant(2 * margin);
+  out.corner_radius += margin;
+  return out;
+}
+
+RoundedBox axis_aligned_cover(const RoundedBox& shape) {
+  if (is_axis_aligned(shape)) return shape;
+  // The core's bounding box grown by the skin holds the core grown by the skin.
+  RoundedBox core = shape;
+  core.corner_radius = 0.0;
+  const Bounds b = shape_bounds(core);
+  return RoundedBox{0.5 * (b.lower + b.upper), b.upper - b.lower + Vec2::Constant(2 * shape.corner_radius),
+                    shape.corner_radius};
 }
 
 bool path_is_free(const FreeSpace& space, const std::vector<Vec2>& path, double step,

@@ -70,6 +70,9 @@ struct ObjectSpaceOptions {
 /// its parts (exactly the part for a one-part body), each side raised to at least
 /// `min_side_in_agent_diameters` x 2 x agent radius about the bound's centre. The corner radius
 /// is kept (a compound body's is the smallest of its parts', so the bound still contains them).
+/// A one-part body that is a turned box: the same rule in the box's own frame (the result is
+/// that box, turned, each side raised); other turned or polygonal parts count by their bounding
+/// boxes (axis_aligned_cover), a larger footprint, which can only refuse a free place.
 RoundedBox object_as_agent_footprint(const Scene& scene, int body,
                                      double min_side_in_agent_diameters);
 
@@ -114,13 +117,20 @@ class ObjectFreeSpace final : public FreeSpace {
   std::vector<RoundedBox> parts_;
 };
 
-/// Signed distance between two axis-aligned rounded boxes: positive = gap, negative = penetration
+/// Signed distance between two axis-aligned rounded boxes (pass axis_aligned_cover() of a turned one): positive = gap, negative = penetration
 /// depth (exact for axis-aligned shapes: the core rectangles' distance or minus their smallest
 /// overlap, less both corner radii).
 double rounded_box_distance(const RoundedBox& a, const RoundedBox& b);
 
-/// The Minkowski sum of `box` with a disc of radius `margin` (sides + 2 margin, radius + margin).
+/// The Minkowski sum of `box` with a disc of radius `margin` (sides + 2 margin, radius + margin;
+/// a turned box or a polygon keeps its form, its skin grown by margin): exact for every form.
 RoundedBox grown(const RoundedBox& box, double margin);
+
+/// The smallest axis-aligned rounded box holding `shape`: `shape` itself when it is axis-aligned
+/// (a disc included), else the bounding box of its core grown by its skin (corner radius = skin).
+/// For the analytic tests that only know axis-aligned boxes (rounded_box_distance), where a
+/// larger obstacle is the safe side: they may call a free place blocked, never the reverse.
+RoundedBox axis_aligned_cover(const RoundedBox& shape);
 
 /// True when every point of the polyline, checked at most `step` apart along each segment (both
 /// ends included), is free in `space` with the given margin/tolerance. The check a planner runs

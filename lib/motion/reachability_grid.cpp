@@ -1,5 +1,7 @@
 #include "motion/reachability_grid.hpp"
 
+#include "motion/free_space.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -51,7 +53,9 @@ ReachabilityGrid::ReachabilityGrid(const World& world, BodyMask passable,
     if (passable & body_bit(b)) continue;
     const Vec2 origin = world.body_position(b);
     for (const NamedBox& part : world.scene().bodies[b].parts) {
-      const RoundedBox box = part_at(part, origin);
+      // A turned part: its bounding box, a superset of the cells it can change (each gets the
+      // World's exact check).
+      const RoundedBox box = axis_aligned_cover(part_at(part, origin));
       const Vec2 reach = box.size / 2.0 + Vec2::Constant(radius + cell_);
       const Vec2 lo = (box.center - reach - origin_) / cell_;
       const Vec2 hi = (box.center + reach - origin_) / cell_;

@@ -1,5 +1,8 @@
 #include "motion/shortest_path.hpp"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
+
 #include "manipulation_plan/polyline.hpp"
 
 #include <algorithm>
@@ -133,12 +136,98 @@ std::optional<std::vector<Vec2>> leave(const std::vector<Obstacle>& obstacles, c
 }  // namespace
 
 RoundedBox configuration_obstacle(const RoundedBox& fixed, const RoundedBox& moving) {
-  return RoundedBox{fixed.center - moving.center, fixed.size + moving.size,
-                    fixed.corner_radius + moving.corner_radius};
+  if (is_axis_aligned(fixed) && is_axis_aligned(moving))
+    return RoundedBox{fixed.center - moving.center, fixed.size + moving.size,
+                      fixed.corner_radius + moving.corner_radius};
+  // Turned boxes and polygons: the sum of the cores is the convex hull of every difference of
+  // their vertices (both convex), grown by both skins. Vertices relative to the sum's centre.
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Kernel::Point_2> differences, hull;
+  for (const Vec2& f : core_vertices(fixed))
+    for (const Vec2& m : core_vertices(moving)) {
+      const Vec2 d = (f - fixed.center) - (m - moving.center);
+      differences.emplace_back(d.x(), d.y());
+    }
+  CGAL::convex_hull_2(differences.begin(), differences.end(), std::back_inserter(hull));  // counter-clockwise
+  std::vector<Vec2> vertices;
+  for (const auto& p : hull) vertices.emplace_back(p.x(), p.y());
+  return RoundedBox{fixed.center - moving.center, Vec2::Zero(), fixed.corner_radius + moving.corner_radius, 0.0,
+                    ShapeKind::Polygon, std::move(vertices)};
 }
+
+namespace {
+
+/// `polygon` with its last vertices dropped where they repeat the first, and its bounds; nothing
+/// when fewer than 3 vertices remain.
+std::optional<ConvexPolygon> closed(ConvexPolygon polygon) {
+  while (polygon.vertices.size() > 1 && (polygon.vertices.front() - polygon.vertices.back()).norm() <= kOnSide)
+    polygon.vertices.pop_back();
+  if (polygon.vertices.size() < 3) return std::nullopt;
+  polygon.lower = polygon.upper = polygon.vertices.front();
+  for (const Vec2& v : polygon.vertices) {
+    polygon.lower = polygon.lower.cwiseMin(v);
+    polygon.upper = polygon.upper.cwiseMax(v);
+  }
+  return polygon;
+}
+
+/// inscribed_polygon for the general form: the core polygon (turned into the world frame) moved
+/// inwards by what the shrink takes beyond the skin, each vertex's arc of the remaining skin
+/// replaced by chords of sagitta at most `sag` (vertices on the arc).
+std::optional<ConvexPolygon> inscribed_convex(const RoundedBox& shape, double shrink, double sag) {
+  std::vector<Vec2> core;
+  for (const Vec2& v : core_vertices(shape))
+    if (core.empty() || (v - core.back()).norm() > kOnSide) core.push_back(v);
+  while (core.size() > 1 && (core.front() - core.back()).norm() <= kOnSide) core.pop_back();
+  const double radius = std::max(0.0, shape.corner_radius - shrink);
+  const double inward = std::max(0.0, shrink - shape.corner_radius);
+  const std::size_t n = core.size();
+  ConvexPolygon polygon;
+  if (n == 1) {  // a disc: the point grown by the radius
+    if (!(radius > 0.0)) return std::nullopt;
+    const int chords = std::max(3, static_cast<int>(std::ceil(std::numbers::pi / std::acos(1.0 - std::min(1.0, sag / radius)))));
+    for (int k = 0; k < chords; ++k) {
+      const double angle = 2.0 * std::numbers::pi * k / chords;
+      polygon.vertices.push_back(core[0] + radius * Vec2(std::cos(angle), std::sin(angle)));
+    }
+  } else {
+    if (n < 3) return std::nullopt;  // a segment core: leaving the obstacle out keeps a lower bound
+    std::vector<Vec2> normals(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 e = core[(i + 1) % n] - core[i];
+      normals[i] = Vec2(e.y(), -e.x()).normalized();  // outward, counter-clockwise polygon
+    }
+    std::vector<Vec2> moved(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2& a = normals[(i + n - 1) % n];
+      const Vec2& b = normals[i];
+      moved[i] = core[i] - inward * (a + b) / (1.0 + a.dot(b));
+    }
+    // An edge that flipped: the shrink swallowed it; the obstacle is left out (still a bound).
+    for (std::size_t i = 0; i < n; ++i)
+      if ((moved[(i + 1) % n] - moved[i]).dot(core[(i + 1) % n] - core[i]) <= 0.0) return std::nullopt;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double from = std::atan2(normals[(i + n - 1) % n].y(), normals[(i + n - 1) % n].x());
+      double span = std::atan2(normals[i].y(), normals[i].x()) - from;
+      while (span < 0.0) span += 2.0 * std::numbers::pi;
+      int chords = 1;
+      if (radius > sag) chords = std::max(1, static_cast<int>(std::ceil(span / (2.0 * std::acos(1.0 - sag / radius)))));
+      const int points = radius > 0.0 ? chords + 1 : 1;
+      for (int k = 0; k < points; ++k) {
+        const double angle = from + span * k / chords;
+        const Vec2 p = moved[i] + radius * Vec2(std::cos(angle), std::sin(angle));
+        if (polygon.vertices.empty() || (p - polygon.vertices.back()).norm() > kOnSide) polygon.vertices.push_back(p);
+      }
+    }
+  }
+  return closed(std::move(polygon));
+}
+
+}  // namespace
 
 std::optional<ConvexPolygon> inscribed_polygon(const RoundedBox& box, double shrink, double sag) {
   if (!(sag > 0.0)) throw std::invalid_argument("inscribed_polygon: the sagitta must be positive");
+  if (!is_axis_aligned(box)) return inscribed_convex(box, shrink, sag);
   // The shrunk box: the corner radius gives way first, then the core.
   const double radius = std::max(0.0, box.corner_radius - shrink);
   const Vec2 core_half =
@@ -166,16 +255,7 @@ std::optional<ConvexPolygon> inscribed_polygon(const RoundedBox& box, double shr
         polygon.vertices.push_back(p);
     }
   }
-  while (polygon.vertices.size() > 1 &&
-         (polygon.vertices.front() - polygon.vertices.back()).norm() <= kOnSide)
-    polygon.vertices.pop_back();
-  if (polygon.vertices.size() < 3) return std::nullopt;
-  polygon.lower = polygon.upper = polygon.vertices.front();
-  for (const Vec2& v : polygon.vertices) {
-    polygon.lower = polygon.lower.cwiseMin(v);
-    polygon.upper = polygon.upper.cwiseMax(v);
-  }
-  return polygon;
+  return closed(std::move(polygon));
 }
 
 PolygonPath shortest_path_among(const std::vector<ConvexPolygon>& polygons, const Vec2& lower,
@@ -283,8 +363,14 @@ SegmentSpace segment_space(const Scene& scene, const Configuration& before, cons
   space.lower = Vec2::Constant(-std::numeric_limits<double>::infinity());
   space.upper = Vec2::Constant(std::numeric_limits<double>::infinity());
   for (const RoundedBox& m : moving) {
-    space.lower = space.lower.cwiseMax(scene.arena_min - m.center + m.size / 2);
-    space.upper = space.upper.cwiseMin(scene.arena_max - m.center - m.size / 2);
+    if (is_axis_aligned(m)) {
+      space.lower = space.lower.cwiseMax(scene.arena_min - m.center + m.size / 2);
+      space.upper = space.upper.cwiseMin(scene.arena_max - m.center - m.size / 2);
+    } else {  // the reference point's room: the arena less the moving shape's exact extents
+      const Bounds extent = shape_bounds(m);
+      space.lower = space.lower.cwiseMax(scene.arena_min - extent.lower);
+      space.upper = space.upper.cwiseMin(scene.arena_max - extent.upper);
+    }
     for (const RoundedBox& f : fixed) space.obstacles.push_back(configuration_obstacle(f, m));
   }
   return space;
@@ -295,8 +381,8 @@ PolygonPath shortest_path_in(const SegmentSpace& space, const Vec2& start, const
   std::vector<ConvexPolygon> polygons;
   polygons.reserve(space.obstacles.size());
   for (const RoundedBox& box : space.obstacles) {
-    const Vec2 half = box.size / 2;
-    if (!within_reach(box.center - half, box.center + half, start, goal, max_length)) continue;
+    const Bounds bounds = shape_bounds(box);
+    if (!within_reach(bounds.lower, bounds.upper, start, goal, max_length)) continue;
     if (auto polygon = inscribed_polygon(box, parameters.shrink, parameters.sag))
       polygons.push_back(std::move(*polygon));
   }

@@ -9,6 +9,13 @@
 // carries, is a union of such boxes, and its configuration-space obstacles are the union of every
 // (fixed, moving) pair's sum.
 //
+// Turned boxes and convex polygons (scene format 4) make the configuration-space obstacle the
+// Minkowski sum of the two convex cores (the convex hull of their vertex differences, CGAL's
+// convex_hull_2) grown by both skins: a convex polygon with a skin, exact too; its inscribed
+// polygon moves the core inwards by what the shrink takes beyond the skin and replaces each
+// vertex's arc by chords. Where that inward move would swallow an edge the obstacle is left out,
+// which keeps a lower bound a lower bound.
+//
 // Each of those boxes is replaced by an inscribed convex polygon (every corner arc by chords of a
 // bounded sagitta), and the shortest path among the polygons is found on their visibility graph
 // (Dijkstra's search, A* with the Euclidean distance to the goal). Among obstacles inside the true

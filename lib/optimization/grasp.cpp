@@ -33,9 +33,9 @@ BodyBounds body_bounds(const World& world, int body) {
   Vec2 lo = Vec2::Constant(INFINITY);
   Vec2 hi = Vec2::Constant(-INFINITY);
   for (const NamedBox& part : b.parts) {
-    const RoundedBox box = part_at(part, origin);
-    lo = lo.cwiseMin(box.center - box.size / 2.0);
-    hi = hi.cwiseMax(box.center + box.size / 2.0);
+    const Bounds box = shape_bounds(part_at(part, origin));  // exact extents, turned parts too
+    lo = lo.cwiseMin(box.lower);
+    hi = hi.cwiseMax(box.upper);
   }
   return {(lo + hi) / 2.0, (hi - lo) / 2.0};
 }
@@ -54,6 +54,23 @@ std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, 
   for (const bool ends : {false, true}) {
     for (const NamedBox& part : b.parts) {
       const RoundedBox box = part_at(part, origin);
+      if (!is_axis_aligned(box)) {
+        // A turned box or a polygon: the middle of each core edge (then its two ends) pushed out
+        // along the edge's normal by the skin and the radius, which touches the face exactly.
+        const std::vector<Vec2> core = core_vertices(box);
+        for (std::size_t k = 0; k < core.size(); ++k) {
+          const Vec2 edge = core[(k + 1) % core.size()] - core[k];
+          if (!(edge.norm() > 0.0)) continue;
+          const Vec2 out = Vec2(edge.y(), -edge.x()).normalized() * (box.corner_radius + radius);
+          if (ends) {
+            raw.push_back(core[k] + out);
+            raw.push_back(core[(k + 1) % core.size()] + out);
+          } else {
+            raw.push_back(core[k] + 0.5 * edge + out);
+          }
+        }
+        continue;
+      }
       const Vec2 reach = box.size / 2.0 + Vec2::Constant(radius);
       const Vec2 flat = (box.size / 2.0 - Vec2::Constant(box.corner_radius)).cwiseMax(0.0);
       const std::vector<double> alongs = ends ? std::vector<double>{-1.0, 1.0}

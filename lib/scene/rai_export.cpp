@@ -150,8 +150,8 @@ class RaiWriter {
 
 std::string scene_to_rai(const Scene& scene, const std::string& file) { return RaiWriter(scene, file).text(); }
 
-void export_rai(const Scene& scene, const std::filesystem::path& path) {
-  write_text_file(path, scene_to_rai(scene, path.string()));
+void export_rai(const Scene& scene, const std::filesystem::path& path, const std::string& scene_file) {
+  write_text_file(path, scene_to_rai(scene, scene_file));
 }
 
 }  // namespace segman

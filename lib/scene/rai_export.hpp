@@ -25,7 +25,7 @@ namespace segman {
 /// The .g text of `scene`; `file` names the output in errors.
 std::string scene_to_rai(const Scene& scene, const std::string& file);
 
-/// Writes scene_to_rai(scene) to `path`.
-void export_rai(const Scene& scene, const std::filesystem::path& path);
+/// Writes scene_to_rai(scene, scene_file) to `path`: errors in the scene name `scene_file`.
+void export_rai(const Scene& scene, const std::filesystem::path& path, const std::string& scene_file);
 
 }  // namespace segman

@@ -197,3 +197,51 @@ TEST_CASE("shortest path: obstacles no path of the given length reaches are left
   REQUIRE(near.found);
   CHECK(near.length == Approx(2.0));
 }
+
+TEST_CASE("shortest path: the same wall as a turned box and as a polygon bounds the same length",
+          "[motion][shortest][planar]") {
+  // one_wall()'s 0.2 x 2.0 wall written as a 2.0 x 0.2 box turned by 90 degrees, and as a
+  // polygon of its four corners: the same shape, so the same path of kRoundTheWall round it,
+  // now through the Minkowski sums of convex cores (the agent's disc: a point core).
+  const double quarter = std::acos(-1.0) / 2;
+  for (const RoundedBox& wall :
+       {RoundedBox{Vec2::Zero(), Vec2(2.0, 0.2), 0.0, quarter},
+        RoundedBox{Vec2::Zero(), Vec2::Zero(), 0.0, 0.0, ShapeKind::Polygon,
+                   {Vec2(-0.1, -1.0), Vec2(0.1, -1.0), Vec2(0.1, 1.0), Vec2(-0.1, 1.0)}}}) {
+    Scene scene = one_wall();
+    scene.walls[0].box = wall;
+    const Segment walk{Segment::Kind::Transit, "", Vec2::Zero(), {}};
+    const SegmentSpace space = segment_space(scene, scene.initial_configuration(), walk);
+    const RoundedBox& obstacle = space.obstacles.front();
+    CHECK(obstacle.kind == ShapeKind::Polygon);
+    CHECK(obstacle.vertices.size() == 4);
+    CHECK(obstacle.corner_radius == Approx(0.2));
+    const PolygonPath bound =
+        shortest_path_in(space, Vec2(-1, 0), Vec2(1, 0), ShortestPathParameters::lower_bound());
+    REQUIRE(bound.found);
+    CHECK(bound.length <= kRoundTheWall);
+    CHECK(bound.length >= kRoundTheWall - 0.005);
+  }
+}
+
+TEST_CASE("shortest path: a turned square's obstacle is inscribed in the true one", "[motion][shortest][planar]") {
+  // A sharp 0.4 x 0.4 square turned by 45 degrees against a disc of radius 0.1: the obstacle is
+  // the diamond |x| + |y| <= 0.2 sqrt 2 grown by 0.1; every vertex of its inscribed polygon
+  // (shrunk 1 mm, chords of 1 mm sagitta) is 1 mm inside: 0.099 from the diamond.
+  const double r2 = std::sqrt(2.0);
+  const RoundedBox sum = configuration_obstacle(RoundedBox{Vec2(1, 0), Vec2(0.4, 0.4), 0.0, std::acos(-1.0) / 4},
+                                                make_disc(Vec2::Zero(), 0.1));
+  REQUIRE(sum.vertices.size() == 4);
+  for (const Vec2& v : sum.vertices) CHECK(std::abs(v.x()) + std::abs(v.y()) == Approx(0.2 * r2));
+  const auto polygon = inscribed_polygon(sum, 1e-3, 1e-3);
+  REQUIRE(polygon);
+  for (const Vec2& v : polygon->vertices) {
+    // Distance from v - (1, 0) to the diamond: to its nearest face or vertex.
+    const Vec2 p = (v - Vec2(1, 0)).cwiseAbs();
+    const double face = (p.x() + p.y() - 0.2 * r2) / r2;
+    const Vec2 corner_x(0.2 * r2, 0.0), corner_y(0.0, 0.2 * r2);
+    const bool beyond_x = p.x() - p.y() > 0.2 * r2, beyond_y = p.y() - p.x() > 0.2 * r2;
+    const double d = beyond_x ? (p - corner_x).norm() : beyond_y ? (p - corner_y).norm() : face;
+    CHECK(d == Approx(0.099).margin(1e-9));
+  }
+}

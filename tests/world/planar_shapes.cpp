@@ -2,11 +2,14 @@
 // worked out by hand. Every shape is convex and nothing rotates, so each distance is that of a
 // disc or polygon translated against another: closed forms below, one per section.
 #include "world_test_support.hpp"
+#include "scene/scene_json.hpp"
+#include "world/scene_check.hpp"
 #include "world/world.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 using namespace segman;
@@ -191,5 +194,41 @@ TEST_CASE("bodies with disc and polygon parts against turned walls", "[world][pl
     REQUIRE(found.size() == 1);
     CHECK(found[0].distance == Approx((0.7 - 0.2 * kRoot2) / kRoot2).margin(test::kExact));
     test::check_near(found[0].normal, Vec2(-1.0, -1.0) / kRoot2);
+  }
+}
+
+TEST_CASE("the hand-built planar scenes load with a collision-free start", "[world][planar]") {
+  // tests/data/planar: a 45-degree corridor, a turned block across a doorway, a triangular goal
+  // object, a forest of disc pillars.
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SEGMAN_TEST_DATA_DIR "/planar")) {
+    INFO(entry.path());
+    const Scene scene = load_scene(entry.path());
+    CHECK_NOTHROW(check_initial_state(scene, entry.path().string()));
+    ++scenes;
+  }
+  CHECK(scenes == 4);
+}
+
+TEST_CASE("the turned block closes the doorway, the diagonal corridor holds the turned object",
+          "[world][planar]") {
+  {
+    // The doorway is |y| < 0.3 at x = 0; the 0.5 x 0.15 block turned by 30 degrees spans
+    // |y| <= 0.25 sin 30 + 0.075 cos 30 = 0.190, leaving 0.11 m each side for a 0.4 m disc.
+    const World world(load_scene(SEGMAN_TEST_DATA_DIR "/planar/turned-door.json"));
+    for (double y = -0.3; y <= 0.3; y += 0.01) CHECK(world.disc_collides(Vec2(0.0, y), 0.2));
+    CHECK_FALSE(world.disc_collides(Vec2(0.0, 0.0), 0.2, body_bit(1)));  // once the block is gone
+  }
+  {
+    // The corridor's walls are 0.4 from its centre line: the object turned with it (half width
+    // 0.15) fits anywhere along it; the same object unturned (half diagonal 0.2121 across) too,
+    // but the agent beside it (0.2 + 0.15 + 0.2 = 0.55 across) does not: it must follow behind.
+    const Scene scene = load_scene(SEGMAN_TEST_DATA_DIR "/planar/diagonal-corridor.json");
+    const World world(scene);
+    const int obj = scene.goal_object_index();
+    for (double t = -1.2; t <= 1.2; t += 0.1) CHECK_FALSE(world.body_collides(obj, Vec2(t, t)));
+    // The agent 0.25 off the centre line reaches 0.45, 0.05 into the wall; 0.2 off it touches.
+    CHECK(world.disc_collides(0.25 * Vec2(1.0, -1.0) / std::sqrt(2.0), 0.2));
+    CHECK_FALSE(world.disc_collides(0.199 * Vec2(1.0, -1.0) / std::sqrt(2.0), 0.2));
   }
 }

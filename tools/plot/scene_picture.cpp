@@ -2,6 +2,8 @@
 
 #include "plot/text_format.hpp"
 
+#include "scene/shape_outline.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,9 +43,16 @@ void SceneDrawer::outlined(Drawing& d, const std::vector<RoundedBox>& boxes, Rgb
   const auto pieces = [&](double by) {
     std::vector<Polygon> out;
     for (const RoundedBox& box : boxes) {
-      Polygon polygon = rounded_rectangle(box.center, box.size + Vec2::Constant(2.0 * by),
-                                          box.corner_radius + by,
-                                          style_.corner_segments_per_quarter);
+      Polygon polygon;
+      if (box.kind == ShapeKind::Box && box.angle == 0.0) {
+        polygon = rounded_rectangle(box.center, box.size + Vec2::Constant(2.0 * by), box.corner_radius + by,
+                                    style_.corner_segments_per_quarter);
+      } else {  // a turned box, a disc or a polygon as it is, its skin grown by `by`
+        RoundedBox outline = box;
+        outline.corner_radius += by;
+        if (outline.kind != ShapeKind::Polygon) outline.size += Vec2::Constant(2.0 * by);
+        polygon = shape_outline(outline, std::max(1, style_.corner_segments_per_quarter));
+      }
       for (Vec2& p : polygon) p = frame_.to_pixel(p);
       out.push_back(std::move(polygon));
     }
@@ -66,8 +75,13 @@ void SceneDrawer::goal(Drawing& d) const {
     const Rgba colour = goals.size() == 1
                             ? style_.goal
                             : mix(goal_object_colour(k), Rgba::hex(0xFFFFFF), style_.goal_tint);
-    d.fill_convex(rectangle(frame_.to_pixel(g.center - half), frame_.to_pixel(g.center + half)),
-                  colour);
+    if (g.angle == 0.0) {
+      d.fill_convex(rectangle(frame_.to_pixel(g.center - half), frame_.to_pixel(g.center + half)), colour);
+    } else {  // a turned goal region: its four corners
+      Polygon corners = core_vertices(goal_region(g));
+      for (Vec2& p : corners) p = frame_.to_pixel(p);
+      d.fill_convex(corners, colour);
+    }
   }
 }
 

@@ -16,7 +16,9 @@ namespace {
 bool bodies_overlap(const Scene& scene, int body, const Vec2& at, int other, const Vec2& other_at) {
   for (const NamedBox& a : scene.bodies[body].parts)
     for (const NamedBox& b : scene.bodies[other].parts)
-      if (rounded_box_distance(part_at(a, at), part_at(b, other_at)) < 0.0) return true;
+      // Turned parts by their bounding boxes: a conservative overlap (axis_aligned_cover).
+      if (rounded_box_distance(axis_aligned_cover(part_at(a, at)), axis_aligned_cover(part_at(b, other_at))) < 0.0)
+        return true;
   return false;
 }
 

@@ -79,20 +79,27 @@ std::vector<PolygonWithHoles2> to_double(const PolygonSet& set) {
 /// A uniform double in [0, 1) from the top 53 bits of one draw (the same on every platform).
 double unit_draw(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
+// The shape's exact extents (shape_bounds: centre -+ half the size for an axis-aligned box).
 bool overlaps(const RoundedBox& box, const LogWindow& window) {
-  const Vec2 half = 0.5 * box.size;
-  return box.center.x() - half.x() < window.max.x() && box.center.x() + half.x() > window.min.x() &&
-         box.center.y() - half.y() < window.max.y() && box.center.y() + half.y() > window.min.y();
+  const Bounds b = shape_bounds(box);
+  return b.lower.x() < window.max.x() && b.upper.x() > window.min.x() && b.lower.y() < window.max.y() &&
+         b.upper.y() > window.min.y();
 }
 
 bool inside(const RoundedBox& box, const LogWindow& window) {
-  const Vec2 half = 0.5 * box.size;
-  return box.center.x() - half.x() >= window.min.x() && box.center.x() + half.x() <= window.max.x() &&
-         box.center.y() - half.y() >= window.min.y() && box.center.y() + half.y() <= window.max.y();
+  const Bounds b = shape_bounds(box);
+  return b.lower.x() >= window.min.x() && b.upper.x() <= window.max.x() && b.lower.y() >= window.min.y() &&
+         b.upper.y() <= window.max.y();
 }
 
+/// An axis-aligned rectangle, painted as one: a turned box or a polygon never is.
 bool is_plain_rectangle(const RoundedBox& box, const Phase2Parameters& params) {
-  return params.corner_segments_per_quarter <= 0 || !(box.corner_radius > 0.0);
+  return is_axis_aligned(box) && (params.corner_segments_per_quarter <= 0 || !(box.corner_radius > 0.0));
+}
+
+/// Whether the footprint has an area to paint (a polygon's `size` is unused).
+bool has_area(const RoundedBox& box) {
+  return box.kind == ShapeKind::Polygon || (box.size.x() > 0.0 && box.size.y() > 0.0);
 }
 
 }  // namespace
@@ -145,7 +152,7 @@ LogBlueRegion::LogBlueRegion(const LogBlueSources& sources, const Phase2Paramete
   std::vector<ExactPolygon> polygons;
   polygons.reserve(sources.initial_footprints.size() + sources.removal_path.size() + 1);
   for (const RoundedBox& box : sources.initial_footprints)
-    if (box.size.x() > 0.0 && box.size.y() > 0.0)
+    if (has_area(box))
       polygons.push_back(to_exact(footprint_polygon(box, params.corner_segments_per_quarter)));
   if (params.start_disc_radius > 0.0)
     polygons.push_back(
@@ -220,7 +227,7 @@ LocalOccupancyGrid::LocalOccupancyGrid(const LogWindow& window,
   std::vector<ExactPolygon> red_polygons;
   bool crosses_window = false;
   for (const RoundedBox& box : occupied) {
-    if (!(box.size.x() > 0.0 && box.size.y() > 0.0) || !overlaps(box, window)) continue;
+    if (!has_area(box) || !overlaps(box, window)) continue;
     if (is_plain_rectangle(box, params)) {
       const Vec2 half = 0.5 * box.size;
       red_polygons.push_back(rectangle((box.center - half).cwiseMax(window.min),

@@ -1,5 +1,7 @@
 #include "planner/phase2/log_shapes.hpp"
 
+#include "scene/shape_outline.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -36,6 +38,7 @@ Polygon2 disc_polygon(const Vec2& centre, double radius, int segments) {
 }
 
 Polygon2 footprint_polygon(const RoundedBox& box, int corner_segments_per_quarter) {
+  if (!is_axis_aligned(box)) return shape_outline(box, corner_segments_per_quarter);
   const Vec2 half = 0.5 * box.size;
   if (!(half.x() > 0.0 && half.y() > 0.0))
     throw std::invalid_argument("footprint_polygon: box extents must be positive");

@@ -32,7 +32,9 @@ Polygon2 disc_polygon(const Vec2& centre, double radius, int segments);
 /// vertices on the corner circle from the axis-aligned tangent points), i.e. the polygon is the
 /// core rectangle (size - 2r) grown by a regular 4k-gon of radius r, of area
 ///   (sx - 2r)(sy - 2r) + 2 r (sx + sy - 4r) + 2k r^2 sin(pi / (2k)).
-/// Requires positive extents.
+/// Requires positive extents. A turned box or a convex polygon (scene format 4): the same rule
+/// per core vertex (its arc by about k segments per quarter turn; k = 0 pushes every edge out by
+/// the skin, circumscribing the shape as the bounding rectangle does).
 Polygon2 footprint_polygon(const RoundedBox& box, int corner_segments_per_quarter);
 
 }  // namespace segman
