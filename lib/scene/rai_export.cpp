@@ -5,7 +5,7 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
+#include <charconv>
 #include <sstream>
 
 namespace segman {
@@ -15,10 +15,11 @@ namespace {
 constexpr double kHeight = 0.2;
 constexpr double kFloorThickness = 0.1;
 
+/// The shortest text that reads back as the same double (std::to_chars).
 std::string num(double x) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
+  const auto end = std::to_chars(text, text + sizeof text, x).ptr;
+  return std::string(text, end);
 }
 
 class RaiWriter {

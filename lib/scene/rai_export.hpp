@@ -8,7 +8,8 @@
 // object is marked `movable_go`, the movable obstacles `movable_o`. Shapes: a box is an ssBox
 // [sx sy h r], a disc a cylinder [h r], a polygon an ssCvx whose `core` lists its vertices (z = 0)
 // and `size` [r] its skin; a turn is the quaternion of the pose [x y z qw 0 0 qz]. Numbers are
-// written with 17 significant digits: positions come back exactly, angles within ~1e-15 rad.
+// written as the shortest text that reads back as the same double: positions come back exactly,
+// angles within ~1e-15 rad.
 //
 // What the importer cannot read back is refused (InputError naming the field): a name that rai
 // cannot hold (blank, brackets, quotes, comma, braces), and a scene of several goal objects whose
