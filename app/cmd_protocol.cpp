@@ -169,6 +169,7 @@ int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
   config.base_seed = planning.seed;
   config.timeout_s = planning.timeout_s;
   config.plan_shortening = !planning.no_shortening;
+  config.clearance_m = planning.clearance_m;
   const benchmark::ProtocolParameters defaults;
   const fs::path dir = o.out.empty() ? benchmark::default_run_dir(defaults.out_root, config.shard)
                                      : fs::path(o.out);
@@ -230,7 +231,7 @@ void add_protocol_options(CLI::App& app, Action& action,
   // A resumed protocol is the one recorded in its manifest: nothing may redefine it.
   resume->excludes(repeats, out, shard);
   resume->excludes(planning->seed_option, planning->timeout_option, planning->planner_option,
-                   planning->no_shortening_option);
+                   planning->no_shortening_option, planning->clearance_option);
 }
 
 void add_table_command(CLI::App& app, Action& action) {

@@ -7,6 +7,7 @@
 #include "plot/plot.hpp"
 #include "planner/segman_planner.hpp"
 #include "manipulation_plan/plan_json.hpp"
+#include "manipulation_plan/trajectory_json.hpp"
 #include "scene/input_error.hpp"
 #include "world/scene_check.hpp"
 
@@ -45,6 +46,13 @@ std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app) {
       "--no-shortening", opts->no_shortening,
       "keep a solved plan's paths as the planner made them (by default every transit and carry "
       "is replaced by its shortest path where the validator accepts it)");
+  opts->clearance_option =
+      app.add_option("--clearance", opts->clearance_m,
+                     "clearance margin in metres: a shortened path keeps at least this from every wall and "
+                     "body it does not hold, or the planner's own clearance where that was smaller; the "
+                     "path bound uses the same margin (docs/clearance.md)")
+          ->check(CLI::NonNegativeNumber)
+          ->capture_default_str();
   return opts;
 }
 
@@ -66,11 +74,16 @@ int run_once(const RunOptions& opts, const PlanningOptions& planning) {
   const Scene scene = load_task_scene(resolve_scene(opts.scene));
   PlanShorteningParameters shortening;
   shortening.enabled = !planning.no_shortening;
+  shortening.clearance_m = planning.clearance_m;
   const benchmark::SingleRunResult result = benchmark::plan_once(
       scene, *planner, planning.planner, planning.seed, planning.timeout_s, shortening);
   if (!opts.plan_out.empty() && result.plan) {
     try {
       save_plan(*result.plan, opts.plan_out);
+      // The timed trajectory beside it (manipulation_plan/trajectory_json.hpp).
+      const TrajectoryParameters timing;
+      save_trajectory(time_plan(*result.plan, timing), result.plan->task, timing,
+                      trajectory_file_for(opts.plan_out));
     } catch (const std::invalid_argument& e) {  // NaN in an (invalid) plan: JSON cannot hold it
       std::cerr << "segman_bench: plan not written: " << e.what() << "\n";
     }

@@ -3,6 +3,8 @@
 // code: 0 success, 1 a negative but valid answer (plan invalid, not solved), 2 bad input.
 #pragma once
 
+#include "planner/plan_shortening.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -56,10 +58,13 @@ struct PlanningOptions {
   double timeout_s = 0.0;
   std::string planner;
   bool no_shortening = false;  ///< solved plans keep their paths (planner/plan_shortening.hpp)
+  /// The clearance margin, metres (PlanShorteningParameters::clearance_m).
+  double clearance_m = PlanShorteningParameters{}.clearance_m;
   CLI::Option* seed_option = nullptr;
   CLI::Option* timeout_option = nullptr;
   CLI::Option* planner_option = nullptr;
   CLI::Option* no_shortening_option = nullptr;
+  CLI::Option* clearance_option = nullptr;
 };
 std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app);
 /// `--scene NAME_OR_FILE [--plan-out FILE]`: one planning run (cmd_run.cpp).

@@ -124,6 +124,7 @@ Manifest::Manifest(const ProtocolConfig& protocol, const Session& session) : pro
            {"timeout_s", protocol.timeout_s},
            {"shard", protocol.shard.to_string()},
            {"plan_shortening", protocol.plan_shortening},
+           {"clearance_m", protocol.clearance_m},
            {"planners", protocol.planners},
            {"tasks", tasks},
            {"runs", protocol.run_list().size()}};
@@ -159,6 +160,7 @@ Manifest Manifest::from_json(nlohmann::ordered_json json, const std::filesystem:
     p.timeout_s = m.json_.at("timeout_s").get<double>();
     p.shard = Shard::parse(m.json_.at("shard").get<std::string>());
     p.plan_shortening = m.json_.value("plan_shortening", false);
+    p.clearance_m = m.json_.value("clearance_m", 0.0);
     if (!m.json_.contains("resumes")) m.json_["resumes"] = nlohmann::ordered_json::array();
   } catch (const nlohmann::ordered_json::exception& e) {
     throw InputError(path.string(), "", std::string("malformed manifest: ") + e.what());

@@ -4,7 +4,7 @@
 //
 //   {"format_version": 1, "command_line": "segman_bench --all --repeats 10",
 //    "seed": 1, "seed_rule": "...", "repeats": 10, "timeout_s": 1000, "shard": "1/1",
-//    "plan_shortening": true,
+//    "plan_shortening": true, "clearance_m": 0.005,
 //    "planners": ["segman"], "tasks": [{"task": "corner", "scene_file": "/.../corner.json"}],
 //    "runs": 150, "jobs": 2, "git_commit": "...", "git_dirty": false, "compiler": "GNU 12.2.0",
 //    "build_type": "Release", "machine": {"hostname": "...", "cores": 2, "cpu_model": "..."},
@@ -14,6 +14,7 @@
 
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/run_list.hpp"
+#include "planner/plan_shortening.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,10 @@ struct ProtocolConfig {
   /// turns it off). A manifest written before the shortening existed says nothing: its runs were
   /// not shortened, and a resume goes on without.
   bool plan_shortening = true;
+  /// The clearance margin of the shortening and of the path bound, metres (`--clearance`;
+  /// PlanShorteningParameters::clearance_m). A manifest written before the margin existed says
+  /// nothing: its plans kept none, and it reads as 0.
+  double clearance_m = PlanShorteningParameters{}.clearance_m;
 
   std::vector<std::string> task_names() const;
   std::vector<RunSpec> run_list() const;

@@ -107,6 +107,9 @@ std::vector<std::string> run_values(const OmplRun& run) {
       r.agent_path_ratio ? number(*r.agent_path_ratio, "{:.4f}") : "",
       r.shortening_s ? number(*r.shortening_s, "{:.6f}") : ""};
   for (std::string& text : run_profile_texts(r.profile)) values.push_back(std::move(text));
+  values.push_back(r.wall_clearance_m ? number(*r.wall_clearance_m, "{:.6f}") : "");
+  values.push_back(r.body_clearance_m ? number(*r.body_clearance_m, "{:.6f}") : "");
+  values.push_back(r.duration_s ? number(*r.duration_s, "{:.4f}") : "");
   return values;
 }
 
@@ -174,6 +177,9 @@ const std::vector<OmplRunProperty>& ompl_run_properties() {
     std::vector<OmplRunProperty> all = properties;
     for (const TimeBreakdownField& field : time_breakdown_fields())
       all.push_back({field.ompl_property, field.clock ? "REAL" : "INTEGER"});
+    all.push_back({"wall clearance", "REAL"});
+    all.push_back({"body clearance", "REAL"});
+    all.push_back({"execution duration", "REAL"});
     return all;
   }();
   return with_profile;

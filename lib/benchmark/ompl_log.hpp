@@ -87,7 +87,9 @@ struct OmplRunProperty {
 /// spent shortening the plan, s), then the run's time breakdown (runs.csv's optimizer_s, rrt_s,
 /// validation_s, validator_s, solver_runs, feasible_solver_runs; run_record.hpp): optimizer time
 /// REAL, rrt time REAL, validation time REAL, validator time REAL (s), solver runs INTEGER,
-/// feasible solver runs INTEGER.
+/// feasible solver runs INTEGER, and last the plan's clearance (runs.csv's wall_clearance_m and
+/// body_clearance_m, m): wall clearance REAL, body clearance REAL, and the plan's execution
+/// duration (runs.csv's duration_s, s): execution duration REAL.
 const std::vector<OmplRunProperty>& ompl_run_properties();
 
 /// A run of one log: the record and, when solved, its agent path length (runs.csv's

@@ -127,6 +127,7 @@ ProtocolOutcome run_session(const fs::path& run_dir, Manifest& manifest,
   runner_options.jobs = options.jobs;
   runner_options.timeout_s = config.timeout_s;
   runner_options.plan_shortening = config.plan_shortening;
+  runner_options.clearance_m = config.clearance_m;
   ProtocolRunner runner(runner_options, std::move(tasks));
 
   ProtocolOutcome outcome;

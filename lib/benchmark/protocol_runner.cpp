@@ -75,6 +75,8 @@ std::vector<std::string> run_command(const RunnerOptions& options, const RunSpec
                                    std::to_string(run.seed),    "--timeout",     fmt::format("{}", options.timeout_s),
                                    "--plan-out",                files.plan.string(), "--result-json",
                                    files.report.string()};
+  command.push_back("--clearance");
+  command.push_back(fmt::format("{}", options.clearance_m));
   if (!options.plan_shortening) command.push_back("--no-shortening");
   return command;
 }
@@ -129,7 +131,7 @@ RunnerSummary ProtocolRunner::run(const std::vector<RunSpec>& pending, RunsCsvWr
       if (!summary.interrupted) {
         const EndedRun ended{*exit, it->cut_off, Seconds(Clock::now() - it->start).count(),
                              options_.timeout_s};
-        const RunRecord record = judge_run(it->run, tasks_.at(it->run.task), it->files, ended);
+        const RunRecord record = judge_run(it->run, tasks_.at(it->run.task), it->files, ended, options_.clearance_m);
         sink.write(record);
         ++summary.recorded;
         progress.run_finished(record);

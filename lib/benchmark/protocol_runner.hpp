@@ -33,12 +33,14 @@ struct RunnerOptions {
   double kill_grace_s = ProtocolParameters{}.kill_grace_s;
   double progress_refresh_s = ProtocolParameters{}.progress_refresh_s;
   bool plan_shortening = true;  ///< false: each run gets --no-shortening
+  /// Each run's --clearance, and the margin of the path bound the runner measures, metres.
+  double clearance_m = PlanShorteningParameters{}.clearance_m;
 };
 
 /// The command line of one run: the single-run command of segman_bench, plus the files through
 /// which the runner collects its result:
 ///   <exe> --scene <scene file> --planner P --seed S --timeout T --plan-out F --result-json R
-///         [--no-shortening]
+///         --clearance M [--no-shortening]
 std::vector<std::string> run_command(const RunnerOptions& options, const RunSpec& run,
                                      const TaskInfo& task, const RunFiles& files);
 

@@ -41,7 +41,7 @@ std::string with_log(std::string reason, const fs::path& log) {
 }  // namespace
 
 RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& files,
-                    const EndedRun& ended) {
+                    const EndedRun& ended, double clearance_m) {
   RunRecord record;
   record.run = run;
   record.paper_name = task.scene.paper_name;
@@ -93,12 +93,15 @@ RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& fi
       record.reason = "runner's re-validation: " + verdict.reason;
     } else {
       // Measured on the plan the runner checked, like its PnP count.
-      const PlanMeasures measures = measure_plan(task.scene, plan);
+      const PlanMeasures measures = measure_plan(task.scene, plan, clearance_m);
       record.agent_path_m = measures.lengths.agent_m;
       record.object_path_m = measures.lengths.object_m;
       record.obstacle_path_m = measures.lengths.obstacle_m;
       record.agent_path_bound_m = measures.agent_bound_m;
       record.agent_path_ratio = measures.agent_ratio;
+      record.wall_clearance_m = measures.clearance.walls_m;
+      record.body_clearance_m = measures.clearance.bodies_m;
+      record.duration_s = measures.duration_s;
     }
   } catch (const InputError& e) {
     record.status = RunStatus::Invalid;

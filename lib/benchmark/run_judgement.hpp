@@ -13,6 +13,7 @@
 
 #include "benchmark/child_process.hpp"
 #include "benchmark/run_record.hpp"
+#include "planner/plan_shortening.hpp"
 #include "scene/scene.hpp"
 
 #include <filesystem>
@@ -47,7 +48,7 @@ struct EndedRun {
 };
 
 RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& files,
-                    const EndedRun& ended);
+                    const EndedRun& ended, double clearance_m = PlanShorteningParameters{}.clearance_m);
 
 /// The last non-empty line of a log file (for crash reasons), at most ~200 characters.
 std::string last_log_line(const std::filesystem::path& log);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 
 namespace segman::benchmark {
@@ -19,6 +20,9 @@ const std::vector<std::string>& runs_csv_columns() {
         "agent_path_m", "object_path_m", "obstacle_path_m", "agent_path_bound_m",
         "agent_path_ratio", "shortening_s"};
     for (const TimeBreakdownField& field : time_breakdown_fields()) c.emplace_back(field.column);
+    c.emplace_back("wall_clearance_m");
+    c.emplace_back("body_clearance_m");
+    c.emplace_back("duration_s");
     return c;
   }();
   return columns;
@@ -30,7 +34,7 @@ namespace {
 bool optional_column(const std::string& column) {
   static const std::vector<std::string> added{"agent_path_m", "object_path_m", "obstacle_path_m",
                                               "agent_path_bound_m", "agent_path_ratio",
-                                              "shortening_s"};
+                                              "shortening_s", "wall_clearance_m", "body_clearance_m", "duration_s"};
   const auto fields = time_breakdown_fields();
   return std::find(added.begin(), added.end(), column) != added.end() ||
          std::any_of(fields.begin(), fields.end(),
@@ -93,6 +97,11 @@ std::string optional_number(const std::optional<double>& value) {
   return value ? fmt::format("{:.4f}", *value) : "";
 }
 
+/// A clearance to the micrometre (sub-millimetre depths matter); none or +infinity: empty.
+std::string clearance_text(const std::optional<double>& value) {
+  return value && std::isfinite(*value) ? fmt::format("{:.6f}", *value) : "";
+}
+
 }  // namespace
 
 std::vector<std::string> run_profile_texts(const std::optional<TimeBreakdown>& p) {
@@ -116,6 +125,9 @@ std::string runs_csv_line(const RunRecord& r) {
       optional_number(r.agent_path_ratio),
       r.shortening_s ? fmt::format("{:.6f}", *r.shortening_s) : ""};
   for (auto& f : run_profile_texts(r.profile)) fields.push_back(std::move(f));
+  fields.push_back(clearance_text(r.wall_clearance_m));
+  fields.push_back(clearance_text(r.body_clearance_m));
+  fields.push_back(optional_number(r.duration_s));
   return csv_line(fields);
 }
 
@@ -153,6 +165,9 @@ RunsCsvContents read_runs_csv(const std::filesystem::path& path) {
     r.agent_path_bound_m = field.optional_real(row, "agent_path_bound_m");
     r.agent_path_ratio = field.optional_real(row, "agent_path_ratio");
     r.shortening_s = field.optional_real(row, "shortening_s");
+    r.wall_clearance_m = field.optional_real(row, "wall_clearance_m");
+    r.body_clearance_m = field.optional_real(row, "body_clearance_m");
+    r.duration_s = field.optional_real(row, "duration_s");
     // The profile's fields are written together: a run with the first has them all, except
     // those a folder written before they existed lacks (the refusal counters), which read as 0.
     if (field.optional_real(row, time_breakdown_fields().front().column)) {

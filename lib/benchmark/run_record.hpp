@@ -5,7 +5,7 @@
 //   plan_file, reason, agent_path_m, object_path_m, obstacle_path_m, agent_path_bound_m,
 //   agent_path_ratio, shortening_s, optimizer_s, rrt_s, validation_s, validator_s, solver_runs,
 //   feasible_solver_runs, refused_penetrating_carries, refused_without_free_grasp,
-//   refused_unreachable_grasps, contact_exits
+//   refused_unreachable_grasps, contact_exits, wall_clearance_m, body_clearance_m, duration_s
 // time_s is the planning time the run reported (the paper's "computation time"); for a run that
 // reported nothing (timeout cut by the runner, crash) it is the runner's wall time. wall_s is the
 // runner's own clock from the start of the run's process to its end (process start and scene
@@ -26,7 +26,13 @@
 // resolve_violation; the three refusal counts are the pick-and-place attempts and problems refused
 // before any solver run, and contact_exits the wedged Bi-RRT endpoints left by a contact exit
 // (time_breakdown/time_breakdown.hpp). Folders written before these columns existed read with them empty
-// (the refusal and exit counts, added later, as 0).
+// (the refusal and exit counts, added later, as 0). wall_clearance_m and body_clearance_m are the
+// solved plan's exact continuous clearance (manipulation_plan/clearance.hpp): the smallest signed
+// distance of the agent or a carried body to a wall, and to a body it does not hold (grasp and
+// release contacts excepted), metres, negative for a penetration; empty unless solved, or when
+// nothing of that kind is near (no body in the scene), and in folders older than the columns.
+// duration_s is how long a robot takes to follow the solved plan (manipulation_plan/
+// trajectory.hpp, the default limits), seconds; empty unless solved, and in older folders.
 #pragma once
 
 #include "benchmark/run_list.hpp"
@@ -60,6 +66,9 @@ struct RunRecord {
   std::optional<double> shortening_s;
   /// The time-breakdown columns, all or none.
   std::optional<TimeBreakdown> profile;
+  std::optional<double> wall_clearance_m;
+  std::optional<double> body_clearance_m;
+  std::optional<double> duration_s;
 };
 
 /// The time-breakdown fields of a run as text, in time_breakdown_fields() order (clocks to the

@@ -2,6 +2,7 @@
 
 #include "benchmark/csv.hpp"
 #include "motion/shortest_path.hpp"
+#include "manipulation_plan/trajectory.hpp"
 #include "manipulation_plan/validator.hpp"
 #include "planner/multi_object/goal_object_sequence.hpp"
 #include "scene/input_error.hpp"
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 
 namespace segman::benchmark {
@@ -29,10 +31,12 @@ std::unique_ptr<Planner> make_planner(const std::string& name) {
                        ")");
 }
 
-PlanMeasures measure_plan(const Scene& scene, const Plan& plan) {
+PlanMeasures measure_plan(const Scene& scene, const Plan& plan, double clearance_m) {
   PlanMeasures measures;
   measures.lengths = plan_lengths(scene, plan);
-  measures.agent_bound_m = agent_path_lower_bound(scene, plan);
+  measures.agent_bound_m = agent_path_lower_bound(scene, plan, clearance_m);
+  measures.clearance = plan_clearance(scene, plan);
+  measures.duration_s = time_plan(plan).duration_s;
   // Below a micrometre the bound is rounding: a plan whose agent does not move has no ratio.
   if (measures.agent_bound_m > 1e-6)
     measures.agent_ratio = measures.lengths.agent_m / measures.agent_bound_m;
@@ -124,7 +128,7 @@ SingleRunResult plan_once(const Scene& scene, Planner& planner, const std::strin
     result.status = verdict.status;
     result.reason = verdict.reason;
   }
-  if (result.status == RunStatus::Solved) result.measures = measure_plan(scene, *result.plan);
+  if (result.status == RunStatus::Solved) result.measures = measure_plan(scene, *result.plan, shortening.clearance_m);
   return result;
 }
 
@@ -181,6 +185,10 @@ std::string single_run_line(const std::string& task, std::uint64_t seed,
   if (result.measures) {
     line += fmt::format(" path={:.2f}m", result.measures->lengths.agent_m);
     if (result.measures->agent_ratio) line += fmt::format(" ratio={:.3f}", *result.measures->agent_ratio);
+    const PlanClearance& c = result.measures->clearance;
+    if (std::isfinite(c.walls_m)) line += fmt::format(" wall_clearance={:.2f}mm", c.walls_m * 1e3);
+    if (std::isfinite(c.bodies_m)) line += fmt::format(" body_clearance={:.2f}mm", c.bodies_m * 1e3);
+    line += fmt::format(" duration={:.1f}s", result.measures->duration_s);
   }
   return line;
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "benchmark/run_status.hpp"
+#include "manipulation_plan/clearance.hpp"
 #include "manipulation_plan/plan.hpp"
 #include "planner/plan_shortening.hpp"
 #include "planner/planner.hpp"
@@ -37,13 +38,18 @@ struct PlanVerdict {
 PlanVerdict judge_claimed_plan(const Scene& scene, const Plan& plan);
 
 /// What a solved plan measures besides its PnP count: its path lengths (plan/plan.hpp), a lower
-/// bound of the agent's (motion/shortest_path.hpp) and the agent's path over that bound.
+/// bound of the agent's under the clearance margin `clearance_m` (motion/shortest_path.hpp), the
+/// agent's path over that bound, its clearance (manipulation_plan/clearance.hpp) and its execution
+/// duration (manipulation_plan/trajectory.hpp).
 struct PlanMeasures {
   PlanLengths lengths;
   double agent_bound_m = 0.0;
   std::optional<double> agent_ratio;  ///< none when the bound is 0 (the agent does not move)
+  PlanClearance clearance;
+  /// How long a robot takes to follow it, s (manipulation_plan/trajectory.hpp, default limits).
+  double duration_s = 0.0;
 };
-PlanMeasures measure_plan(const Scene& scene, const Plan& plan);
+PlanMeasures measure_plan(const Scene& scene, const Plan& plan, double clearance_m);
 
 /// How one planning run ended.
 struct SingleRunResult {

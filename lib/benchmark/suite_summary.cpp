@@ -75,7 +75,7 @@ std::vector<SuiteSummaryRow> suite_summary(const std::vector<RunRecord>& records
       row.grouping = grouping;
       row.group = group;
       row.planner = planner;
-      std::vector<double> all, solved, pnp, path;
+      std::vector<double> all, solved, pnp, path, clearance;
       std::vector<std::string> seen;
       for (const RunRecord& r : records) {
         const auto task = tasks.find(r.run.task);
@@ -88,6 +88,7 @@ std::vector<SuiteSummaryRow> suite_summary(const std::vector<RunRecord>& records
         solved.push_back(r.time_s);
         if (r.pnp) pnp.push_back(*r.pnp);
         if (r.agent_path_m) path.push_back(*r.agent_path_m);
+        if (r.wall_clearance_m) clearance.push_back(*r.wall_clearance_m);
       }
       if (row.runs == 0) continue;
       row.tasks = static_cast<int>(seen.size());
@@ -100,6 +101,8 @@ std::vector<SuiteSummaryRow> suite_summary(const std::vector<RunRecord>& records
       };
       row.mean_pnp = mean(pnp);
       row.mean_agent_path_m = mean(path);
+      row.mean_wall_clearance_m = mean(clearance);
+      if (!clearance.empty()) row.min_wall_clearance_m = *std::min_element(clearance.begin(), clearance.end());
       rows.push_back(std::move(row));
     }
   };
@@ -163,13 +166,14 @@ std::vector<GrowthStep> growth_steps(const std::vector<SuiteSummaryRow>& rows) {
 std::string suite_summary_csv(const std::vector<SuiteSummaryRow>& rows) {
   std::string out = csv_line({"grouping", "group", "planner", "tasks", "runs", "solved",
                               "solved_pct", "median_s", "p90_s", "median_solved_s", "mean_pnp",
-                              "mean_agent_path_m"});
+                              "mean_agent_path_m", "mean_wall_clearance_m", "min_wall_clearance_m"});
   for (const SuiteSummaryRow& r : rows)
     out += csv_line({r.grouping, r.group, r.planner, std::to_string(r.tasks), std::to_string(r.runs),
                      std::to_string(r.solved), fmt::format("{:.1f}", r.solved_pct()),
                      number(r.median_s, "{:.3f}"), number(r.p90_s, "{:.3f}"),
                      number(r.median_solved_s, "{:.3f}"), number(r.mean_pnp, "{:.2f}"),
-                     number(r.mean_agent_path_m, "{:.2f}")});
+                     number(r.mean_agent_path_m, "{:.2f}"), number(r.mean_wall_clearance_m, "{:.6f}"),
+                     number(r.min_wall_clearance_m, "{:.6f}")});
   return out;
 }
 
@@ -177,16 +181,20 @@ std::string suite_summary_markdown(const std::vector<SuiteSummaryRow>& rows,
                                    const std::string& title) {
   std::string out = "# " + title + "\n\n";
   out += "Median time counts every run (an unsolved one at its time, a timeout at the cutoff); "
-         "PnP and the agent's path are means over solved runs.\n\n";
+         "PnP and the agent's path are means over solved runs; wall clearance: mean / smallest over "
+         "solved runs of the plan's exact clearance to the walls (mm, negative = penetration).\n\n";
   out += "| by | group | planner | tasks | solved | median time (s) | 90th pct. (s) | "
-         "median, solved (s) | PnP | agent path (m) |\n";
-  out += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+         "median, solved (s) | PnP | agent path (m) | wall clearance (mm) |\n";
+  out += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const SuiteSummaryRow& r : rows)
-    out += fmt::format("| {} | {} | {} | {} | {}/{} ({:.1f} %) | {} | {} | {} | {} | {} |\n",
+    out += fmt::format("| {} | {} | {} | {} | {}/{} ({:.1f} %) | {} | {} | {} | {} | {} | {} |\n",
                        r.grouping, r.group, r.planner, r.tasks, r.solved, r.runs, r.solved_pct(),
                        number(r.median_s, "{:.2f}"), number(r.p90_s, "{:.2f}"),
                        number(r.median_solved_s, "{:.2f}"), number(r.mean_pnp, "{:.1f}"),
-                       number(r.mean_agent_path_m, "{:.1f}"));
+                       number(r.mean_agent_path_m, "{:.1f}"),
+                       r.mean_wall_clearance_m && r.min_wall_clearance_m
+                           ? fmt::format("{:.2f} / {:.2f}", *r.mean_wall_clearance_m * 1e3, *r.min_wall_clearance_m * 1e3)
+                           : std::string("—"));
   const std::vector<GrowthStep> steps = growth_steps(rows);
   if (steps.empty()) return out;
   out += "\n## Growth of the median time\n\n"

@@ -41,6 +41,9 @@ struct SuiteSummaryRow {
   std::optional<double> median_solved_s;  ///< over solved runs only
   std::optional<double> mean_pnp;         ///< over solved runs
   std::optional<double> mean_agent_path_m;  ///< the agent's travel, over solved runs
+  /// The plans' clearance to walls (runs.csv's wall_clearance_m), metres: mean and smallest over
+  /// the solved runs that have it.
+  std::optional<double> mean_wall_clearance_m, min_wall_clearance_m;
   double solved_pct() const { return runs > 0 ? 100.0 * solved / runs : 0.0; }
 };
 
@@ -69,7 +72,7 @@ struct GrowthStep {
 std::vector<GrowthStep> growth_steps(const std::vector<SuiteSummaryRow>& rows);
 
 /// grouping,group,planner,tasks,runs,solved,solved_pct,median_s,p90_s,median_solved_s,mean_pnp,
-/// mean_agent_path_m
+/// mean_agent_path_m,mean_wall_clearance_m,min_wall_clearance_m
 std::string suite_summary_csv(const std::vector<SuiteSummaryRow>& rows);
 std::string suite_summary_markdown(const std::vector<SuiteSummaryRow>& rows, const std::string& title);
 

@@ -41,6 +41,7 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
     for (const auto& planner : planners) {
       TableRow row;
       std::vector<double> times, pnps, agent_paths, object_paths, obstacle_paths, ratios, shares;
+      std::vector<double> wall_clearances, body_clearances, durations;
       for (const auto& r : records) {
         if (r.run.task != task || r.run.planner != planner) continue;
         row.task = task;
@@ -57,6 +58,9 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
         if (r.obstacle_path_m) obstacle_paths.push_back(*r.obstacle_path_m);
         if (r.agent_path_ratio) ratios.push_back(*r.agent_path_ratio);
         if (r.profile && r.time_s > 0.0) shares.push_back(r.profile->optimizer_s / r.time_s);
+        if (r.wall_clearance_m) wall_clearances.push_back(*r.wall_clearance_m);
+        if (r.body_clearance_m) body_clearances.push_back(*r.body_clearance_m);
+        if (r.duration_s) durations.push_back(*r.duration_s);
       }
       if (row.runs == 0) continue;
       if (const auto t = sample_statistics(times)) {
@@ -73,6 +77,15 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
       row.obstacle_path_m = mean(obstacle_paths);
       row.agent_path_ratio = mean(ratios);
       row.optimizer_share = mean(shares);
+      const auto smallest = [](const std::vector<double>& values) -> std::optional<double> {
+        if (values.empty()) return std::nullopt;
+        return *std::min_element(values.begin(), values.end());
+      };
+      row.wall_clearance_mean_m = mean(wall_clearances);
+      row.wall_clearance_min_m = smallest(wall_clearances);
+      row.body_clearance_mean_m = mean(body_clearances);
+      row.body_clearance_min_m = smallest(body_clearances);
+      row.duration_s = mean(durations);
       row.solved_pct = 100.0 * static_cast<double>(times.size()) / row.runs;
       rows.push_back(std::move(row));
     }
@@ -87,7 +100,9 @@ const std::vector<std::string> kColumns{"task",  "paper_name", "category",   "pl
 /// After the paper's columns; the paper's table1.csv has none of them, and tables written before
 /// the time breakdown have no optimizer_share.
 const std::vector<std::string> kOwnColumns{"agent_path_m", "object_path_m", "obstacle_path_m",
-                                           "agent_path_ratio", "optimizer_share"};
+                                           "agent_path_ratio", "optimizer_share",
+                                           "wall_clearance_mean_m", "wall_clearance_min_m",
+                                           "body_clearance_mean_m", "body_clearance_min_m", "duration_s"};
 
 std::string optional_number(const std::optional<double>& v, const char* format) {
   return v ? fmt::format(fmt::runtime(format), *v) : "";
@@ -128,7 +143,12 @@ std::string table_csv(const std::vector<TableRow>& rows) {
                       optional_number(r.object_path_m, "{:.4f}"),
                       optional_number(r.obstacle_path_m, "{:.4f}"),
                       optional_number(r.agent_path_ratio, "{:.4f}"),
-                      optional_number(r.optimizer_share, "{:.4f}")});
+                      optional_number(r.optimizer_share, "{:.4f}"),
+                      optional_number(r.wall_clearance_mean_m, "{:.6f}"),
+                      optional_number(r.wall_clearance_min_m, "{:.6f}"),
+                      optional_number(r.body_clearance_mean_m, "{:.6f}"),
+                      optional_number(r.body_clearance_min_m, "{:.6f}"),
+                      optional_number(r.duration_s, "{:.3f}")});
   return text;
 }
 
@@ -153,7 +173,9 @@ std::vector<TableRow> read_table_csv(const std::filesystem::path& path) {
     r.solved_pct = *pct;
     r.pnp_count = read_optional(f[column[7]], file, line, kColumns[7]);
     std::optional<double>* own_fields[] = {&r.agent_path_m, &r.object_path_m, &r.obstacle_path_m,
-                                           &r.agent_path_ratio, &r.optimizer_share};
+                                           &r.agent_path_ratio, &r.optimizer_share,
+                                           &r.wall_clearance_mean_m, &r.wall_clearance_min_m,
+                                           &r.body_clearance_mean_m, &r.body_clearance_min_m, &r.duration_s};
     for (std::size_t k = 0; k < kOwnColumns.size(); ++k)
       if (csv_has_column(doc, kOwnColumns[k]))
         *own_fields[k] = read_optional(f[csv_column(doc, kOwnColumns[k], file)], file, line,
@@ -180,13 +202,16 @@ std::string table_markdown(const std::vector<TableRow>& ours, const std::vector<
         "length over solved runs (m) of the agent, the goal object and the relocated obstacles "
         "together; Ratio: mean of the agent's path over its lower bound (the shortest paths "
         "between the same endpoints, 1 = nothing to gain); Optimizer %: mean share of the planning "
-        "time spent in the k-order optimizer; — : no run solved (or a folder older than the "
+        "time spent in the k-order optimizer; Wall / Body clearance: mean and smallest over solved runs "
+        "of the plan's exact clearance (mm) to the walls and to the bodies it does not hold, "
+        "negative = penetration within the validator's tolerance; Duration: mean time a robot takes "
+        "to follow the plan (s, docs/clearance.md); — : no run solved (or a folder older than the "
         "column).\n\n";
   const bool with_paper = !paper.empty();
   md += "| Task | Category | Planner | Runs | Solved % | Time (s) | PnP | Agent (m) | Object (m) | "
-        "Obstacles (m) | Ratio | Optimizer % |";
+        "Obstacles (m) | Ratio | Optimizer % | Wall clearance (mm) | Body clearance (mm) | Duration (s) |";
   md += with_paper ? " Paper planner | Paper solved % | Paper time (s) | Paper PnP |\n" : "\n";
-  md += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
+  md += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
   md += with_paper ? "---|---:|---:|---:|\n" : "\n";
   std::map<RunStatus, int> totals;
   int runs = 0;
@@ -201,6 +226,13 @@ std::string table_markdown(const std::vector<TableRow>& ours, const std::vector<
       md += " " + (length ? fmt::format("{:.2f}", *length) : std::string("—")) + " |";
     md += " " + (r.agent_path_ratio ? fmt::format("{:.3f}", *r.agent_path_ratio) : std::string("—")) + " |";
     md += r.optimizer_share ? fmt::format(" {:.0f} |", 100.0 * *r.optimizer_share) : " — |";
+    const auto clearance_cell = [](const std::optional<double>& mean, const std::optional<double>& min) {
+      if (!mean || !min) return std::string(" — |");
+      return fmt::format(" {:.2f} / {:.2f} |", *mean * 1e3, *min * 1e3);
+    };
+    md += clearance_cell(r.wall_clearance_mean_m, r.wall_clearance_min_m);
+    md += clearance_cell(r.body_clearance_mean_m, r.body_clearance_min_m);
+    md += r.duration_s ? fmt::format(" {:.1f} |", *r.duration_s) : " — |";
     if (with_paper) {
       if (const TableRow* p = paper_row(r))
         md += fmt::format(" {} | {} | {} | {} |", p->planner, percent_cell(p->solved_pct),

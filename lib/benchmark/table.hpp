@@ -30,6 +30,12 @@ struct TableRow {
   /// Mean over the solved runs with a time breakdown of optimizer_s / time_s (0..1): how much of
   /// the planning the k-order optimizer took. Empty when none has one (an older folder).
   std::optional<double> optimizer_share;
+  /// Mean and smallest over the solved runs that have them of runs.csv's wall_clearance_m and
+  /// body_clearance_m (manipulation_plan/clearance.hpp), metres; empty when none has.
+  std::optional<double> wall_clearance_mean_m, wall_clearance_min_m;
+  std::optional<double> body_clearance_mean_m, body_clearance_min_m;
+  /// Mean over the solved runs that have it of runs.csv's duration_s, seconds.
+  std::optional<double> duration_s;
   // Not in table.csv (0 / empty when read back from a file):
   int runs = 0;
   std::map<RunStatus, int> statuses;
@@ -51,7 +57,8 @@ std::vector<TableRow> make_table(const std::vector<RunRecord>& records,
                                  const std::vector<std::string>& planner_order = {});
 
 /// The CSV text: header task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count,
-/// agent_path_m,object_path_m,obstacle_path_m,agent_path_ratio,optimizer_share.
+/// agent_path_m,object_path_m,obstacle_path_m,agent_path_ratio,optimizer_share,
+/// wall_clearance_mean_m,wall_clearance_min_m,body_clearance_mean_m,body_clearance_min_m,duration_s.
 std::string table_csv(const std::vector<TableRow>& rows);
 /// Reads a table in that layout (the paper's table1.csv, without the columns after pnp_count, and
 /// tables written before optimizer_share read with those empty); InputError on

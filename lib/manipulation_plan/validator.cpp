@@ -458,7 +458,7 @@ class PlanReplay {
 
 void check_tolerances(const ValidatorTolerances& t) {
   for (double x : {t.interpolation_step, t.penetration, t.touch, t.continuity, t.offset, t.goal,
-                   t.stability_max_motion, t.between_samples})
+                   t.stability_max_motion, t.between_samples, t.grazing})
     if (!(x > 0.0) || !std::isfinite(x))
       throw std::invalid_argument("validate: every tolerance must be positive and finite");
 }
@@ -498,12 +498,39 @@ ValidationResult validate_segments(const Scene& scene, const Configuration& star
   return result;
 }
 
+/// How close a plan comes, in words: "; clearance: walls 3.2 mm, bodies 1.05 mm, 2 contacts",
+/// with "grazing" or "penetrating within tolerance" and where, when it is so.
+std::string clearance_summary(const PlanClearance& c, double grazing) {
+  const auto millimetres = [](double x) {
+    if (!std::isfinite(x)) return std::string("none near");
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g mm", x * 1e3);
+    return std::string(buffer);
+  };
+  std::string text = "; clearance: walls " + millimetres(c.walls_m) + ", bodies " + millimetres(c.bodies_m) +
+                     ", " + std::to_string(c.contacts) + (c.contacts == 1 ? " contact" : " contacts");
+  const bool walls = c.walls_m <= c.bodies_m;
+  const double closest = walls ? c.walls_m : c.bodies_m;
+  const std::string where = "segment " + std::to_string(walls ? c.walls_segment : c.bodies_segment) + ", " +
+                            (walls ? c.walls_pair : c.bodies_pair);
+  if (closest < 0.0) text += "; penetrating within tolerance (" + where + ")";
+  else if (closest < grazing) text += "; grazing (" + where + ")";
+  return text;
+}
+
 }  // namespace
 
 ValidationResult validate_plan(const Scene& scene, const Plan& plan,
                                const ValidatorTolerances& tolerances) {
-  return validate_segments(scene, scene.initial_configuration(), plan.segments, true, tolerances);
+  ValidationResult result =
+      validate_segments(scene, scene.initial_configuration(), plan.segments, true, tolerances);
+  if (result.valid) {
+    result.clearance = plan_clearance(scene, plan);
+    result.summary += clearance_summary(*result.clearance, tolerances.grazing);
+  }
+  return result;
 }
+
 
 std::optional<std::string> task_mismatch(const Scene& scene, const Plan& plan) {
   if (plan.task == scene.task) return std::nullopt;

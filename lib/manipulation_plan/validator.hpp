@@ -15,6 +15,7 @@
 // The checks run in plan order and the first failure is reported.
 #pragma once
 
+#include "manipulation_plan/clearance.hpp"
 #include "manipulation_plan/plan.hpp"
 #include "scene/scene.hpp"
 
@@ -54,6 +55,10 @@ struct ValidatorTolerances {
   double goal = 0.02;
   /// At a release, one physics step may move no body further than this (World::is_stable). 1 mm.
   double stability_max_motion = 1e-3;
+  /// Reporting only, no rule: a valid plan whose clearance (manipulation_plan/clearance.hpp) is
+  /// between 0 and this is reported "grazing" (below zero: "penetrating within tolerance"). A
+  /// tenth of a millimetre: below what a robot's position control holds. This project's.
+  double grazing = 1e-4;
 };
 
 /// Names of the violation kinds (Violation::kind), one per check.
@@ -87,6 +92,9 @@ struct ValidationResult {
   /// One line without a verdict prefix (the caller prints valid/invalid): the plan's figures when
   /// valid ("3 segments, 2 PnP, agent path 7.12 m, ..."), else the first violation's message.
   std::string summary;
+  /// The plan's exact continuous clearance (validate_plan of a valid plan only; the verdict does
+  /// not depend on it).
+  std::optional<PlanClearance> clearance;
   int pnp_count = 0;    ///< number of transfers
   double path_length = 0.0;  ///< length of the agent's polyline over all segments, metres
   std::int64_t points_checked = 0;  ///< points of the motion checked, the refined ones included

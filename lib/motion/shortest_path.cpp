@@ -132,10 +132,44 @@ std::optional<std::vector<Vec2>> leave(const std::vector<Obstacle>& obstacles, c
 
 }  // namespace
 
-RoundedBox configuration_obstacle(const RoundedBox& fixed, const RoundedBox& moving) {
-  return RoundedBox{fixed.center - moving.center, fixed.size + moving.size,
-                    fixed.corner_radius + moving.corner_radius};
+namespace {
+
+/// The polygon round the core rectangle [center - core_half, center + core_half] whose corners
+/// follow arcs of `radius` with `chords` pieces per quarter: vertices on the arcs (`tangent`
+/// false: inscribed), or where tangents to them meet (`tangent` true: enclosing, the sides' lines
+/// among the tangents). Nothing when it has fewer than three distinct vertices.
+std::optional<ConvexPolygon> rounded_polygon(const Vec2& center, const Vec2& core_half, double radius,
+                                             int chords, bool tangent) {
+  const double step = std::numbers::pi / 2 / chords;
+  const double out = tangent ? radius / std::cos(step / 2) : radius;
+  ConvexPolygon polygon;
+  const Vec2 corners[4] = {{core_half.x(), -core_half.y()},
+                           {core_half.x(), core_half.y()},
+                           {-core_half.x(), core_half.y()},
+                           {-core_half.x(), -core_half.y()}};
+  for (int c = 0; c < 4; ++c) {
+    const double first = std::numbers::pi / 2 * (c - 1);  // -90, 0, 90, 180 degrees
+    const int points = radius > 0.0 ? (tangent ? chords : chords + 1) : 1;
+    for (int k = 0; k < points; ++k) {
+      const double angle = first + step * (k + (tangent ? 0.5 : 0.0));
+      const Vec2 p = center + corners[c] + out * Vec2(std::cos(angle), std::sin(angle));
+      if (polygon.vertices.empty() || (p - polygon.vertices.back()).norm() > kOnSide)
+        polygon.vertices.push_back(p);
+    }
+  }
+  while (polygon.vertices.size() > 1 &&
+         (polygon.vertices.front() - polygon.vertices.back()).norm() <= kOnSide)
+    polygon.vertices.pop_back();
+  if (polygon.vertices.size() < 3) return std::nullopt;
+  polygon.lower = polygon.upper = polygon.vertices.front();
+  for (const Vec2& v : polygon.vertices) {
+    polygon.lower = polygon.lower.cwiseMin(v);
+    polygon.upper = polygon.upper.cwiseMax(v);
+  }
+  return polygon;
 }
+
+}  // namespace
 
 std::optional<ConvexPolygon> inscribed_polygon(const RoundedBox& box, double shrink, double sag) {
   if (!(sag > 0.0)) throw std::invalid_argument("inscribed_polygon: the sagitta must be positive");
@@ -151,31 +185,28 @@ std::optional<ConvexPolygon> inscribed_polygon(const RoundedBox& box, double shr
     const double span = 2.0 * std::acos(1.0 - sag / radius);
     chords = std::max(1, static_cast<int>(std::ceil(std::numbers::pi / 2 / span)));
   }
-  ConvexPolygon polygon;
-  const Vec2 corners[4] = {{core_half.x(), -core_half.y()},
-                           {core_half.x(), core_half.y()},
-                           {-core_half.x(), core_half.y()},
-                           {-core_half.x(), -core_half.y()}};
-  for (int c = 0; c < 4; ++c) {
-    const double first = std::numbers::pi / 2 * (c - 1);  // -90, 0, 90, 180 degrees
-    const int points = radius > 0.0 ? chords + 1 : 1;
-    for (int k = 0; k < points; ++k) {
-      const double angle = first + std::numbers::pi / 2 * k / chords;
-      const Vec2 p = box.center + corners[c] + radius * Vec2(std::cos(angle), std::sin(angle));
-      if (polygon.vertices.empty() || (p - polygon.vertices.back()).norm() > kOnSide)
-        polygon.vertices.push_back(p);
-    }
+  return rounded_polygon(box.center, core_half, radius, chords, false);
+}
+
+std::optional<ConvexPolygon> enclosing_polygon(const RoundedBox& box, double sag) {
+  if (!(sag > 0.0)) throw std::invalid_argument("enclosing_polygon: the sagitta must be positive");
+  const double radius = box.corner_radius;
+  const Vec2 core_half = (box.size / 2).array() - radius;
+  // Tangents at angles a apart meet at radius / cos(a / 2): that is at most radius + sag.
+  int chords = 1;
+  if (radius > 0.0) {
+    const double span = 2.0 * std::acos(radius / (radius + sag));
+    chords = std::max(1, static_cast<int>(std::ceil(std::numbers::pi / 2 / span)));
   }
-  while (polygon.vertices.size() > 1 &&
-         (polygon.vertices.front() - polygon.vertices.back()).norm() <= kOnSide)
-    polygon.vertices.pop_back();
-  if (polygon.vertices.size() < 3) return std::nullopt;
-  polygon.lower = polygon.upper = polygon.vertices.front();
-  for (const Vec2& v : polygon.vertices) {
-    polygon.lower = polygon.lower.cwiseMin(v);
-    polygon.upper = polygon.upper.cwiseMax(v);
-  }
-  return polygon;
+  return rounded_polygon(box.center, core_half, radius, chords, true);
+}
+
+std::optional<RoundedBox> grown_box(const RoundedBox& box, double by) {
+  const double radius = std::max(0.0, box.corner_radius + by);
+  const Vec2 core_half = (box.size / 2).array() - box.corner_radius + std::min(0.0, box.corner_radius + by);
+  if ((core_half.array() < 0.0).any() || ((core_half.array() <= 0.0).all() && radius <= 0.0))
+    return std::nullopt;
+  return RoundedBox{box.center, 2 * (core_half.array() + radius).matrix(), radius};
 }
 
 PolygonPath shortest_path_among(const std::vector<ConvexPolygon>& polygons, const Vec2& lower,
@@ -267,26 +298,15 @@ PolygonPath shortest_path_among(const std::vector<ConvexPolygon>& polygons, cons
 }
 
 SegmentSpace segment_space(const Scene& scene, const Configuration& before, const Segment& segment) {
-  const double r = scene.agent.radius;
-  std::vector<RoundedBox> moving{{Vec2::Zero(), Vec2(2 * r, 2 * r), r}};
-  const int carried =
-      segment.kind == Segment::Kind::Transfer ? scene.body_index(segment.object) : -1;
-  if (carried >= 0)
-    for (const NamedBox& part : scene.bodies[carried].parts)
-      moving.push_back(part_at(part, segment.offset));
-  std::vector<RoundedBox> fixed;
-  for (const NamedBox& wall : scene.walls) fixed.push_back(wall.box);
-  for (int b = 0; b < static_cast<int>(scene.bodies.size()); ++b)
-    if (b != carried)
-      for (const NamedBox& part : scene.bodies[b].parts) fixed.push_back(part_at(part, before.bodies[b]));
   SegmentSpace space;
   space.lower = Vec2::Constant(-std::numeric_limits<double>::infinity());
   space.upper = Vec2::Constant(std::numeric_limits<double>::infinity());
-  for (const RoundedBox& m : moving) {
+  for (const RoundedBox& m : moving_shapes(scene, segment)) {
     space.lower = space.lower.cwiseMax(scene.arena_min - m.center + m.size / 2);
     space.upper = space.upper.cwiseMin(scene.arena_max - m.center - m.size / 2);
-    for (const RoundedBox& f : fixed) space.obstacles.push_back(configuration_obstacle(f, m));
   }
+  for (const SegmentObstacle& o : segment_obstacles(scene, before, segment))
+    space.obstacles.push_back(o.obstacle);
   return space;
 }
 
@@ -297,15 +317,19 @@ PolygonPath shortest_path_in(const SegmentSpace& space, const Vec2& start, const
   for (const RoundedBox& box : space.obstacles) {
     const Vec2 half = box.size / 2;
     if (!within_reach(box.center - half, box.center + half, start, goal, max_length)) continue;
-    if (auto polygon = inscribed_polygon(box, parameters.shrink, parameters.sag))
+    if (parameters.enclose) {
+      if (const auto grown = grown_box(box, -parameters.shrink))
+        if (auto polygon = enclosing_polygon(*grown, parameters.sag)) polygons.push_back(std::move(*polygon));
+    } else if (auto polygon = inscribed_polygon(box, parameters.shrink, parameters.sag)) {
       polygons.push_back(std::move(*polygon));
+    }
   }
   const Vec2 slack = Vec2::Constant(parameters.arena_slack);
   return shortest_path_among(polygons, space.lower - slack, space.upper + slack, start, goal,
                              parameters.inside, max_length);
 }
 
-double agent_path_lower_bound(const Scene& scene, const Plan& plan) {
+double agent_path_lower_bound(const Scene& scene, const Plan& plan, double margin_m) {
   const std::vector<Configuration> along = configurations_along(scene, plan);
   double bound = 0.0;
   for (std::size_t k = 0; k < plan.segments.size(); ++k) {
@@ -313,10 +337,21 @@ double agent_path_lower_bound(const Scene& scene, const Plan& plan) {
     if (segment.agent_path.size() < 2) continue;
     const Vec2& start = segment.agent_path.front();
     const Vec2& goal = segment.agent_path.back();
-    // The segment's own path avoids the shrunk obstacles: no shorter one leaves its ellipse.
+    SegmentSpace space = segment_space(scene, along[k], segment);
+    ShortestPathParameters parameters = ShortestPathParameters::lower_bound();
+    if (margin_m > 0.0) {
+      // Each obstacle grown by what a path must keep from it; inscribed polygons stay inside.
+      const std::vector<double> kept =
+          obstacle_clearances(segment_obstacles(scene, along[k], segment), segment.agent_path, margin_m);
+      std::vector<RoundedBox> grown;
+      for (std::size_t i = 0; i < space.obstacles.size(); ++i)
+        if (const auto box = grown_box(space.obstacles[i], kept[i])) grown.push_back(*box);
+      space.obstacles = std::move(grown);
+      parameters.shrink = 0.0;
+    }
+    // The segment's own path avoids the obstacles: no shorter one leaves its ellipse.
     const PolygonPath shortest =
-        shortest_path_in(segment_space(scene, along[k], segment), start, goal,
-                         ShortestPathParameters::lower_bound(), path_length(segment.agent_path) + 1e-6);
+        shortest_path_in(space, start, goal, parameters, path_length(segment.agent_path) + 1e-6);
     bound += shortest.found ? shortest.length : (goal - start).norm();
   }
   return bound;

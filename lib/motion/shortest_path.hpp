@@ -18,6 +18,7 @@
 // validator.
 #pragma once
 
+#include "manipulation_plan/clearance.hpp"
 #include "manipulation_plan/plan.hpp"
 #include "scene/scene.hpp"
 
@@ -26,10 +27,6 @@
 #include <vector>
 
 namespace segman {
-
-/// The configuration-space obstacle of `moving` (relative to the reference point) against
-/// `fixed` (world frame): fixed + (-moving).
-RoundedBox configuration_obstacle(const RoundedBox& fixed, const RoundedBox& moving);
 
 /// A convex polygon (vertices counter-clockwise, no two equal in a row) and its bounding box.
 struct ConvexPolygon {
@@ -42,6 +39,16 @@ struct ConvexPolygon {
 /// shrunk core rectangle's corners, each quarter arc replaced by chords of sagitta at most `sag`
 /// (vertices on the arc). Nothing when the shrunk box is empty. Requires sag > 0.
 std::optional<ConvexPolygon> inscribed_polygon(const RoundedBox& box, double shrink, double sag);
+
+/// A convex polygon that contains `box` and lies within `sag` of it: the core rectangle's corners,
+/// each quarter arc replaced by tangents to it (the sides' lines are tangents too), so a path that
+/// avoids the polygon keeps at least the box's distance to anything the box was grown from.
+/// Requires sag > 0. Nothing for a degenerate box (fewer than three distinct vertices).
+std::optional<ConvexPolygon> enclosing_polygon(const RoundedBox& box, double sag);
+
+/// `box` grown by `by` metres on every side (a negative `by` shrinks it: the corner radius gives
+/// way first, then the core); nothing when it shrinks to nothing.
+std::optional<RoundedBox> grown_box(const RoundedBox& box, double by);
 
 /// What a path search does with an endpoint inside an obstacle.
 enum class InsideEndpoint {
@@ -62,13 +69,16 @@ struct ShortestPathParameters {
   InsideEndpoint inside = InsideEndpoint::Leave;
   /// The reference point's box (where the moving shape stays inside the arena) is widened by this.
   double arena_slack = 0.0;
+  /// The boxes are replaced by enclosing polygons (enclosing_polygon) instead of inscribed ones:
+  /// a path that avoids them keeps every box's clearance exactly (the shortening with a margin).
+  bool enclose = false;
 
   /// For a lower bound of validated plans: the boxes shrunk, and the arena widened, by the
   /// validator's penetration tolerance (1 mm, ValidatorTolerances::penetration), so a path the
   /// validator accepts avoids the polygons; a sagitta of 1 mm loses less than 0.2 % of the
   /// length around a corner of the agent's radius (0.2 m), for 9 chords per quarter arc.
   static ShortestPathParameters lower_bound() {
-    return ShortestPathParameters{1e-3, 1e-3, InsideEndpoint::Ignore, 1e-3};
+    return ShortestPathParameters{1e-3, 1e-3, InsideEndpoint::Ignore, 1e-3, false};
   }
   /// For a shortened path: the boxes, and the arena, 0.25 mm smaller, and chords of 0.5 mm
   /// sagitta (12 per quarter arc of the agent's radius), so that the path penetrates at most
@@ -77,7 +87,13 @@ struct ShortestPathParameters {
   /// two sides a hair into each other (Lock at seed 1: without them a transit stayed 0.79 m
   /// longer).
   static ShortestPathParameters candidate() {
-    return ShortestPathParameters{2.5e-4, 5e-4, InsideEndpoint::Leave, 2.5e-4};
+    return ShortestPathParameters{2.5e-4, 5e-4, InsideEndpoint::Leave, 2.5e-4, false};
+  }
+  /// For a shortened path that keeps a clearance: the boxes (already grown by the clearance each
+  /// must keep) enclosed by polygons of 0.5 mm sagitta, so the path keeps that clearance exactly;
+  /// endpoints inside a polygon's corner (within the sagitta) leave it first.
+  static ShortestPathParameters clearance_keeping() {
+    return ShortestPathParameters{0.0, 5e-4, InsideEndpoint::Leave, 0.0, true};
   }
 };
 
@@ -103,7 +119,7 @@ PolygonPath shortest_path_among(const std::vector<ConvexPolygon>& obstacles, con
 /// Where a segment's moving shape may go: its configuration-space obstacles and the box its
 /// reference point (the agent's centre) keeps inside the arena.
 struct SegmentSpace {
-  std::vector<RoundedBox> obstacles;
+  std::vector<RoundedBox> obstacles;  ///< in segment_obstacles() order (manipulation_plan/clearance.hpp)
   Vec2 lower = Vec2::Zero();
   Vec2 upper = Vec2::Zero();
 };
@@ -121,9 +137,13 @@ PolygonPath shortest_path_in(const SegmentSpace& space, const Vec2& start, const
                              double max_length = std::numeric_limits<double>::infinity());
 
 /// A lower bound of the agent's path length of `plan` (valid for `scene`): for every segment, the
-/// shortest path of its moving shape between its endpoints in the configuration it starts in
-/// (ShortestPathParameters::lower_bound()), added up. A segment whose search finds nothing (which
-/// only rounding can cause) counts its endpoints' distance, itself a lower bound.
-double agent_path_lower_bound(const Scene& scene, const Plan& plan);
+/// shortest path of its moving shape between its endpoints in the configuration it starts in,
+/// added up. With `margin_m` = 0, of every path the validator accepts
+/// (ShortestPathParameters::lower_bound()); with a margin, of every path that keeps it, or the
+/// plan's own clearance to an obstacle where that is smaller (obstacle_clearances capped at the
+/// margin: each obstacle
+/// grown by that much, inscribed polygons of 1 mm sagitta). A segment whose search finds nothing
+/// (which only rounding can cause) counts its endpoints' distance, itself a lower bound.
+double agent_path_lower_bound(const Scene& scene, const Plan& plan, double margin_m = 0.0);
 
 }  // namespace segman

@@ -1,11 +1,19 @@
 #include "planner/plan_shortening.hpp"
 
+#include "manipulation_plan/clearance.hpp"
 #include "manipulation_plan/polyline.hpp"
 #include "manipulation_plan/validator.hpp"
 
 #include <spdlog/spdlog.h>
 
+#include <optional>
+
 namespace segman {
+namespace {
+/// How far below what it must keep a shortened path's exact clearance may be, metres: the
+/// rounding of the polygons' vertices and of the distances, far below any tolerance. 1 nm.
+constexpr double kClearanceRounding = 1e-9;
+}  // namespace
 
 ShorteningCounts shorten_plan(const Scene& scene, Plan& plan, const PlanShorteningParameters& parameters,
                               const Deadline& deadline) {
@@ -18,25 +26,61 @@ ShorteningCounts shorten_plan(const Scene& scene, Plan& plan, const PlanShorteni
     counts.after_m += length;
     if (segment.agent_path.size() < 3 || deadline.expired()) continue;
     ++counts.segments;
-    // Only what a path no longer than the segment's own can reach matters.
-    const PolygonPath shortest =
-        shortest_path_in(segment_space(scene, along[k], segment), segment.agent_path.front(),
-                         segment.agent_path.back(), parameters.search, length + 1e-6);
-    if (!shortest.found || shortest.length > length - parameters.min_gain_m) {
-      spdlog::debug("shortening: segment {} ({:.3f} m, {} points): {}", k, length,
-                    segment.agent_path.size(),
-                    shortest.found ? fmt::format("the shortest path is {:.3f} m", shortest.length)
-                                   : std::string("no path found"));
-      continue;
+    // What each obstacle must keep: the margin, or the planner's own clearance where smaller.
+    const std::vector<SegmentObstacle> obstacles = segment_obstacles(scene, along[k], segment);
+    const std::vector<double> kept = obstacle_clearances(obstacles, segment.agent_path, parameters.clearance_m);
+    SegmentSpace space = segment_space(scene, along[k], segment);
+    std::vector<RoundedBox> grown;
+    grown.reserve(space.obstacles.size());
+    for (std::size_t i = 0; i < space.obstacles.size(); ++i)
+      if (const auto box = grown_box(space.obstacles[i], kept[i])) grown.push_back(*box);
+    space.obstacles = std::move(grown);
+    // Only what a path no longer than the segment's own can reach matters. The enclosing
+    // polygons stick out of the grown corners by up to their sagitta, which can close a gap the
+    // planner's path squeezed through between two corners: then once more with the finer one.
+    std::optional<PolygonPath> taken;
+    bool found_shorter = false, was_too_close = false;
+    for (const double sag : {parameters.search.sag, parameters.fine_sag_m}) {
+      ShortestPathParameters search = parameters.search;
+      search.sag = sag;
+      const PolygonPath shortest =
+          shortest_path_in(space, segment.agent_path.front(), segment.agent_path.back(), search, length + 1e-6);
+      if (!shortest.found || shortest.length > length - parameters.min_gain_m) {
+        spdlog::debug("shortening: segment {} ({:.3f} m, {} points), sagitta {} m: {}", k, length,
+                      segment.agent_path.size(), sag,
+                      shortest.found ? fmt::format("the shortest path is {:.3f} m", shortest.length)
+                                     : std::string("no path found"));
+        continue;
+      }
+      found_shorter = true;
+      // The polygons keep every clearance up to rounding; the exact check says so or refuses.
+      const std::vector<double> reached = obstacle_clearances(obstacles, shortest.points, parameters.clearance_m);
+      std::size_t short_of = 0;
+      while (short_of < kept.size() && reached[short_of] >= kept[short_of] - kClearanceRounding) ++short_of;
+      if (short_of < kept.size()) {
+        was_too_close = true;
+        spdlog::debug("shortening: segment {}, sagitta {} m: the shortest path comes {:.3e} m from {} {} "
+                      "(moving part {}), which it must keep {:.3e} m from",
+                      k, sag, reached[short_of], obstacles[short_of].wall ? "wall" : "body",
+                      obstacles[short_of].index, obstacles[short_of].moving_part, kept[short_of]);
+        continue;
+      }
+      Segment shorter = segment;
+      shorter.agent_path = shortest.points;
+      if (const ValidationResult check = validate_continuation(scene, along[k], {shorter}); !check.valid) {
+        spdlog::debug("shortening: segment {} keeps its path ({:.3f} m, shortest {:.3f} m): {}", k,
+                      length, shortest.length, check.summary);
+        break;
+      }
+      taken = shortest;
+      break;
     }
-    ++counts.shorter;
+    counts.shorter += found_shorter ? 1 : 0;
+    counts.too_close += was_too_close && !taken ? 1 : 0;
+    if (!taken) continue;
     Segment shorter = segment;
-    shorter.agent_path = shortest.points;
-    if (const ValidationResult check = validate_continuation(scene, along[k], {shorter}); !check.valid) {
-      spdlog::debug("shortening: segment {} keeps its path ({:.3f} m, shortest {:.3f} m): {}", k,
-                    length, shortest.length, check.summary);
-      continue;
-    }
+    shorter.agent_path = taken->points;
+    const PolygonPath& shortest = *taken;
     ++counts.accepted;
     counts.after_m += shortest.length - length;
     segment = std::move(shorter);

@@ -5,11 +5,15 @@
 // Each transit and each carry is replaced by the shortest path of its moving shape (the agent's
 // disc; the agent with the body it holds, rigidly) between the same endpoints, in the
 // configuration it moves in (motion/shortest_path.hpp: the visibility graph of the
-// configuration-space obstacles, their corner arcs cut by chords, so the path enters an obstacle
-// by at most the chords' sagitta and a quarter of a millimetre). The new path is kept only if the validator's own rules accept
-// the segment from where the plan stands (plan/validator.hpp, validate_continuation), and only if
-// it is shorter; otherwise the segment keeps its path. Endpoints do not move, so every body ends
-// where it did, the goal object included, and the PnP count is the same. Since each accepted
+// configuration-space obstacles), that keeps a clearance margin: every configuration-space
+// obstacle is grown by the margin, or by the segment's own clearance to it where that is smaller
+// (manipulation_plan/clearance.hpp, exact along the path), and enclosed by a polygon, so the new
+// path never comes closer to a wall or a body than the margin, and never closer than the
+// planner's own path already was where that was below it (docs/clearance.md). The new path is
+// kept only if its exact clearance to every obstacle confirms that, if the validator's own rules
+// accept the segment from where the plan stands (plan/validator.hpp, validate_continuation), and
+// if it is shorter; otherwise the segment keeps its path. Endpoints do not move, so every body
+// ends where it did, the goal object included, and the PnP count is the same. Since each accepted
 // segment is validated from the configuration the plan reaches before it, and the configurations
 // between segments do not change, the plan stays valid as a whole.
 #pragma once
@@ -25,10 +29,18 @@ namespace segman {
 struct PlanShorteningParameters {
   /// Whether solved plans are shortened at all (`--no-shortening` turns it off).
   bool enabled = true;
-  /// How each candidate path is searched: the obstacles 0.25 mm smaller, corner arcs cut by
-  /// chords of 0.5 mm sagitta, so the path penetrates at most 0.75 mm, under the validator's
-  /// 1 mm (ShortestPathParameters::candidate).
-  ShortestPathParameters search = ShortestPathParameters::candidate();
+  /// The clearance margin, metres (`--clearance`): a shortened path keeps at least this from
+  /// every wall and every body it does not hold, or the planner's own clearance to it where that
+  /// was smaller. 5 mm: docs/clearance.md gives the measurements that chose it. This project's.
+  double clearance_m = 5e-3;
+  /// How each candidate path is searched: the obstacles, grown by what each must keep, enclosed
+  /// by polygons of 0.5 mm sagitta (ShortestPathParameters::clearance_keeping).
+  ShortestPathParameters search = ShortestPathParameters::clearance_keeping();
+  /// The sagitta of a second search when the first finds no shorter path that keeps every
+  /// clearance, metres: its polygons stick out of the grown corners ten times less, opening gaps
+  /// between two corners that the planner's path squeezed through. 0.05 mm (about three times
+  /// the vertices of the first search). This project's.
+  double fine_sag_m = 5e-5;
   /// A candidate must be at least this much shorter than the segment's path to be validated and
   /// kept, metres: below a millimetre the validation costs more than the path gains.
   double min_gain_m = 1e-3;
@@ -38,6 +50,7 @@ struct PlanShorteningParameters {
 struct ShorteningCounts {
   int segments = 0;   ///< segments with a path that bends (more than two points)
   int shorter = 0;    ///< of them with a shorter candidate path
+  int too_close = 0;  ///< of those, refused because their exact clearance fell short
   int accepted = 0;   ///< of those, accepted by the validator and so replaced
   double before_m = 0.0;  ///< the agent's path length before ...
   double after_m = 0.0;   ///< ... and after

@@ -154,9 +154,9 @@ TEST_CASE("OMPL log: one experiment per task, every run a row whatever its statu
   CHECK(log.back() == ".");
 
   const auto segman = planner_block(log, "segman");
-  const auto properties = std::find(segman.begin(), segman.end(), "23 properties for each run");
+  const auto properties = std::find(segman.begin(), segman.end(), "26 properties for each run");
   REQUIRE(properties != segman.end());
-  CHECK(std::vector<std::string>(properties + 1, properties + 24) ==
+  CHECK(std::vector<std::string>(properties + 1, properties + 27) ==
         std::vector<std::string>{"time REAL", "solved BOOLEAN", "status ENUM", "pnp INTEGER",
                                  "memory REAL", "solution length REAL", "wall time REAL",
                                  "seed INTEGER", "repeat INTEGER", "object path length REAL",
@@ -167,28 +167,29 @@ TEST_CASE("OMPL log: one experiment per task, every run a row whatever its statu
                                  "refused penetrating carries INTEGER",
                                  "refused without free grasp INTEGER",
                                  "refused unreachable grasps INTEGER",
-                                 "contact exits INTEGER"});
+                                 "contact exits INTEGER", "wall clearance REAL",
+                                 "body clearance REAL", "execution duration REAL"});
   CHECK(std::find(segman.begin(), properties,
                   "commit = 0123456789abcdef0123456789abcdef01234567, "
                   "fedcba9876543210fedcba9876543210fedcba98-dirty") != properties);
-  REQUIRE(properties[24] == "2 runs");
+  REQUIRE(properties[27] == "2 runs");
   // Runs in repeat order; status is the enum's index; empty fields where there is no value. The
   // solved run's row has no path columns: its solution length is its plan file's, 3 + 4 m.
-  CHECK(properties[25] == "0.250000; 1; 0; 2; 12.5; 7.0000; 0.500000; 1; 0; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ");
-  CHECK(properties[26] == "0.500000; 0; 1; ; 12.5; ; 1.000000; 2; 1; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ");
+  CHECK(properties[28] == "0.250000; 1; 0; 2; 12.5; 7.0000; 0.500000; 1; 0; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ");
+  CHECK(properties[29] == "0.500000; 0; 1; ; 12.5; ; 1.000000; 2; 1; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ");
 
   const auto hmap = planner_block(log, "hmap");
   const auto runs = std::find(hmap.begin(), hmap.end(), "3 runs");
   REQUIRE(hmap.end() - runs == 4);
-  CHECK(runs[1] == "0.250000; 0; 2; ; 12.5; ; 0.500000; 1; 0; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ");   // timeout
-  CHECK(runs[2] == "0.500000; 0; 3; ; 12.5; ; 1.000000; 2; 1; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ");   // crashed
-  CHECK(runs[3] == "0.750000; 0; 4; 2; 12.5; ; 1.500000; 3; 2; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ");  // invalid: no length
+  CHECK(runs[1] == "0.250000; 0; 2; ; 12.5; ; 0.500000; 1; 0; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ");   // timeout
+  CHECK(runs[2] == "0.500000; 0; 3; ; 12.5; ; 1.000000; 2; 1; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ");   // crashed
+  CHECK(runs[3] == "0.750000; 0; 4; 2; 12.5; ; 1.500000; 3; 2; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ; ");  // invalid: no length
 
   // The run with path columns (Wall), from runs.csv as written and read back.
   const auto wall = lines_of(read_text(run_dir / "logs" / "ompl" / "wall.log"));
   CHECK(std::find(wall.begin(), wall.end(),
                   "0.250000; 1; 0; 2; 12.5; 5.5000; 0.500000; 1; 0; 2.0000; 1.2500; 1.1000; 0.002000; "
-                  "0.125000; 0.062500; 0.031250; 0.004000; 9; 7; 0; 0; 0; 0; ") !=
+                  "0.125000; 0.062500; 0.031250; 0.004000; 9; 7; 0; 0; 0; 0; ; ; ; ") !=
         wall.end());
 }
 
@@ -308,7 +309,7 @@ TEST_CASE("table CLI: a folder without runs.csv, or a malformed one, is exit 2 n
   { std::ofstream(folder / "runs.csv") << "name,value\nx,1\n"; }
   CHECK_THAT(rejected("another CSV"), Catch::Contains("missing column"));
   write_runs_csv(folder / "runs.csv", {record("corner", "segman", 0, RunStatus::Solved)});
-  { std::ofstream(folder / "runs.csv", std::ios::app) << "corner,Corner,no-obstacle,segman,1,2,great,1,1,,1,,,,,,,,,,,,,,,,,,\n"; }
+  { std::ofstream(folder / "runs.csv", std::ios::app) << "corner,Corner,no-obstacle,segman,1,2,great,1,1,,1,,,,,,,,,,,,,,,,,,,,,\n"; }
   CHECK_THAT(rejected("a bad status"), Catch::Contains("line 3 status"));
   { std::ofstream(folder / "runs.csv", std::ios::app) << "corner,too,few\n"; }
   CHECK_THAT(rejected("a short row"), Catch::Contains("fields"));

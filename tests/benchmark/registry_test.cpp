@@ -126,7 +126,8 @@ TEST_CASE("single run: a solved plan is shortened, measured, and its ratio is ne
   CHECK(result.shortening->before_m == Approx(test::valid_corner_plan_length()));
   const double shortest = 2.030394 + 0.605575 + 2 * std::hypot(1.6, 1.6);
   REQUIRE(result.measures);
-  CHECK(result.measures->lengths.agent_m <= shortest + 1e-6);
+  // The 5 mm margin round the object's corners costs about half a millimetre.
+  CHECK(result.measures->lengths.agent_m <= shortest + 1e-3);
   CHECK(result.measures->lengths.agent_m >= shortest - 0.0015);
   CHECK(result.measures->lengths.object_m == Approx(2 * std::hypot(1.6, 1.6)));
   CHECK(result.measures->lengths.obstacle_m == 0.0);

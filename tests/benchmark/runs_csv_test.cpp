@@ -75,9 +75,9 @@ TEST_CASE("runs.csv: a last row cut short is dropped, a malformed one is an erro
   CHECK(contents.dropped_truncated_row);
   CHECK(contents.records.size() == 1);
 
-  { std::ofstream(dir / "bad.csv") << complete << "corner,Corner,no-obstacle,segman,x,2,solved,1,1,3,1,,,,,,,,,,,,,,,,,,\n"; }
+  { std::ofstream(dir / "bad.csv") << complete << "corner,Corner,no-obstacle,segman,x,2,solved,1,1,3,1,,,,,,,,,,,,,,,,,,,,,\n"; }
   CHECK_THROWS_WITH(read_runs_csv(dir / "bad.csv"), Catch::Contains("line 3 repeat"));
-  { std::ofstream(dir / "status.csv") << complete << "corner,Corner,no-obstacle,segman,1,2,great,1,1,3,1,,,,,,,,,,,,,,,,,,\n"; }
+  { std::ofstream(dir / "status.csv") << complete << "corner,Corner,no-obstacle,segman,1,2,great,1,1,3,1,,,,,,,,,,,,,,,,,,,,,\n"; }
   CHECK_THROWS_AS(read_runs_csv(dir / "status.csv"), segman::InputError);
   CHECK(read_runs_csv(dir / "missing.csv").records.empty());
 }

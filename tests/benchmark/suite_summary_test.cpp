@@ -66,8 +66,8 @@ TEST_CASE("suite summary: by family, by movables and overall, per planner", "[be
   CHECK(*rows[6].mean_pnp == Approx(3.5));  // 2 and 5
   const std::string csv = suite_summary_csv(rows);
   CHECK(csv.rfind("grouping,group,planner,tasks,runs,solved,solved_pct,median_s,p90_s,median_solved_s,"
-                  "mean_pnp,mean_agent_path_m\n", 0) == 0);
-  CHECK(csv.find("family,grid,segman,2,2,1,50.0,4.000,7.000,1.000,2.00,\n") != std::string::npos);
+                  "mean_pnp,mean_agent_path_m,mean_wall_clearance_m,min_wall_clearance_m\n", 0) == 0);
+  CHECK(csv.find("family,grid,segman,2,2,1,50.0,4.000,7.000,1.000,2.00,,,\n") != std::string::npos);
   CHECK(suite_summary_markdown(rows, "t").find("| all | all | segman | 3 | 2/3 (66.7 %) | 3.00 |") !=
         std::string::npos);
 }
@@ -154,6 +154,6 @@ TEST_CASE("suite summary: by number of goal objects, with the agent's mean trave
   CHECK(*rows[6].mean_pnp == Approx(5.0));
   CHECK_FALSE(rows[7].mean_agent_path_m);
   CHECK(*rows[8].mean_agent_path_m == Approx(28.0 / 3.0));
-  CHECK(suite_summary_csv(rows).find("goals,2,segman,2,2,2,100.0,2.500,3.000,2.500,5.00,12.00\n") !=
+  CHECK(suite_summary_csv(rows).find("goals,2,segman,2,2,2,100.0,2.500,3.000,2.500,5.00,12.00,,\n") !=
         std::string::npos);
 }

@@ -87,10 +87,11 @@ TEST_CASE("table: mean, sample std, solved %, mean PnP of a hand-made runs.csv",
   CHECK_FALSE(corner.agent_path_ratio);
   CHECK(table_csv(rows) ==
         "task,paper_name,category,planner,mean_s,std_s,solved_pct,pnp_count,agent_path_m,"
-        "object_path_m,obstacle_path_m,agent_path_ratio,optimizer_share\n"
-        "pcg-1,PCG 1,no-obstacle,segman,,,0,,,,,,\n"
-        "wall,Wall,no-obstacle,segman,6.0000,0.0000,25,2,,,,,\n"
-        "corner,Corner,no-obstacle,segman,2.3333,1.5275,60,5,,,,,\n");
+        "object_path_m,obstacle_path_m,agent_path_ratio,optimizer_share,wall_clearance_mean_m,"
+        "wall_clearance_min_m,body_clearance_mean_m,body_clearance_min_m,duration_s\n"
+        "pcg-1,PCG 1,no-obstacle,segman,,,0,,,,,,,,,,,\n"
+        "wall,Wall,no-obstacle,segman,6.0000,0.0000,25,2,,,,,,,,,,\n"
+        "corner,Corner,no-obstacle,segman,2.3333,1.5275,60,5,,,,,,,,,,\n");
 }
 
 TEST_CASE("table: mean path lengths and ratio over the solved runs that have them", "[benchmark]") {

@@ -80,13 +80,14 @@ TEST_CASE("time breakdown: a protocol run's row and OMPL log carry it", "[benchm
   CHECK(p.optimizer_s + p.rrt_s + p.validation_s <= r.time_s);
   CHECK(p.validator_s > 0.0);
   const std::string log = read_text(tmp / "run" / "logs" / "ompl" / "corner.log");
-  CHECK_THAT(log, Catch::Contains("23 properties for each run"));
+  CHECK_THAT(log, Catch::Contains("26 properties for each run"));
   CHECK_THAT(log, Catch::Contains("optimizer time REAL\nrrt time REAL\nvalidation time REAL\n"
                                   "validator time REAL\nsolver runs INTEGER\n"
                                   "feasible solver runs INTEGER\nrefused penetrating carries "
                                   "INTEGER\nrefused without free grasp INTEGER\nrefused unreachable grasps "
                                   "INTEGER\n"));
-  CHECK_THAT(log, Catch::Contains(fmt::format("; {}; {}; {}; {}; {}; {}; \n", p.solver_runs,
+  // The run's clearances and duration follow its time breakdown.
+  CHECK_THAT(log, Catch::Contains(fmt::format("; {}; {}; {}; {}; {}; {}; ", p.solver_runs,
                                               p.feasible_solver_runs, p.refused_penetrating_carries,
                                               p.refused_without_free_grasp,
                                               p.refused_unreachable_grasps, p.contact_exits)));

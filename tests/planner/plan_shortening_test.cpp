@@ -1,6 +1,7 @@
 // Shortening solved plans (planner/plan_shortening.hpp): on a hand-made plan round one wall whose
 // shortest paths are worked out by hand, and on a real planner's plans, the shortened plan stays
 // valid, never gets longer, keeps its PnP count and ends in the same configuration.
+#include "manipulation_plan/clearance.hpp"
 #include "manipulation_plan/validator.hpp"
 #include "manipulation_plan/polyline.hpp"
 #include "planner/plan_shortening.hpp"
@@ -8,6 +9,9 @@
 #include "planner_test_support.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
 
 using namespace segman;
 
@@ -46,9 +50,14 @@ Plan wandering_plan() {
   return plan;
 }
 
-/// Round the wall from (-1, 0) to (1, 0) by hand (tests/motion/shortest_path.cpp): tangent
-/// sqrt(1.81 - 0.04) = 1.330413 twice, arcs of 0.2 x 0.987188 rad twice, 0.2 m over the top.
-constexpr double kRoundTheWall = 3.255702;
+/// Round the wall from (-1, 0) to (1, 0) by hand (tests/motion/shortest_path.cpp), keeping
+/// `keep` from it: the agent's centre rounds the wall's top corners (-0.1, 1), (0.1, 1) at
+/// R = 0.2 + keep; tangent sqrt(1.81 - R^2) twice, arcs of R (acos(-1 / sqrt(1.81)) -
+/// acos(R / sqrt(1.81))) twice (0.987193 rad at keep 0), 0.2 m over the top.
+double round_the_wall(double keep) {
+  const double R = 0.2 + keep, d = std::sqrt(1.81);
+  return 2 * (std::sqrt(1.81 - R * R) + R * (std::acos(-1 / d) - std::acos(R / d))) + 0.2;
+}
 
 }  // namespace
 
@@ -61,11 +70,13 @@ TEST_CASE("shortening: a detour round a wall and a zigzag carry become shortest 
   const ShorteningCounts counts = shorten_plan(scene, plan, {}, Deadline(60.0));
   CHECK(counts.segments == 2);
   CHECK(counts.accepted == 2);
-  // The transit hugs the wall, 0.25 mm and the chords' sagitta inside it: at most 1.5 mm shorter
-  // than by hand.
+  // The transit rounds the wall at the margin (5 mm), the enclosing polygons' tangents a little
+  // outside the arcs: at most 1 mm longer than by hand, and never closer than the margin.
+  const double margin = PlanShorteningParameters{}.clearance_m;
   const double transit = path_length(plan.segments[0].agent_path);
-  CHECK(transit <= kRoundTheWall);
-  CHECK(transit >= kRoundTheWall - 0.0015);
+  CHECK(transit >= round_the_wall(margin) - 1e-9);
+  CHECK(transit <= round_the_wall(margin) + 1e-3);
+  CHECK(plan_clearance(scene, plan).walls_m >= margin - 1e-9);
   // The carry is the straight push, 1 m.
   CHECK(plan.segments[1].agent_path.size() == 2);
   CHECK(path_length(plan.segments[1].agent_path) == Approx(1.0));
@@ -88,17 +99,19 @@ TEST_CASE("shortening: a detour round a wall and a zigzag carry become shortest 
     CHECK(plan.segments[k].agent_path == shortest.segments[k].agent_path);
 }
 
-TEST_CASE("shortening: a path the validator rejects is not taken", "[planner][shortening]") {
-  // Chords of 5 cm sagitta cut the agent's 0.2 m corner arcs deep enough (5 cm > the 1 mm
-  // tolerance) that the validator rejects the path round the wall; the straight carry stays
-  // acceptable.
+TEST_CASE("shortening: a path closer than it must keep is not taken", "[planner][shortening]") {
+  // Inscribed chords of 5 cm sagitta cut the agent's 0.2 m corner arcs 5 cm deep: the exact
+  // clearance check refuses the path round the wall (it must keep the planner's own clearance,
+  // > 0); the straight carry stays acceptable.
   const Scene scene = one_wall();
   Plan plan = wandering_plan();
   const Plan before = plan;
   PlanShorteningParameters coarse;
+  coarse.search = ShortestPathParameters::candidate();
   coarse.search.sag = 0.05;
   const ShorteningCounts counts = shorten_plan(scene, plan, coarse, Deadline(60.0));
   CHECK(counts.shorter == 2);
+  CHECK(counts.too_close == 1);
   CHECK(counts.accepted == 1);
   CHECK(plan.segments[0].agent_path == before.segments[0].agent_path);
   CHECK(path_length(plan.segments[1].agent_path) == Approx(1.0));
@@ -142,5 +155,73 @@ TEST_CASE("shortening: SeGMan's plans stay valid, never longer, same PnPs and fi
       const auto end_after = configurations_along(scene, plan).back();
       CHECK(end_after.bodies == end_before.bodies);
     }
+  }
+}
+
+namespace {
+
+/// one_wall() with the wall reaching the bottom wall (y from -2 to 1) and a block "lid" over it
+/// (y from 1 + 2 (0.2 + gap) to 2), the same 0.2 m wide: the only way across is the corridor over
+/// the wall, as wide as the agent's disc and `gap` on each side.
+Scene lidded_wall(double gap) {
+  Scene scene = one_wall();
+  scene.walls.back() = wall("wall", 0.0, -0.5, 0.2, 3.0, 0.0);
+  const double bottom = 1.0 + 2 * (0.2 + gap);
+  scene.walls.push_back(wall("lid", 0.0, (bottom + 2.0) / 2, 0.2, 2.0 - bottom, 0.0));
+  scene.bodies.front().position = Vec2(1.5, -1.5);
+  return scene;
+}
+
+/// The smallest clearance of the plan to the wall named `name` (manipulation_plan/clearance.hpp).
+double clearance_to(const Scene& scene, const Plan& plan, const std::string& name) {
+  const std::vector<Configuration> along = configurations_along(scene, plan);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < plan.segments.size(); ++k)
+    for (const SegmentObstacle& o : segment_obstacles(scene, along[k], plan.segments[k]))
+      if (o.wall && scene.walls[o.index].name == name)
+        best = std::min(best, path_clearance(plan.segments[k].agent_path, o.obstacle));
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("shortening: round a corner the path keeps the margin, less only in a narrower corridor",
+          "[planner][shortening][clearance]") {
+  const double margin = 5e-3;
+  PlanShorteningParameters parameters;
+  parameters.clearance_m = margin;
+  SECTION("a wide way round: the margin everywhere") {
+    // The shortest path would graze the wall's two top corners; it keeps 5 mm instead.
+    const Scene scene = one_wall();
+    Plan plan;
+    plan.task = scene.task;
+    plan.segments = {Segment{Segment::Kind::Transit, "", Vec2::Zero(), {{-1, 0}, {-1.5, 1.5}, {0, 1.6}, {1, 0}}}};
+    shorten_plan(scene, plan, parameters, Deadline(60.0));
+    CHECK(clearance_to(scene, plan, "wall") == Approx(margin).margin(1e-9));
+    CHECK(plan_clearance(scene, plan).walls_m >= margin - 1e-9);
+    CHECK(path_length(plan.segments[0].agent_path) <= round_the_wall(margin) + 1e-3);
+    CHECK(validate_continuation(scene, scene.initial_configuration(), plan.segments).valid);
+  }
+  SECTION("a corridor 1 mm wider than the agent on each side: 1 mm there, the margin elsewhere") {
+    // 0.2 m + 1 mm above the wall's top, 0.2 m + 1 mm below the lid: narrower than 2 x 5 mm +
+    // the agent's disc. The planner's path goes through its middle.
+    const double gap = 1e-3;
+    const Scene scene = lidded_wall(gap);
+    Plan plan;
+    plan.task = scene.task;
+    const double middle = 1.0 + 0.2 + gap;
+    plan.segments = {Segment{Segment::Kind::Transit, "", Vec2::Zero(), {{-1, 0}, {-1, middle}, {1, middle}, {1, 0}}}};
+    REQUIRE(clearance_to(scene, plan, "wall") == Approx(gap).margin(1e-9));
+    REQUIRE(clearance_to(scene, plan, "lid") == Approx(gap).margin(1e-9));
+    const double before = path_length(plan.segments[0].agent_path);
+    const ShorteningCounts counts = shorten_plan(scene, plan, parameters, Deadline(60.0));
+    CHECK(counts.accepted == 1);
+    const double after = path_length(plan.segments[0].agent_path);
+    CHECK(after < before - 0.5);
+    // The corridor's two sides keep the planner's 1 mm; every other wall the margin.
+    CHECK(clearance_to(scene, plan, "wall") >= gap - 1e-9);
+    CHECK(clearance_to(scene, plan, "lid") >= gap - 1e-9);
+    for (const std::string other : {"bottom", "right", "top", "left"}) CHECK(clearance_to(scene, plan, other) >= margin - 1e-9);
+    CHECK(validate_continuation(scene, scene.initial_configuration(), plan.segments).valid);
   }
 }

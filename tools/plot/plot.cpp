@@ -49,6 +49,12 @@ std::vector<fs::path> write_charts(Renderer& renderer, const fs::path& run_dir,
   if (std::any_of(data.ours.begin(), data.ours.end(),
                   [](const ResultRow& row) { return row.agent_path_m.has_value(); }))
     charts.emplace_back("path.png", path_chart(data, style));
+  if (std::any_of(data.ours.begin(), data.ours.end(),
+                  [](const ResultRow& row) { return row.wall_clearance_mm.has_value(); }))
+    charts.emplace_back("clearance.png", clearance_chart(data, style));
+  if (std::any_of(data.ours.begin(), data.ours.end(),
+                  [](const ResultRow& row) { return row.duration_s.has_value(); }))
+    charts.emplace_back("duration.png", duration_chart(data, style));
   // A generated suite's summary, where it has a numeric grouping with two values or more.
   const std::vector<SuiteRow> suite = read_suite_summary(run_dir / "suite.csv");
   for (const std::string& grouping : scaling_groupings(suite)) {

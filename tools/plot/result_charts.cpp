@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 
@@ -150,6 +151,25 @@ BarChart path_chart(const ResultData& data, const ChartStyle& style) {
   BarChart chart = mean_chart(data, style, &ResultRow::agent_path_m, &RunRow::agent_path_m);
   chart.title = "Agent path length per task (mean over solved runs; shorter is better)";
   chart.y_label = "agent path (m)";
+  return chart;
+}
+
+BarChart clearance_chart(const ResultData& data, const ChartStyle& style) {
+  BarChart chart = mean_chart(data, style, &ResultRow::wall_clearance_mm, &RunRow::wall_clearance_mm);
+  chart.title = "Plan clearance to the walls per task (mean over solved runs; below 0 = penetration)";
+  chart.y_label = "wall clearance (mm)";
+  chart.value_label_decimals = 2;
+  double lowest = 0.0;
+  for (const RunRow& run : data.runs)
+    if (run.solved() && run.wall_clearance_mm) lowest = std::min(lowest, *run.wall_clearance_mm);
+  if (lowest < 0.0) chart.y_min = std::floor(lowest);
+  return chart;
+}
+
+BarChart duration_chart(const ResultData& data, const ChartStyle& style) {
+  BarChart chart = mean_chart(data, style, &ResultRow::duration_s, &RunRow::duration_s);
+  chart.title = "Execution duration per task (mean over solved runs; shorter is better)";
+  chart.y_label = "duration (s)";
   return chart;
 }
 

@@ -31,6 +31,11 @@ BarChart solved_chart(const ResultData& data, const ChartStyle& style);
 BarChart pnp_chart(const ResultData& data, const ChartStyle& style);
 /// The agent's path length (the paper reports none: no paper series).
 BarChart path_chart(const ResultData& data, const ChartStyle& style);
+/// The plans' clearance to the walls, mm (mean over solved runs, each run a sample; the axis
+/// goes below 0 when a plan penetrates within the validator's tolerance).
+BarChart clearance_chart(const ResultData& data, const ChartStyle& style);
+/// How long a robot takes to follow the plan, s (mean over solved runs; docs/clearance.md).
+BarChart duration_chart(const ResultData& data, const ChartStyle& style);
 
 /// How a generated suite scales (suite.csv, rows of one numeric `grouping`: "movables" or
 /// "cells"): one group per value, ascending, one series per planner in order of appearance.

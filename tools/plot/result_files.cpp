@@ -98,6 +98,9 @@ std::vector<ResultRow> read_result_table(const std::filesystem::path& path) {
     row.solved_pct = cells.number("solved_pct").value_or(0.0);
     row.pnp_count = cells.number("pnp_count");
     if (table.has_column("agent_path_m")) row.agent_path_m = cells.number("agent_path_m");
+    if (table.has_column("wall_clearance_mean_m"))
+      if (const auto m = cells.number("wall_clearance_mean_m")) row.wall_clearance_mm = *m * 1e3;
+    if (table.has_column("duration_s")) row.duration_s = cells.number("duration_s");
     rows.push_back(std::move(row));
   }
   return rows;
@@ -122,6 +125,9 @@ std::vector<RunRow> read_runs(const std::filesystem::path& path) {
     row.plan_file = cells.text("plan_file");
     if (has_reason) row.reason = cells.text("reason");
     if (table.has_column("agent_path_m")) row.agent_path_m = cells.number("agent_path_m");
+    if (table.has_column("wall_clearance_m"))
+      if (const auto m = cells.number("wall_clearance_m")) row.wall_clearance_mm = *m * 1e3;
+    if (table.has_column("duration_s")) row.duration_s = cells.number("duration_s");
     rows.push_back(std::move(row));
   }
   return rows;

@@ -4,9 +4,10 @@
 // This reader depends on the column names only (extra columns are ignored, order is free), so
 // the plots do not link the benchmark library and keep working when it adds a column:
 //   table.csv: task, paper_name, category, planner, mean_s, std_s, solved_pct, pnp_count, and
-//              optionally agent_path_m
+//              optionally agent_path_m, wall_clearance_mean_m and duration_s
 //   runs.csv : task, paper_name, category, planner, repeat, seed, status, time_s, pnp,
-//              plan_file (relative to the run folder), and optionally reason and agent_path_m
+//              plan_file (relative to the run folder), and optionally reason, agent_path_m and
+//              wall_clearance_m and duration_s
 //   suite.csv: grouping, group, planner, solved_pct, median_s, and optionally p90_s
 // An empty cell (or "-") of a numeric column means "no value" (a task no run solved).
 #pragma once
@@ -44,6 +45,8 @@ struct ResultRow {
   double solved_pct = 0.0;
   std::optional<double> pnp_count;
   std::optional<double> agent_path_m;
+  std::optional<double> wall_clearance_mm;  ///< table.csv's wall_clearance_mean_m, in millimetres
+  std::optional<double> duration_s;         ///< table.csv's duration_s
 };
 std::vector<ResultRow> read_result_table(const std::filesystem::path& path);
 
@@ -55,6 +58,8 @@ struct RunRow {
   std::optional<double> time_s;
   std::optional<double> pnp;
   std::optional<double> agent_path_m;
+  std::optional<double> wall_clearance_mm;  ///< runs.csv's wall_clearance_m, in millimetres
+  std::optional<double> duration_s;         ///< runs.csv's duration_s
   bool solved() const { return status == "solved"; }
 };
 /// A missing runs.csv reads as no runs.

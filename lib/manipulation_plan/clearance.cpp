@@ -1,0 +1,218 @@
+#include "manipulation_plan/clearance.hpp"
+
+#include "scene/input_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace segman {
+namespace {
+
+/// A point's distance to the axis-aligned rectangle [-half, half] (0 inside).
+double rectangle_distance(const Vec2& p, const Vec2& half) {
+  return (p.cwiseAbs() - half).cwiseMax(0.0).norm();
+}
+
+/// A point's distance to the segment a-b.
+double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double dd = d.squaredNorm();
+  const double t = dd > 0.0 ? std::clamp((p - a).dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+/// The part of the segment a + t (b - a), t in [0, 1], inside the closed rectangle [-half, half]
+/// (Liang-Barsky clipping): false when it misses the rectangle.
+bool clip(const Vec2& a, const Vec2& b, const Vec2& half, double& t0, double& t1) {
+  t0 = 0.0;
+  t1 = 1.0;
+  const Vec2 d = b - a;
+  for (int axis = 0; axis < 2; ++axis) {
+    for (const double side : {-1.0, 1.0}) {
+      // Inside while side * (a + t d) <= half.
+      const double rate = side * d[axis];
+      const double room = half[axis] - side * a[axis];
+      if (rate == 0.0) {
+        if (room < 0.0) return false;
+        continue;
+      }
+      const double t = room / rate;
+      if (rate > 0.0) t1 = std::min(t1, t);
+      else t0 = std::max(t0, t);
+    }
+  }
+  return t0 <= t1;
+}
+
+/// The lower bound of a box's signed distance to a point of the axis-aligned box [lo, hi]:
+/// the distance between the two bounding boxes (a rounded box lies inside its bounding box).
+double bounds_gap(const Vec2& lo, const Vec2& hi, const RoundedBox& box) {
+  const Vec2 half = box.size / 2;
+  const Vec2 gap = ((box.center - half) - hi).cwiseMax(lo - (box.center + half)).cwiseMax(0.0);
+  return gap.norm();
+}
+
+}  // namespace
+
+RoundedBox configuration_obstacle(const RoundedBox& fixed, const RoundedBox& moving) {
+  return RoundedBox{fixed.center - moving.center, fixed.size + moving.size,
+                    fixed.corner_radius + moving.corner_radius};
+}
+
+double signed_distance(const Vec2& p, const RoundedBox& box) {
+  const Vec2 core_half = (box.size / 2).array() - box.corner_radius;
+  const Vec2 q = (p - box.center).cwiseAbs() - core_half;
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0) - box.corner_radius;
+}
+
+double segment_clearance(const Vec2& a, const Vec2& b, const RoundedBox& box) {
+  const Vec2 half = (box.size / 2).array() - box.corner_radius;
+  const Vec2 p = a - box.center, q = b - box.center;
+  double t0 = 0.0, t1 = 1.0;
+  if (!clip(p, q, half, t0, t1)) {
+    // Disjoint from the core: the closest pair of two convex polygons has a vertex of one of them.
+    double d = std::min(rectangle_distance(p, half), rectangle_distance(q, half));
+    for (const double sx : {-1.0, 1.0})
+      for (const double sy : {-1.0, 1.0})
+        d = std::min(d, point_segment_distance(Vec2(sx * half.x(), sy * half.y()), p, q));
+    return d - box.corner_radius;
+  }
+  // Inside the core the depth max(|x| - hx, |y| - hy) is piecewise linear and convex along the
+  // segment: its minimum is at an end of the clipped part, where x or y crosses 0, or where the
+  // two terms are equal (four choices of signs).
+  const Vec2 d = q - p;
+  const auto depth_at = [&](double t) { return signed_distance(a + t * (b - a), box); };
+  double best = std::min(depth_at(t0), depth_at(t1));
+  const auto consider = [&](double t) {
+    if (std::isfinite(t) && t > t0 && t < t1) best = std::min(best, depth_at(t));
+  };
+  for (int axis = 0; axis < 2; ++axis)
+    if (d[axis] != 0.0) consider(-p[axis] / d[axis]);
+  for (const double sx : {-1.0, 1.0})
+    for (const double sy : {-1.0, 1.0}) {
+      // sx x(t) - hx = sy y(t) - hy
+      const double rate = sx * d.x() - sy * d.y();
+      if (rate != 0.0) consider((half.x() - half.y() - sx * p.x() + sy * p.y()) / rate);
+    }
+  return best;
+}
+
+double path_clearance(const std::vector<Vec2>& path, const RoundedBox& box, double cap) {
+  double best = cap;
+  if (path.size() == 1) return std::min(cap, signed_distance(path.front(), box));
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec2 lo = path[i - 1].cwiseMin(path[i]), hi = path[i - 1].cwiseMax(path[i]);
+    // The bounding boxes' gap bounds the distance from below only when they are apart.
+    if (const double gap = bounds_gap(lo, hi, box); gap > 0.0 && gap >= best) continue;
+    best = std::min(best, segment_clearance(path[i - 1], path[i], box));
+  }
+  return best;
+}
+
+std::vector<RoundedBox> moving_shapes(const Scene& scene, const Segment& segment) {
+  const double r = scene.agent.radius;
+  std::vector<RoundedBox> moving{{Vec2::Zero(), Vec2(2 * r, 2 * r), r}};
+  const int carried =
+      segment.kind == Segment::Kind::Transfer ? scene.body_index(segment.object) : -1;
+  if (carried >= 0)
+    for (const NamedBox& part : scene.bodies[carried].parts)
+      moving.push_back(part_at(part, segment.offset));
+  return moving;
+}
+
+std::vector<SegmentObstacle> segment_obstacles(const Scene& scene, const Configuration& before,
+                                               const Segment& segment) {
+  const std::vector<RoundedBox> moving = moving_shapes(scene, segment);
+  const int carried =
+      segment.kind == Segment::Kind::Transfer ? scene.body_index(segment.object) : -1;
+  std::vector<SegmentObstacle> obstacles;
+  for (std::size_t m = 0; m < moving.size(); ++m) {
+    const int part = static_cast<int>(m) - 1;
+    for (int w = 0; w < static_cast<int>(scene.walls.size()); ++w)
+      obstacles.push_back({configuration_obstacle(scene.walls[w].box, moving[m]), true, w, part});
+    for (int b = 0; b < static_cast<int>(scene.bodies.size()); ++b)
+      if (b != carried)
+        for (const NamedBox& fixed : scene.bodies[b].parts)
+          obstacles.push_back({configuration_obstacle(part_at(fixed, before.bodies[b]), moving[m]), false, b, part});
+  }
+  return obstacles;
+}
+
+ContactBodies contact_bodies(const Scene& scene, const Plan& plan, std::size_t k) {
+  ContactBodies contact;
+  const auto transfer_of = [&](std::size_t j) {
+    const Segment& s = plan.segments[j];
+    return s.kind == Segment::Kind::Transfer ? scene.body_index(s.object) : -1;
+  };
+  if (k + 1 < plan.segments.size()) contact.grasped = transfer_of(k + 1);
+  if (k > 0) contact.released = transfer_of(k - 1);
+  return contact;
+}
+
+std::vector<double> obstacle_clearances(const std::vector<SegmentObstacle>& obstacles,
+                                        const std::vector<Vec2>& path, double cap) {
+  std::vector<double> clearances;
+  clearances.reserve(obstacles.size());
+  for (const SegmentObstacle& o : obstacles) clearances.push_back(path_clearance(path, o.obstacle, cap));
+  return clearances;
+}
+
+PlanClearance plan_clearance(const Scene& scene, const Plan& plan) {
+  /// How much deeper than at its grasp or release point an agent-body pair may come and still be
+  /// a contact: the rounding of the distances, far below any tolerance. 1 um.
+  constexpr double kContactSlack = 1e-6;
+  PlanClearance result;
+  const std::vector<Configuration> along = configurations_along(scene, plan);
+  const auto moving_name = [&](const Segment& segment, int part) {
+    return part < 0 ? std::string("agent") : "carried body " + quote(segment.object);
+  };
+  for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+    const Segment& segment = plan.segments[k];
+    if (segment.agent_path.empty()) continue;
+    const std::vector<SegmentObstacle> obstacles = segment_obstacles(scene, along[k], segment);
+    const ContactBodies contact = contact_bodies(scene, plan, k);
+    // The agent's pairs with a contact body are judged as a whole (every part of the body).
+    struct ContactPair {
+      int body = -1;
+      double along = std::numeric_limits<double>::infinity();  // smallest over the segment
+      double at_contact = std::numeric_limits<double>::infinity();  // at the grasp/release point
+    };
+    ContactPair pairs[2] = {{contact.grasped}, {contact.released}};
+    if (pairs[1].body == pairs[0].body) pairs[1].body = -1;
+    for (const SegmentObstacle& o : obstacles) {
+      ContactPair* pair = nullptr;
+      if (!o.wall && o.moving_part < 0)
+        for (ContactPair& c : pairs)
+          if (c.body >= 0 && c.body == o.index) pair = &c;
+      if (pair) {
+        pair->along = std::min(pair->along, path_clearance(segment.agent_path, o.obstacle));
+        if (o.index == contact.grasped)
+          pair->at_contact = std::min(pair->at_contact, signed_distance(segment.agent_path.back(), o.obstacle));
+        if (o.index == contact.released)
+          pair->at_contact = std::min(pair->at_contact, signed_distance(segment.agent_path.front(), o.obstacle));
+        continue;
+      }
+      double& best = o.wall ? result.walls_m : result.bodies_m;
+      const double d = path_clearance(segment.agent_path, o.obstacle, best);
+      if (d >= best) continue;
+      best = d;
+      const std::string other = o.wall ? "wall " + quote(scene.walls[o.index].name)
+                                       : "body " + quote(scene.bodies[o.index].name);
+      (o.wall ? result.walls_segment : result.bodies_segment) = static_cast<int>(k);
+      (o.wall ? result.walls_pair : result.bodies_pair) = moving_name(segment, o.moving_part) + ", " + other;
+    }
+    for (const ContactPair& c : pairs) {
+      if (c.body < 0) continue;
+      if (c.along >= c.at_contact - kContactSlack) {
+        ++result.contacts;
+      } else if (c.along < result.bodies_m) {
+        result.bodies_m = c.along;
+        result.bodies_segment = static_cast<int>(k);
+        result.bodies_pair = "agent, body " + quote(scene.bodies[c.body].name);
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace segman
