@@ -10,9 +10,11 @@
 
 namespace segman {
 namespace {
-/// How far below what it must keep a shortened path's exact clearance may be, metres: the
-/// rounding of the polygons' vertices and of the distances, far below any tolerance. 1 nm.
-constexpr double kClearanceRounding = 1e-9;
+/// How far below what it must keep a shortened path's exact clearance may be, metres. An
+/// endpoint inside a polygon's corner (within the sagitta, outside the grown box) leaves it
+/// straight out, which can bring it a hair closer to a body it touches there (0.3 um measured at
+/// a grasp on PCG 1, seed 6). 1 um: the validator's own resolution (0.5 um).
+constexpr double kClearanceRounding = 1e-6;
 }  // namespace
 
 ShorteningCounts shorten_plan(const Scene& scene, Plan& plan, const PlanShorteningParameters& parameters,
