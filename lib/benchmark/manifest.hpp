@@ -4,7 +4,7 @@
 //
 //   {"format_version": 1, "command_line": "segman_bench --all --repeats 10",
 //    "seed": 1, "seed_rule": "...", "repeats": 10, "timeout_s": 1000, "shard": "1/1",
-//    "plan_shortening": true,
+//    "plan_shortening": true, "clearance_m": 0.005,
 //    "planners": ["segman"], "tasks": [{"task": "corner", "scene_file": "/.../corner.json"}],
 //    "runs": 150, "jobs": 2, "git_commit": "...", "git_dirty": false, "compiler": "GNU 12.2.0",
 //    "build_type": "Release", "machine": {"hostname": "...", "cores": 2, "cpu_model": "..."},
@@ -15,6 +15,7 @@
 #include "benchmark/external_planner.hpp"
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/run_list.hpp"
+#include "planner/plan_shortening.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -44,6 +45,10 @@ struct ProtocolConfig {
   /// The definitions of the external planners among `planners` (external_planner.hpp); in the
   /// manifest as "external_planners" (absent when there is none).
   std::vector<ExternalPlanner> external_planners;
+  /// The clearance margin of the shortening and of the path bound, metres (`--clearance`;
+  /// PlanShorteningParameters::clearance_m). A manifest written before the margin existed says
+  /// nothing: its plans kept none, and it reads as 0.
+  double clearance_m = PlanShorteningParameters{}.clearance_m;
 
   std::vector<std::string> task_names() const;
   std::vector<RunSpec> run_list() const;

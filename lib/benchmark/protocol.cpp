@@ -129,6 +129,7 @@ ProtocolOutcome run_session(const fs::path& run_dir, Manifest& manifest,
   runner_options.plan_shortening = config.plan_shortening;
   for (const auto& planner : config.external_planners)
     runner_options.external_planners.emplace(planner.name, planner);
+  runner_options.clearance_m = config.clearance_m;
   ProtocolRunner runner(runner_options, std::move(tasks));
 
   ProtocolOutcome outcome;

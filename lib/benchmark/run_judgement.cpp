@@ -39,7 +39,8 @@ std::string with_log(std::string reason, const fs::path& log) {
 }
 
 /// Rule 6 (and an external planner's exit 0): the runner's own validation of the plan file.
-void judge_plan_file(const TaskInfo& task, const RunFiles& files, RunRecord& record) {
+void judge_plan_file(const TaskInfo& task, const RunFiles& files, double clearance_m,
+                     RunRecord& record) {
   try {
     const Plan plan = load_plan(files.plan);
     const PlanVerdict verdict = judge_claimed_plan(task.scene, plan);
@@ -50,12 +51,15 @@ void judge_plan_file(const TaskInfo& task, const RunFiles& files, RunRecord& rec
     } else {
       record.reason.clear();
       // Measured on the plan the runner checked, like its PnP count.
-      const PlanMeasures measures = measure_plan(task.scene, plan);
+      const PlanMeasures measures = measure_plan(task.scene, plan, clearance_m);
       record.agent_path_m = measures.lengths.agent_m;
       record.object_path_m = measures.lengths.object_m;
       record.obstacle_path_m = measures.lengths.obstacle_m;
       record.agent_path_bound_m = measures.agent_bound_m;
       record.agent_path_ratio = measures.agent_ratio;
+      record.wall_clearance_m = measures.clearance.walls_m;
+      record.body_clearance_m = measures.clearance.bodies_m;
+      record.duration_s = measures.duration_s;
     }
   } catch (const InputError& e) {
     record.status = RunStatus::Invalid;
@@ -66,7 +70,7 @@ void judge_plan_file(const TaskInfo& task, const RunFiles& files, RunRecord& rec
 }  // namespace
 
 RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& files,
-                    const EndedRun& ended) {
+                    const EndedRun& ended, double clearance_m) {
   RunRecord record;
   record.run = run;
   record.paper_name = task.scene.paper_name;
@@ -105,7 +109,7 @@ RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& fi
       record.status = RunStatus::Invalid;
       record.reason = "exit code 0 (a plan) but no plan file written";
     } else {
-      judge_plan_file(task, files, record);
+      judge_plan_file(task, files, clearance_m, record);
     }
     return record;
   }
@@ -132,7 +136,7 @@ RunRecord judge_run(const RunSpec& run, const TaskInfo& task, const RunFiles& fi
   if (report.status != RunStatus::Solved) return record;
 
   // The child says solved: check it independently on the plan file it wrote.
-  judge_plan_file(task, files, record);
+  judge_plan_file(task, files, clearance_m, record);
   return record;
 }
 
