@@ -42,14 +42,17 @@ struct GenerateOptions {
   std::string family = "grid", out, movables, wall_density, rooms, clutter, prefix, goals;
   int count = 10;
   std::uint64_t seed = 1;
-  int cells = 0, goal_distance = 0, attempts = 0, solver_budget = 0;
+  int cells = 0, goal_distance = 0, attempts = 0, solver_budget = 0, min_manipulations = -1;
   double cell_size = 0.0, agent_radius = 0.0, object_side = 0.0, box_side = 0.0;
 };
 
 generator::GenerationParameters parameters(const GenerateOptions& o) {
-  const generator::Family family = o.family == "rooms"   ? generator::Family::Rooms
-                                   : o.family == "large" ? generator::Family::Large
-                                                         : generator::Family::Grid;
+  const generator::Family family = o.family == "rooms"     ? generator::Family::Rooms
+                                   : o.family == "large"   ? generator::Family::Large
+                                   : o.family == "bays"    ? generator::Family::Bays
+                                   : o.family == "maze"    ? generator::Family::Maze
+                                   : o.family == "pockets" ? generator::Family::Pockets
+                                                           : generator::Family::Grid;
   generator::GenerationParameters p = generator::default_parameters(family);
   p.count = o.count;
   p.seed = o.seed;
@@ -60,9 +63,16 @@ generator::GenerationParameters parameters(const GenerateOptions& o) {
   if (o.object_side > 0.0) p.lattice.object_side = o.object_side;
   if (o.box_side > 0.0) p.lattice.box_side = o.box_side;
   if (!o.movables.empty()) p.movables = parse_range<int>(o.movables, "--movables");
-  if (!o.wall_density.empty()) p.grid.wall_density = parse_range<double>(o.wall_density, "--wall-density");
+  if (!o.wall_density.empty()) {
+    const auto density = parse_range<double>(o.wall_density, "--wall-density");
+    (family == generator::Family::Bays ? p.bays.wall_share : p.grid.wall_density) = density;
+  }
   if (!o.rooms.empty()) p.rooms.rooms_per_side = parse_range<int>(o.rooms, "--rooms");
-  if (!o.clutter.empty()) p.rooms.clutter = parse_range<double>(o.clutter, "--clutter");
+  if (!o.clutter.empty()) {
+    const auto clutter = parse_range<double>(o.clutter, "--clutter");
+    (family == generator::Family::Pockets ? p.pockets.centre_clutter : p.rooms.clutter) = clutter;
+  }
+  if (o.min_manipulations >= 0) p.min_manipulations = o.min_manipulations;
   if (o.goal_distance) p.min_goal_distance = o.goal_distance;
   if (!o.goals.empty()) p.goals = parse_range<int>(o.goals, "--goals");
   if (o.attempts) p.attempts = o.attempts;
@@ -108,9 +118,13 @@ void add_generate_command(CLI::App& app, Action& action) {
       "generate",
       "write a suite of procedurally generated, certified scenes (scene files and index.json) "
       "that --suite DIR runs; call once per family to put several families in one folder");
-  sub->add_option("--family", o->family, "grid (random wall cells), rooms (rooms joined by "
-                                         "doorways), large (the grid family on 25 x 25 cells)")
-      ->check(CLI::IsMember({"grid", "rooms", "large"}))
+  sub->add_option("--family", o->family,
+                  "grid (random wall cells), rooms (rooms joined by doorways), large (the grid family "
+                  "on 25 x 25 cells); the tight families, certified as a whole puzzle with goals "
+                  "leaning to dead ends: bays (a two-cell hall with one-cell dead-end bays), maze "
+                  "(one-cell corridors with a few loops and halls), pockets (goals stacked in "
+                  "dead-end pockets, deepest first)")
+      ->check(CLI::IsMember({"grid", "rooms", "large", "bays", "maze", "pockets"}))
       ->capture_default_str();
   sub->add_option("--count", o->count, "scenes to make")->capture_default_str();
   sub->add_option("--seed", o->seed, "suite seed: the same seed and knobs make the same scenes")
@@ -119,14 +133,17 @@ void add_generate_command(CLI::App& app, Action& action) {
   sub->add_option("--prefix", o->prefix, "scene names <prefix>-<index> (default: the family)");
   sub->add_option("--movables", o->movables,
                   "boxes that must be moved, N or MIN-MAX spread evenly over the scenes "
-                  "(default 0-6; rooms 0-4)");
+                  "(default 0-6; rooms, bays, maze, pockets 0-4)");
   sub->add_option("--wall-density", o->wall_density,
-                  fmt::format("grid, large: share of wall cells, N or MIN-MAX drawn per scene "
-                              "(default {}-{})", grid.grid.wall_density.min, grid.grid.wall_density.max));
+                  fmt::format("grid, large, bays: share of wall cells, N or MIN-MAX drawn per scene "
+                              "(default {}-{}; bays {}-{})", grid.grid.wall_density.min, grid.grid.wall_density.max,
+                              grid.bays.wall_share.min, grid.bays.wall_share.max));
   sub->add_option("--rooms", o->rooms, fmt::format("rooms: rooms per side, N or MIN-MAX (default {}-{})",
                                                    grid.rooms.rooms_per_side.min, grid.rooms.rooms_per_side.max));
-  sub->add_option("--clutter", o->clutter, fmt::format("rooms: share of wall cells inside rooms "
-                                                       "(default {}-{})", grid.rooms.clutter.min, grid.rooms.clutter.max));
+  sub->add_option("--clutter", o->clutter, fmt::format("rooms, pockets: share of wall cells inside rooms "
+                                                       "or the centre (default {}-{}; pockets {}-{})",
+                                                       grid.rooms.clutter.min, grid.rooms.clutter.max,
+                                                       grid.pockets.centre_clutter.min, grid.pockets.centre_clutter.max));
   sub->add_option("--cells", o->cells, "cells per side (default 13; large 25)");
   sub->add_option("--cell-size", o->cell_size, fmt::format("cell side, m (default {})", grid.lattice.cell_size));
   sub->add_option("--agent-radius", o->agent_radius,
@@ -135,16 +152,19 @@ void add_generate_command(CLI::App& app, Action& action) {
                   fmt::format("goal object side, m (default {})", grid.lattice.object_side));
   sub->add_option("--box-side", o->box_side, fmt::format("box side, m (default {})", grid.lattice.box_side));
   sub->add_option("--goal-distance", o->goal_distance,
-                  "cells from the goal object to the goal at least, walls only (default 4; large 10)");
+                  "cells from the goal object to the goal at least, walls only (default 4; large 10; bays, maze, pockets 3)");
   sub->add_option("--goals", o->goals,
                   "goal objects per scene, each with its own goal, N or MIN-MAX spread evenly over the "
                   "scenes (default 1; at most 12): the further ones "
-                  "on free cells, each solvable alone, placed so that one's route crosses another's where "
-                  "the layout allows");
+                  "on free cells, each solvable alone (bays, maze, pockets: all together), placed so "
+                  "that one's route crosses another's where the layout allows");
+  sub->add_option("--min-manipulations", o->min_manipulations,
+                  "difficulty: the certificate's fewest pushes and pulls at least this many (default 0)");
   sub->add_option("--attempts", o->attempts,
                   fmt::format("candidate scenes per scene before giving up (default {})", grid.attempts));
   sub->add_option("--solver-budget", o->solver_budget,
-                  fmt::format("states the cell puzzle certificate may expand (default {})", grid.solver_budget));
+                  fmt::format("states the cell puzzle certificate may expand (default {}; bays, maze, pockets {})",
+                              grid.solver_budget, generator::default_parameters(generator::Family::Bays).solver_budget));
   sub->callback([&action, o] { action = [o] { return run_generate(*o); }; });
 }
 

@@ -11,8 +11,8 @@
 namespace segman::generator {
 namespace {
 
-/// A state's cells: [agent, object, boxes sorted]. The agent cell is the exact one reached; the
-/// key replaces it by the smallest cell of its free region.
+/// A state's cells: [agent, goal objects in their order, boxes sorted]. The agent cell is the
+/// exact one reached; the key replaces it by the smallest cell of its free region.
 using Cells = std::vector<Cell>;
 
 constexpr std::uint8_t kFree = 0, kWall = 1, kBody = 2;
@@ -21,10 +21,12 @@ int opposite(int d) { return (d + 2) % 4; }
 
 class Search {
  public:
-  Search(const CellMap& map, Cell goal)
-      : map_(map), goal_(goal), heuristic_(map.distances(goal)),
+  /// goals[i] is goal object i's goal (state cell 1 + i).
+  Search(const CellMap& map, std::vector<Cell> goals)
+      : map_(map), goals_(std::move(goals)), objects_(goals_.size()),
         walls_(static_cast<std::size_t>(map.cell_count())), occ_(walls_.size()),
         mark_(walls_.size(), 0), neighbours_(4 * walls_.size()) {
+    for (const Cell g : goals_) heuristics_.push_back(map.distances(g));
     for (Cell c = 0; c < map.cell_count(); ++c) {
       walls_[static_cast<std::size_t>(c)] = map.is_wall(c) ? kWall : kFree;
       for (int d = 0; d < 4; ++d) neighbours_[static_cast<std::size_t>(4 * c + d)] = map.step(c, d);
@@ -33,13 +35,14 @@ class Search {
 
   CellSolution run(Cells start, int max_expansions) {
     CellSolution solution;
-    if (start[1] == goal_) {
+    if (at_goals(start)) {
       solution.status = CellSolution::Status::Solved;
       solution.object_route = {start[1]};
       solution.visited.assign(static_cast<std::size_t>(map_.cell_count()), 0);
+      for (std::size_t i = 0; i < objects_; ++i) solution.arrival_order.push_back(static_cast<int>(i));
       return solution;
     }
-    if (heuristic_[static_cast<std::size_t>(start[1])] < 0) return solution;  // walls alone block
+    if (heuristic(start) < 0) return solution;  // walls alone block
     fill_occupancy(start);
     add(std::move(start), -1, 0);
     while (!open_.empty()) {
@@ -64,6 +67,24 @@ class Search {
     int parent;
     int cost;  ///< pushes and pulls from the start
   };
+
+  /// Whether every goal object of `cells` is on its goal.
+  bool at_goals(const Cells& cells) const {
+    for (std::size_t i = 0; i < objects_; ++i)
+      if (cells[1 + i] != goals_[i]) return false;
+    return true;
+  }
+  /// The goal objects' wall-only distances to their goals, summed (each push or pull moves one
+  /// body one cell, so it is admissible); -1 when walls alone separate one from its goal.
+  int heuristic(const Cells& cells) const {
+    int h = 0;
+    for (std::size_t i = 0; i < objects_; ++i) {
+      const int d = heuristics_[i][static_cast<std::size_t>(cells[1 + i])];
+      if (d < 0) return -1;
+      h += d;
+    }
+    return h;
+  }
 
   Cell neighbour(Cell c, int d) const { return neighbours_[static_cast<std::size_t>(4 * c + d)]; }
   bool free_now(Cell c) const { return c != kNoCell && occ_[static_cast<std::size_t>(c)] == kFree; }
@@ -95,7 +116,7 @@ class Search {
 
   /// Adds the state `cells` (occ_ must be its occupancy) unless it was seen.
   void add(Cells cells, int parent, int cost) {
-    if (cells.size() > 3) std::sort(cells.begin() + 2, cells.end());
+    if (cells.size() > 2 + objects_) std::sort(cells.begin() + 1 + static_cast<std::ptrdiff_t>(objects_), cells.end());
     std::string key;
     key.reserve(2 * cells.size());
     const auto append = [&key](Cell c) {
@@ -105,7 +126,7 @@ class Search {
     append(flood(cells[0]));
     for (std::size_t i = 1; i < cells.size(); ++i) append(cells[i]);
     if (!seen_.insert(std::move(key)).second) return;
-    const int h = heuristic_[static_cast<std::size_t>(cells[1])];
+    const int h = heuristic(cells);
     nodes_.push_back({std::move(cells), parent, cost});
     // Ties on f go to the deeper state: on the plateaus of box moves that finds a solution
     // sooner and keeps A*'s optimality.
@@ -148,7 +169,7 @@ class Search {
         add(std::move(next), index, cost + 1);
         occ_[static_cast<std::size_t>(to)] = kFree;
         occ_[static_cast<std::size_t>(from)] = kBody;
-        if (nodes_.size() > before && nodes_.back().cells[1] == goal_)
+        if (nodes_.size() > before && at_goals(nodes_.back().cells))
           return static_cast<int>(nodes_.size()) - 1;
       }
     }
@@ -164,18 +185,24 @@ class Search {
     solution.visited.assign(static_cast<std::size_t>(map_.cell_count()), 0);
     solution.manipulations = static_cast<int>(chain.size()) - 1;
     solution.object_route.push_back(nodes_[static_cast<std::size_t>(chain[0])].cells[1]);
+    std::vector<int> last_arrival(objects_, 0);  // the step after which object i stays on its goal
     for (std::size_t s = 1; s < chain.size(); ++s) {
       const Cells& before = nodes_[static_cast<std::size_t>(chain[s - 1])].cells;
       const Cells& after = nodes_[static_cast<std::size_t>(chain[s])].cells;
       // The agent walks from its cell to where the push or pull starts, then makes it.
       mark_walk(before, after, solution.visited);
-      if (after[1] != before[1]) {
-        ++solution.object_moves;
-        solution.object_route.push_back(after[1]);
-      }
-      for (std::size_t i = 2; i < after.size(); ++i) solution.visited[static_cast<std::size_t>(after[i])] = 1;
+      if (after[1] != before[1]) solution.object_route.push_back(after[1]);
+      for (std::size_t i = 0; i < objects_; ++i)
+        if (after[1 + i] != before[1 + i]) {
+          ++solution.object_moves;
+          last_arrival[i] = static_cast<int>(s);
+        }
+      for (std::size_t i = 1; i < after.size(); ++i) solution.visited[static_cast<std::size_t>(after[i])] = 1;
     }
     for (const Cell c : solution.object_route) solution.visited[static_cast<std::size_t>(c)] = 1;
+    for (std::size_t i = 0; i < objects_; ++i) solution.arrival_order.push_back(static_cast<int>(i));
+    std::stable_sort(solution.arrival_order.begin(), solution.arrival_order.end(),
+                     [&](int a, int b) { return last_arrival[static_cast<std::size_t>(a)] < last_arrival[static_cast<std::size_t>(b)]; });
     solution.box_moves = solution.manipulations - solution.object_moves;
   }
 
@@ -210,8 +237,9 @@ class Search {
   }
 
   const CellMap& map_;
-  Cell goal_;
-  std::vector<int> heuristic_;               ///< the object's wall-only distance to the goal
+  std::vector<Cell> goals_;                  ///< goal object i's goal
+  std::size_t objects_;                      ///< goal objects, state cells 1 .. objects_
+  std::vector<std::vector<int>> heuristics_; ///< per goal object: wall-only distances to its goal
   std::vector<std::uint8_t> walls_, occ_;    ///< the lattice's walls; a state's occupancy
   std::vector<int> mark_;                    ///< flood-fill marks, == stamp_ when visited
   int stamp_ = 0;
@@ -261,7 +289,22 @@ CellSolution solve_cell_puzzle(const CellPuzzle& puzzle, BoxRule rule, int max_e
     if (rule == BoxRule::AsWalls) map.set_wall(b, true);
     if (rule == BoxRule::Movable) start.push_back(b);
   }
-  return Search(map, puzzle.goal).run(std::move(start), max_expansions);
+  return Search(map, {puzzle.goal}).run(std::move(start), max_expansions);
+}
+
+CellSolution solve_whole_puzzle(const CellPuzzle& puzzle, BoxRule rule, int max_expansions) {
+  CellMap map = puzzle.map;
+  Cells start{puzzle.agent, puzzle.object};
+  std::vector<Cell> goals{puzzle.goal};
+  for (const CellPuzzle::ObjectGoalCells& g : puzzle.more_goals) {
+    start.push_back(g.object);
+    goals.push_back(g.goal);
+  }
+  for (const Cell b : puzzle.boxes) {
+    if (rule == BoxRule::AsWalls) map.set_wall(b, true);
+    if (rule == BoxRule::Movable) start.push_back(b);
+  }
+  return Search(map, std::move(goals)).run(std::move(start), max_expansions);
 }
 
 }  // namespace segman::generator

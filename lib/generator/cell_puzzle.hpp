@@ -25,8 +25,8 @@ struct CellPuzzle {
   Cell object = kNoCell;
   Cell goal = kNoCell;
   std::vector<Cell> boxes;  ///< the movable obstacles
-  /// Further goal objects and their goals (a multi-object scene, `--goals`). The puzzle's solver
-  /// ignores them: each is certified on its own (families.hpp).
+  /// Further goal objects and their goals (a multi-object scene, `--goals`). solve_cell_puzzle
+  /// ignores them; solve_whole_puzzle moves them all (families.hpp says which family uses which).
   struct ObjectGoalCells {
     Cell object = kNoCell;
     Cell goal = kNoCell;
@@ -42,11 +42,14 @@ struct CellSolution {
   enum class Status { Solved, Unsolvable, BudgetExhausted };
   Status status = Status::Unsolvable;
   int manipulations = 0;  ///< pushes and pulls of the solution found (fewest, by A*)
-  int object_moves = 0;   ///< of them, moves of the goal object
+  int object_moves = 0;   ///< of them, moves of a goal object
   int box_moves = 0;      ///< of them, moves of a box
   int expanded = 0;       ///< states expanded
   std::vector<Cell> object_route;     ///< the goal object's cells, start to goal
   std::vector<std::uint8_t> visited;  ///< per cell: 1 where the agent or a moved body passes
+  /// The goal objects (0 the puzzle's object, 1 + i its more_goals[i]) in the order they last
+  /// arrive on their goals: the placement order the solution found.
+  std::vector<int> arrival_order;
   bool solved() const { return status == Status::Solved; }
 };
 
@@ -57,6 +60,12 @@ struct CellSolution {
 CellPuzzle cell_puzzle_from_rows(const std::vector<std::string>& rows);
 
 /// Solves `puzzle` with its boxes as `rule` says, expanding at most `max_expansions` states.
+/// The further goal objects (more_goals) are not in it: it moves the first one only.
 CellSolution solve_cell_puzzle(const CellPuzzle& puzzle, BoxRule rule, int max_expansions);
+
+/// Solves the whole puzzle: every goal object (the first and more_goals) a movable body that must
+/// end on its own goal, together; the boxes as `rule` says. With no more_goals it is exactly
+/// solve_cell_puzzle. The heuristic is the sum of the objects' wall-only distances to their goals.
+CellSolution solve_whole_puzzle(const CellPuzzle& puzzle, BoxRule rule, int max_expansions);
 
 }  // namespace segman::generator

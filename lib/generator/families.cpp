@@ -18,8 +18,15 @@ const char* family_name(Family family) {
     case Family::Grid: return "grid";
     case Family::Rooms: return "rooms";
     case Family::Large: return "large";
+    case Family::Bays: return "bays";
+    case Family::Maze: return "maze";
+    case Family::Pockets: return "pockets";
   }
   return "?";
+}
+
+bool tight_family(Family family) {
+  return family == Family::Bays || family == Family::Maze || family == Family::Pockets;
 }
 
 GenerationParameters default_parameters(Family family) {
@@ -31,6 +38,16 @@ GenerationParameters default_parameters(Family family) {
     case Family::Large:
       p.lattice.cells = 25;
       p.min_goal_distance = 10;
+      break;
+    case Family::Bays:
+    case Family::Maze:
+    case Family::Pockets:
+      // The whole puzzle with several goal objects in one-cell corridors needs a larger search
+      // than one object does: this project's measurement, 4 goal objects and 2 boxes certified
+      // within 3 * 10^3 - 10^5 states; a refused candidate costs the whole budget, so not more.
+      p.movables = {0, 4};
+      p.solver_budget = 60000;
+      p.min_goal_distance = 3;
       break;
   }
   return p;
@@ -152,6 +169,189 @@ Layout rooms_layout(const GenerationParameters& p, Draw& draw) {
   return layout;
 }
 
+/// A hall two cells wide: 2 x 2 blocks on a coarse lattice of pitch 3 (a wall line between two
+/// blocks), joined along a self-avoiding random walk by two-cell gaps; then one-cell dead-end bays
+/// off it until the wall share falls to the drawn target.
+Layout bays_layout(const GenerationParameters& p, Draw& draw) {
+  const int n = p.lattice.cells;
+  Layout layout{CellMap(n, n), {}, {}};
+  CellMap& map = layout.map;
+  for (Cell c = 0; c < map.cell_count(); ++c) map.set_wall(c, true);
+  const double wall_share = draw.between(p.bays.wall_share.min, p.bays.wall_share.max);
+  const int target_free = static_cast<int>(std::lround((1.0 - wall_share) * map.cell_count()));
+  const int blocks = std::max(1, (n - 1) / 3);  // block i spans cells 3i+1, 3i+2
+  const auto block_origin = [](int i) { return 3 * i + 1; };
+  int free = 0;
+  const auto carve = [&](int x, int y) {
+    if (!map.contains(x, y) || !map.is_wall(map.cell(x, y))) return;
+    map.set_wall(map.cell(x, y), false);
+    ++free;
+  };
+  std::vector<std::uint8_t> used(static_cast<std::size_t>(blocks * blocks), 0);
+  int bx = draw.below(blocks), by = draw.below(blocks);
+  int hall_blocks = 0;
+  for (;;) {
+    used[static_cast<std::size_t>(bx + by * blocks)] = 1;
+    ++hall_blocks;
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) carve(block_origin(bx) + dx, block_origin(by) + dy);
+    std::vector<int> next;
+    for (int d = 0; d < 4; ++d) {
+      const int nx = bx + (d == 0) - (d == 2), ny = by + (d == 1) - (d == 3);
+      if (nx >= 0 && ny >= 0 && nx < blocks && ny < blocks && !used[static_cast<std::size_t>(nx + ny * blocks)])
+        next.push_back(d);
+    }
+    // A further block costs 6 free cells; the bays need some of the free share too.
+    if (next.empty() || free + 6 > (3 * target_free) / 4) break;
+    const int d = next[static_cast<std::size_t>(draw.below(static_cast<int>(next.size())))];
+    const int nx = bx + (d == 0) - (d == 2), ny = by + (d == 1) - (d == 3);
+    // The gap: the wall line between the two blocks, two cells wide.
+    for (int k = 0; k < 2; ++k) {
+      if (d == 0 || d == 2) carve(block_origin(std::max(bx, nx)) - 1, block_origin(by) + k);
+      else carve(block_origin(bx) + k, block_origin(std::max(by, ny)) - 1);
+    }
+    bx = nx, by = ny;
+  }
+  // Bays: from a hall cell into the wall, straight, each cell touching only the one before it.
+  std::vector<Cell> hall;
+  for (Cell c = 0; c < map.cell_count(); ++c)
+    if (!map.is_wall(c)) hall.push_back(c);
+  int bays = 0;
+  for (int tries = 0; tries < 400 && free < target_free; ++tries) {
+    Cell at = hall[static_cast<std::size_t>(draw.below(static_cast<int>(hall.size())))];
+    const int d = draw.below(4);
+    const int depth = draw.between(p.bays.bay_depth.min, p.bays.bay_depth.max);
+    std::vector<Cell> bay;
+    for (int k = 0; k < depth; ++k) {
+      const Cell c = map.step(at, d);
+      if (c == kNoCell || !map.is_wall(c)) break;
+      bool alone = true;  // no free neighbour but the cell it comes from
+      for (int e = 0; e < 4; ++e) {
+        const Cell nb = map.step(c, e);
+        if (nb != kNoCell && nb != at && !map.is_wall(nb)) alone = false;
+      }
+      if (!alone) break;
+      map.set_wall(c, false);  // carved now so that the next cell's check sees it
+      bay.push_back(c);
+      at = c;
+    }
+    if (bay.empty()) continue;
+    free += static_cast<int>(bay.size());
+    ++bays;
+  }
+  layout.parameters["wall_share"] = wall_share;
+  layout.parameters["hall_blocks"] = hall_blocks;
+  layout.parameters["bays"] = bays;
+  return layout;
+}
+
+/// A maze of one-cell corridors: nodes on every other cell (7 x 7 on 13 cells), a perfect maze by
+/// a randomised depth-first search, a few extra openings (loops) and 3 x 3 halls.
+Layout maze_layout(const GenerationParameters& p, Draw& draw) {
+  const int n = p.lattice.cells;
+  Layout layout{CellMap(n, n), {}, {}};
+  CellMap& map = layout.map;
+  for (Cell c = 0; c < map.cell_count(); ++c) map.set_wall(c, true);
+  const int m = (n + 1) / 2;  // nodes per side, at cells 0, 2, ..., 2(m-1)
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) map.set_wall(map.cell(2 * i, 2 * j), false);
+  const auto open_between = [&](int i, int j, int d) {
+    const int x = 2 * i + (d == 0) - (d == 2), y = 2 * j + (d == 1) - (d == 3);
+    if (map.contains(x, y)) map.set_wall(map.cell(x, y), false);
+  };
+  const auto node_ok = [m](int i, int j) { return i >= 0 && j >= 0 && i < m && j < m; };
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(m * m), 0);
+  std::vector<std::pair<int, int>> stack{{draw.below(m), draw.below(m)}};
+  seen[static_cast<std::size_t>(stack[0].first + stack[0].second * m)] = 1;
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    std::vector<int> next;
+    for (int d = 0; d < 4; ++d) {
+      const int ni = i + (d == 0) - (d == 2), nj = j + (d == 1) - (d == 3);
+      if (node_ok(ni, nj) && !seen[static_cast<std::size_t>(ni + nj * m)]) next.push_back(d);
+    }
+    if (next.empty()) {
+      stack.pop_back();
+      continue;
+    }
+    const int d = next[static_cast<std::size_t>(draw.below(static_cast<int>(next.size())))];
+    open_between(i, j, d);
+    const int ni = i + (d == 0) - (d == 2), nj = j + (d == 1) - (d == 3);
+    seen[static_cast<std::size_t>(ni + nj * m)] = 1;
+    stack.push_back({ni, nj});
+  }
+  const int loops = draw.between(p.maze.loops.min, p.maze.loops.max);
+  int opened = 0;
+  for (int tries = 0; tries < 200 && opened < loops; ++tries) {
+    const int i = draw.below(m), j = draw.below(m), d = draw.below(2);  // +x or +y
+    if (!node_ok(i + (d == 0), j + (d == 1))) continue;
+    const Cell between = map.cell(2 * i + (d == 0), 2 * j + (d == 1));
+    if (!map.is_wall(between)) continue;
+    map.set_wall(between, false);
+    ++opened;
+  }
+  const int halls = draw.between(p.maze.halls.min, p.maze.halls.max);
+  for (int h = 0; h < halls && m >= 2; ++h) {
+    const int i = draw.below(m - 1), j = draw.below(m - 1);
+    for (int y = 2 * j; y <= 2 * j + 2; ++y)
+      for (int x = 2 * i; x <= 2 * i + 2; ++x) map.set_wall(map.cell(x, y), false);
+  }
+  layout.parameters["loops"] = opened;
+  layout.parameters["halls"] = halls;
+  return layout;
+}
+
+/// An open centre (cells [depth, n-1-depth] on both axes, lightly cluttered) and straight pockets
+/// one cell wide out of its sides; `pockets` gets each pocket's cells, entrance first.
+Layout pockets_layout(const GenerationParameters& p, Draw& draw, std::vector<std::vector<Cell>>& pockets) {
+  const int n = p.lattice.cells;
+  Layout layout{CellMap(n, n), {}, {}};
+  CellMap& map = layout.map;
+  for (Cell c = 0; c < map.cell_count(); ++c) map.set_wall(c, true);
+  const int reach = std::min(p.pockets.pocket_depth.max, (n - 3) / 2);
+  const int lo = reach, hi = n - 1 - reach;
+  const double clutter = draw.between(p.pockets.centre_clutter.min, p.pockets.centre_clutter.max);
+  for (int y = lo; y <= hi; ++y)
+    for (int x = lo; x <= hi; ++x) map.set_wall(map.cell(x, y), draw.unit() < clutter);
+  // Candidate pockets: every side position, shuffled; one taken when neither side neighbour on
+  // the same side is taken (a wall cell between two pockets).
+  struct Candidate { int side, along; };
+  std::vector<Candidate> candidates;
+  for (int side = 0; side < 4; ++side)
+    for (int along = lo; along <= hi; ++along) candidates.push_back({side, along});
+  draw.shuffle(candidates);
+  const int wanted = draw.between(p.pockets.pockets.min, p.pockets.pockets.max);
+  std::vector<std::vector<int>> taken(4);
+  pockets.clear();
+  for (const Candidate& c : candidates) {
+    if (static_cast<int>(pockets.size()) >= wanted) break;
+    bool near = false;
+    for (const int a : taken[static_cast<std::size_t>(c.side)]) near = near || std::abs(a - c.along) < 2;
+    if (near) continue;
+    taken[static_cast<std::size_t>(c.side)].push_back(c.along);
+    const int depth = draw.between(p.pockets.pocket_depth.min, reach);
+    // Side 0: out of x = hi along +x, 1: out of y = hi along +y, 2: -x, 3: -y.
+    const auto at = [&](int k) {  // k = 0 the centre cell at the entrance, 1.. the pocket
+      switch (c.side) {
+        case 0: return map.cell(hi + k, c.along);
+        case 1: return map.cell(c.along, hi + k);
+        case 2: return map.cell(lo - k, c.along);
+        default: return map.cell(c.along, lo - k);
+      }
+    };
+    map.set_wall(at(0), false);  // the entrance stays open
+    std::vector<Cell> pocket;
+    for (int k = 1; k <= depth; ++k) {
+      map.set_wall(at(k), false);
+      pocket.push_back(at(k));
+    }
+    pockets.push_back(std::move(pocket));
+  }
+  layout.parameters["pockets"] = static_cast<double>(pockets.size());
+  layout.parameters["centre_clutter"] = clutter;
+  return layout;
+}
+
 /// The free cells of the largest 4-connected free component.
 std::vector<Cell> largest_component(const CellMap& map) {
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(map.cell_count()), 0);
@@ -270,6 +470,255 @@ std::optional<std::vector<CellPuzzle::ObjectGoalCells>> place_goal_objects(
   return kept;
 }
 
+/// The scene of a certified puzzle with its name, category, source and generator record.
+GeneratedScene make_scene(const GenerationParameters& p, int index, const Layout& layout,
+                          const CellPuzzle& puzzle, const CellSolution& relaxed,
+                          const CellSolution& certified, int attempt) {
+  const int k = static_cast<int>(puzzle.boxes.size());
+  GeneratedScene made{scene_from_puzzle(puzzle, p.lattice), puzzle, certified, attempt};
+  Scene& scene = made.scene;
+  const std::string prefix = p.name_prefix.empty() ? family_name(p.family) : p.name_prefix;
+  scene.task = fmt::format("{}-{:03d}", prefix, index);
+  scene.paper_name = fmt::format("{}{} {:03d}", static_cast<char>(std::toupper(prefix[0])), prefix.substr(1), index);
+  scene.category = k > 0 ? "with-obstacle" : "no-obstacle";
+  scene.source = fmt::format("{} --family {} --seed {} (scene {})", kGeneratorProgram,
+                             family_name(p.family), p.seed, index);
+  GeneratorRecord record;
+  record.program = kGeneratorProgram;
+  record.version = kGeneratorVersion;
+  record.family = family_name(p.family);
+  record.seed = p.seed;
+  record.index = index;
+  record.parameters = layout.parameters;
+  record.parameters["cells"] = p.lattice.cells;
+  record.parameters["cell_size"] = p.lattice.cell_size;
+  record.parameters["agent_radius"] = p.lattice.agent_radius;
+  record.parameters["object_side"] = p.lattice.object_side;
+  record.parameters["box_side"] = p.lattice.box_side;
+  record.parameters["movables"] = k;
+  record.parameters["min_goal_distance"] = p.min_goal_distance;
+  record.parameters["goal_distance"] = puzzle.map.distances(puzzle.object)[static_cast<std::size_t>(puzzle.goal)];
+  if (p.min_manipulations > 0) record.parameters["min_manipulations"] = p.min_manipulations;
+  record.certificate["relaxed_manipulations"] = relaxed.manipulations;
+  record.certificate["manipulations"] = certified.manipulations;
+  record.certificate["object_moves"] = certified.object_moves;
+  record.certificate["box_moves"] = certified.box_moves;
+  record.certificate["states_expanded"] = certified.expanded;
+  record.certificate["attempts"] = attempt;
+  scene.generator = std::move(record);
+  return made;
+}
+
+/// The cell of each goal object's wall-only route (a shortest one, ties to the lower direction)
+/// from `object` to `goal`.
+std::vector<Cell> wall_route(const CellMap& map, Cell object, Cell goal) {
+  const std::vector<int> to_goal = map.distances(goal);
+  std::vector<Cell> route{object};
+  if (to_goal[static_cast<std::size_t>(object)] < 0) return route;
+  for (Cell c = object; c != goal;) {
+    for (int d = 0; d < 4; ++d) {
+      const Cell n = map.step(c, d);
+      if (n != kNoCell && to_goal[static_cast<std::size_t>(n)] == to_goal[static_cast<std::size_t>(c)] - 1) {
+        c = n;
+        break;
+      }
+    }
+    route.push_back(c);
+  }
+  return route;
+}
+
+/// Whether a set of bodies as walls makes the whole puzzle unsolvable: first per goal object
+/// alone (every other body removed; removing bodies only frees cells, so one object unsolvable
+/// alone proves the whole unsolvable, and the search is small), then the whole puzzle.
+CellSolution::Status whole_with_boxes_as_walls(const CellPuzzle& puzzle, int budget) {
+  CellPuzzle alone{puzzle.map, puzzle.agent, kNoCell, kNoCell, puzzle.boxes, {}};
+  std::vector<std::pair<Cell, Cell>> all{{puzzle.object, puzzle.goal}};
+  for (const auto& g : puzzle.more_goals) all.emplace_back(g.object, g.goal);
+  for (const auto& [object, goal] : all) {
+    alone.object = object, alone.goal = goal;
+    if (solve_cell_puzzle(alone, BoxRule::AsWalls, budget).status == CellSolution::Status::Unsolvable)
+      return CellSolution::Status::Unsolvable;
+  }
+  if (puzzle.more_goals.empty()) return CellSolution::Status::Solved;
+  return solve_whole_puzzle(puzzle, BoxRule::AsWalls, budget).status;
+}
+
+/// The boxes of a candidate and its certificate: up to p.box_placements placements of `k` boxes
+/// on the cells `route` passes (place_boxes), the first kept whose boxes are critical (unsolvable
+/// as walls) and that is solvable with them movable, within the budget; then the difficulty
+/// floor. `whole`: the whole puzzle (every goal object) is solved, else the first goal object
+/// alone. With k = 0 the certificate is `relaxed`. Sets puzzle.boxes; std::nullopt (and the
+/// reason counted) when refused.
+std::optional<CellSolution> certify_boxes(const GenerationParameters& p, int k, const CellSolution& route,
+                                          const CellSolution& relaxed, const std::vector<Cell>& doors,
+                                          bool whole, CellPuzzle& puzzle, Draw& draw, Refusals& refusals) {
+  std::optional<CellSolution> certified;
+  if (k == 0) certified = relaxed;
+  for (int placement = 0; !certified && placement < p.box_placements; ++placement) {
+    const auto boxes = place_boxes(puzzle, route, doors, k, draw);
+    if (!boxes) {
+      refusals.add("the relaxed solution passes too few cells for the boxes");
+      break;
+    }
+    puzzle.boxes = *boxes;
+    const CellSolution::Status as_walls = whole ? whole_with_boxes_as_walls(puzzle, p.solver_budget)
+                                                : solve_cell_puzzle(puzzle, BoxRule::AsWalls, p.solver_budget).status;
+    if (as_walls != CellSolution::Status::Unsolvable) {
+      refusals.add("boxes not critical (solvable with them as walls)");
+      continue;
+    }
+    const CellSolution movable = whole ? solve_whole_puzzle(puzzle, BoxRule::Movable, p.solver_budget)
+                                       : solve_cell_puzzle(puzzle, BoxRule::Movable, p.solver_budget);
+    if (!movable.solved()) {
+      refusals.add(movable.status == CellSolution::Status::Unsolvable ? "not solvable with the boxes movable"
+                                                                       : "cell puzzle search budget exhausted");
+      continue;
+    }
+    certified = movable;
+  }
+  if (certified && certified->manipulations < p.min_manipulations) {
+    refusals.add("certificate below --min-manipulations");
+    return std::nullopt;
+  }
+  return certified;
+}
+
+/// A scene of a tight family (bays, maze, pockets): goals leaning to dead ends (stacked in one
+/// pocket for `pockets`), goal objects parked on each other's routes where a draw allows, boxes on
+/// the relaxed solution's cells, and the whole puzzle certified: solvable with every goal object
+/// and box movable together, unsolvable with the boxes as walls, at least p.min_manipulations.
+std::optional<GeneratedScene> generate_tight_scene(const GenerationParameters& p, int index, std::string* why) {
+  Draw draw(mix(mix(p.seed) ^ static_cast<std::uint64_t>(index)));
+  const int k = movables_for(p, index);
+  const int goal_count = goals_for(p, index);
+  Refusals refusals;
+  for (int attempt = 1; attempt <= p.attempts; ++attempt) {
+    std::vector<std::vector<Cell>> pockets;
+    Layout layout = p.family == Family::Bays   ? bays_layout(p, draw)
+                    : p.family == Family::Maze ? maze_layout(p, draw)
+                                               : pockets_layout(p, draw, pockets);
+    const std::vector<Cell> component = largest_component(layout.map);
+    if (static_cast<int>(component.size()) < k + 2 * goal_count + 1 + p.min_goal_distance) {
+      refusals.add("too few connected free cells");
+      continue;
+    }
+    const CellMap& map = layout.map;
+    std::vector<Cell> dead_ends;
+    for (const Cell c : component) {
+      int open = 0;
+      for (int d = 0; d < 4; ++d)
+        if (const Cell n = map.step(c, d); n != kNoCell && !map.is_wall(n)) ++open;
+      if (open == 1) dead_ends.push_back(c);
+    }
+    // Goals: a stack in one pocket first (pockets), then dead ends or any free cell.
+    std::vector<Cell> goals;
+    const auto free_of = [&](const std::vector<Cell>& cells, const std::vector<Cell>& taken) {
+      std::vector<Cell> out;
+      for (const Cell c : cells)
+        if (!holds(taken, c)) out.push_back(c);
+      return out;
+    };
+    const auto pick = [&](const std::vector<Cell>& cells) {
+      return cells[static_cast<std::size_t>(draw.below(static_cast<int>(cells.size())))];
+    };
+    if (!pockets.empty()) {
+      const int stack = goal_count == 1 ? 1 : std::min(goal_count, draw.between(p.pockets.stacked.min, p.pockets.stacked.max));
+      std::vector<std::size_t> deep;
+      for (std::size_t i = 0; i < pockets.size(); ++i)
+        if (static_cast<int>(pockets[i].size()) >= stack && holds(component, pockets[i][0])) deep.push_back(i);
+      if (!deep.empty()) {
+        const std::vector<Cell>& pocket = pockets[deep[static_cast<std::size_t>(draw.below(static_cast<int>(deep.size())))]];
+        for (int s = 0; s < stack; ++s) goals.push_back(pocket[pocket.size() - 1 - static_cast<std::size_t>(s)]);
+      }
+      // Further goals at other pockets' ends.
+      std::vector<Cell> ends;
+      for (const auto& pocket : pockets)
+        if (holds(component, pocket.back()) && !holds(goals, pocket.back())) ends.push_back(pocket.back());
+      draw.shuffle(ends);
+      for (std::size_t e = 0; e < ends.size() && static_cast<int>(goals.size()) < goal_count; ++e)
+        goals.push_back(ends[e]);
+    }
+    while (static_cast<int>(goals.size()) < goal_count) {
+      const std::vector<Cell> ends = free_of(dead_ends, goals);
+      const std::vector<Cell> any = free_of(component, goals);
+      if (any.empty()) break;
+      goals.push_back(!ends.empty() && draw.unit() < p.dead_end_goal_share ? pick(ends) : pick(any));
+    }
+    if (static_cast<int>(goals.size()) < goal_count) {
+      refusals.add("no room for the goals");
+      continue;
+    }
+    draw.shuffle(goals);  // which goal object has the deepest goal is drawn too
+    // Goal objects and the agent: of p.parking_placements draws, the first where a goal object
+    // sits on another's wall-only route (it must move first), else the last one that fits.
+    std::optional<CellPuzzle> kept;
+    int parked_kept = 0;
+    for (int placement = 0; placement < p.parking_placements; ++placement) {
+      std::vector<Cell> taken = goals, objects;
+      for (int g = 0; g < goal_count; ++g) {
+        const std::vector<int> from = map.distances(goals[static_cast<std::size_t>(g)]);
+        std::vector<Cell> cells;
+        for (const Cell c : component)
+          if (!holds(taken, c) && from[static_cast<std::size_t>(c)] >= p.min_goal_distance) cells.push_back(c);
+        if (cells.empty()) break;
+        objects.push_back(pick(cells));
+        taken.push_back(objects.back());
+      }
+      if (static_cast<int>(objects.size()) < goal_count) continue;
+      const std::vector<Cell> starts = free_of(component, taken);
+      if (starts.empty()) continue;
+      CellPuzzle puzzle{map, pick(starts), objects[0], goals[0], {}, {}};
+      for (int g = 1; g < goal_count; ++g)
+        puzzle.more_goals.push_back({objects[static_cast<std::size_t>(g)], goals[static_cast<std::size_t>(g)]});
+      int parked = 0;
+      for (int i = 0; i < goal_count; ++i) {
+        const std::vector<Cell> route = wall_route(map, objects[static_cast<std::size_t>(i)], goals[static_cast<std::size_t>(i)]);
+        for (int j = 0; j < goal_count; ++j)
+          if (i != j && holds(route, objects[static_cast<std::size_t>(j)])) ++parked;
+      }
+      kept = puzzle;
+      parked_kept = parked;
+      if (goal_count == 1 || parked > 0) break;
+    }
+    if (!kept) {
+      refusals.add("no room for the goal objects");
+      continue;
+    }
+    CellPuzzle puzzle = *kept;
+    const CellSolution relaxed = solve_whole_puzzle(puzzle, BoxRule::Removed, p.solver_budget);
+    if (!relaxed.solved()) {
+      refusals.add(relaxed.status == CellSolution::Status::Unsolvable ? "not solvable even without boxes"
+                                                                       : "cell puzzle search budget exhausted");
+      continue;
+    }
+    // Boxes go on cells the relaxed solution passes, never on a goal object or a goal.
+    CellSolution route_cells = relaxed;
+    for (const auto& g : puzzle.more_goals) {
+      route_cells.visited[static_cast<std::size_t>(g.object)] = 0;
+      route_cells.visited[static_cast<std::size_t>(g.goal)] = 0;
+    }
+    const std::optional<CellSolution> certified =
+        certify_boxes(p, k, route_cells, relaxed, {}, /*whole=*/true, puzzle, draw, refusals);
+    if (!certified) continue;
+    GeneratedScene made = make_scene(p, index, layout, puzzle, relaxed, *certified, attempt);
+    GeneratorRecord& record = *made.scene.generator;
+    record.certificate["whole_puzzle"] = 1;
+    if (goal_count > 1) {
+      record.parameters["goals"] = goal_count;
+      record.certificate["parked_on_routes"] = parked_kept;
+      // The placement order the certificate found: the goal objects (0 obj, i gobj<i+1>) in the
+      // order they last reach their goals, as digits.
+      double order = 0.0;
+      for (const int i : certified->arrival_order) order = 10.0 * order + (i + 1);
+      record.certificate["arrival_order"] = order;
+    }
+    return made;
+  }
+  if (why) *why = refusals.most_common();
+  return std::nullopt;
+}
+
 }  // namespace
 
 int movables_for(const GenerationParameters& p, int index) {
@@ -283,6 +732,7 @@ int goals_for(const GenerationParameters& p, int index) {
 
 std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int index,
                                              std::string* why) {
+  if (tight_family(p.family)) return generate_tight_scene(p, index, why);
   Draw draw(mix(mix(p.seed) ^ static_cast<std::uint64_t>(index)));
   const int k = movables_for(p, index);
   const int goal_count = goals_for(p, index);
@@ -314,29 +764,8 @@ std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int 
       refusals.add("not solvable even without boxes");
       continue;
     }
-    std::optional<CellSolution> certified;
-    if (k == 0) certified = relaxed;
-    for (int placement = 0; !certified && placement < p.box_placements; ++placement) {
-      const auto boxes = place_boxes(puzzle, relaxed, layout.doors, k, draw);
-      if (!boxes) {
-        refusals.add("the relaxed solution passes too few cells for the boxes");
-        break;
-      }
-      puzzle.boxes = *boxes;
-      const CellSolution as_walls = solve_cell_puzzle(puzzle, BoxRule::AsWalls, p.solver_budget);
-      if (as_walls.status != CellSolution::Status::Unsolvable) {
-        refusals.add("boxes not critical (solvable with them as walls)");
-        continue;
-      }
-      const CellSolution movable = solve_cell_puzzle(puzzle, BoxRule::Movable, p.solver_budget);
-      if (!movable.solved()) {
-        refusals.add(movable.status == CellSolution::Status::Unsolvable
-                         ? "not solvable with the boxes movable"
-                         : "cell puzzle search budget exhausted");
-        continue;
-      }
-      certified = movable;
-    }
+    const std::optional<CellSolution> certified =
+        certify_boxes(p, k, relaxed, relaxed, layout.doors, /*whole=*/false, puzzle, draw, refusals);
     if (!certified) continue;
     int precedences = 0;
     if (goal_count > 1) {
@@ -348,40 +777,11 @@ std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int 
       puzzle.more_goals = *more;
     }
 
-    GeneratedScene made{scene_from_puzzle(puzzle, p.lattice), puzzle, *certified, attempt};
-    Scene& scene = made.scene;
-    const std::string prefix = p.name_prefix.empty() ? family_name(p.family) : p.name_prefix;
-    scene.task = fmt::format("{}-{:03d}", prefix, index);
-    scene.paper_name = fmt::format("{}{} {:03d}", static_cast<char>(std::toupper(prefix[0])), prefix.substr(1), index);
-    scene.category = k > 0 ? "with-obstacle" : "no-obstacle";
-    scene.source = fmt::format("{} --family {} --seed {} (scene {})", kGeneratorProgram,
-                               family_name(p.family), p.seed, index);
-    GeneratorRecord record;
-    record.program = kGeneratorProgram;
-    record.version = kGeneratorVersion;
-    record.family = family_name(p.family);
-    record.seed = p.seed;
-    record.index = index;
-    record.parameters = layout.parameters;
-    record.parameters["cells"] = p.lattice.cells;
-    record.parameters["cell_size"] = p.lattice.cell_size;
-    record.parameters["agent_radius"] = p.lattice.agent_radius;
-    record.parameters["object_side"] = p.lattice.object_side;
-    record.parameters["box_side"] = p.lattice.box_side;
-    record.parameters["movables"] = k;
-    record.parameters["min_goal_distance"] = p.min_goal_distance;
-    record.parameters["goal_distance"] = from_object[static_cast<std::size_t>(puzzle.goal)];
+    GeneratedScene made = make_scene(p, index, layout, puzzle, relaxed, *certified, attempt);
     if (goal_count > 1) {
-      record.parameters["goals"] = goal_count;
-      record.certificate["precedences"] = precedences;
+      made.scene.generator->parameters["goals"] = goal_count;
+      made.scene.generator->certificate["precedences"] = precedences;
     }
-    record.certificate["relaxed_manipulations"] = relaxed.manipulations;
-    record.certificate["manipulations"] = certified->manipulations;
-    record.certificate["object_moves"] = certified->object_moves;
-    record.certificate["box_moves"] = certified->box_moves;
-    record.certificate["states_expanded"] = certified->expanded;
-    record.certificate["attempts"] = attempt;
-    scene.generator = std::move(record);
     return made;
   }
   if (why) *why = refusals.most_common();
@@ -473,6 +873,9 @@ void check_parameters(const GenerationParameters& p) {
   if (p.goal_placements < 1) fail("goal_placements", "must be at least 1");
   if (p.attempts < 1) fail("--attempts", "must be at least 1");
   if (p.solver_budget < 1) fail("--solver-budget", "must be at least 1");
+  if (p.min_manipulations < 0 || p.min_manipulations > 1000) fail("--min-manipulations", "must be 0 to 1000");
+  if (p.parking_placements < 1) fail("parking_placements", "must be at least 1");
+  if (!(p.dead_end_goal_share >= 0.0 && p.dead_end_goal_share <= 1.0)) fail("dead_end_goal_share", "must be in [0, 1]");
   const double cells = static_cast<double>(l.cells) * l.cells;
   double free_share = 1.0;
   if (p.family == Family::Rooms) {
@@ -486,6 +889,26 @@ void check_parameters(const GenerationParameters& p) {
     if (r.clutter.min < 0.0 || r.clutter.max > 0.9 || r.clutter.max < r.clutter.min)
       fail("--clutter", "must be MIN-MAX within [0, 0.9]");
     free_share = 1.0 - r.clutter.max;
+  } else if (p.family == Family::Bays) {
+    const Range<double>& w = p.bays.wall_share;
+    if (w.min < 0.3 || w.max > 0.9 || w.max < w.min) fail("--wall-density", "bays: must be MIN-MAX within [0.3, 0.9]");
+    if (p.bays.bay_depth.min < 1 || p.bays.bay_depth.max < p.bays.bay_depth.min) fail("bay_depth", "must be MIN-MAX with 1 <= MIN <= MAX");
+    if (l.cells < 7) fail("--cells", "bays: at least 7 cells (two blocks of the hall)");
+    free_share = 1.0 - w.max;
+  } else if (p.family == Family::Maze) {
+    if (p.maze.loops.min < 0 || p.maze.loops.max < p.maze.loops.min) fail("loops", "must be MIN-MAX with 0 <= MIN <= MAX");
+    if (p.maze.halls.min < 0 || p.maze.halls.max < p.maze.halls.min) fail("halls", "must be MIN-MAX with 0 <= MIN <= MAX");
+    free_share = 0.25;  // the maze's nodes alone
+  } else if (p.family == Family::Pockets) {
+    const PocketsParameters& k = p.pockets;
+    if (k.pockets.min < 1 || k.pockets.max < k.pockets.min) fail("pockets", "must be MIN-MAX with 1 <= MIN <= MAX");
+    if (k.pocket_depth.min < 1 || k.pocket_depth.max < k.pocket_depth.min || 2 * k.pocket_depth.max + 3 > l.cells)
+      fail("pocket_depth", "must be MIN-MAX with 1 <= MIN <= MAX, two pockets and a centre of 3 cells fitting --cells");
+    if (k.stacked.min < 1 || k.stacked.max < k.stacked.min) fail("stacked", "must be MIN-MAX with 1 <= MIN <= MAX");
+    if (k.centre_clutter.min < 0.0 || k.centre_clutter.max > 0.5 || k.centre_clutter.max < k.centre_clutter.min)
+      fail("--clutter", "pockets: must be MIN-MAX within [0, 0.5]");
+    const double centre = l.cells - 2.0 * k.pocket_depth.max;
+    free_share = centre * centre * (1.0 - k.centre_clutter.max) / cells;
   } else {
     const Range<double>& d = p.grid.wall_density;
     if (d.min < 0.0 || d.max > 0.9 || d.max < d.min) fail("--wall-density", "must be MIN-MAX within [0, 0.9]");

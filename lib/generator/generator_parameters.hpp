@@ -43,7 +43,37 @@ struct RoomsParameters {
   Range<double> clutter{0.0, 0.08};      ///< share of room cells that are wall cells (not at doors)
 };
 
-enum class Family { Grid, Rooms, Large };
+/// `bays`: a hall two cells wide (a random walk of 2 x 2 blocks on a coarse lattice of pitch 3)
+/// with dead-end bays one cell wide off it; this project's choice, after puzzles whose goal
+/// objects must be parked in one-cell bays.
+struct BaysParameters {
+  Range<double> wall_share{0.50, 0.70};  ///< share of wall cells the bays are carved down to
+  Range<int> bay_depth{1, 3};            ///< cells a bay reaches into the wall
+};
+
+/// `maze`: a maze of one-cell corridors on a lattice of 7 x 7 nodes (every other cell), opened
+/// by a few loops and small halls; this project's choice.
+struct MazeParameters {
+  Range<int> loops{2, 5};  ///< walls between two nodes opened beyond the perfect maze
+  Range<int> halls{1, 2};  ///< 3 x 3 cell halls cleared in the maze
+};
+
+/// `pockets`: an open centre with dead-end pockets one cell wide off its sides; goals at the
+/// pockets' ends, two or three stacked in one pocket, so that only the deepest-first order
+/// works; this project's choice.
+struct PocketsParameters {
+  Range<int> pockets{4, 7};               ///< pockets carved off the centre
+  Range<int> pocket_depth{2, 3};          ///< cells a pocket reaches out from the centre
+  Range<double> centre_clutter{0.05, 0.20};  ///< share of the centre's cells that are walls
+  Range<int> stacked{2, 3};               ///< goals stacked in one pocket (multi-object scenes)
+};
+
+enum class Family { Grid, Rooms, Large, Bays, Maze, Pockets };
+
+/// Whether `family` is one of the tight families (bays, maze, pockets): their multi-object
+/// scenes are certified as a whole (every goal object and box movable, together) and their goals
+/// lean to dead ends.
+bool tight_family(Family family);
 
 /// One `segman_bench generate` call: `count` scenes of one family.
 struct GenerationParameters {
@@ -53,6 +83,9 @@ struct GenerationParameters {
   LatticeParameters lattice;
   GridParameters grid;
   RoomsParameters rooms;
+  BaysParameters bays;
+  MazeParameters maze;
+  PocketsParameters pockets;
   Range<int> movables{0, 6};      ///< boxes that must be moved, spread over the suite
   /// Goal objects per scene, each with its own goal, spread over the suite independently of the
   /// movables. 1: the single-object scenes (the draws and the scenes are exactly those of a
@@ -65,6 +98,15 @@ struct GenerationParameters {
   int attempts = 2000;            ///< candidate scenes per requested scene before giving up
   int box_placements = 20;        ///< box placements tried per candidate layout
   int solver_budget = 20000;      ///< states the cell puzzle search may expand per check
+  /// The difficulty knob: the certificate's fewest pushes and pulls (the whole puzzle's) must be at
+  /// least this many, else the candidate is refused. 0: no floor.
+  int min_manipulations = 0;
+  /// Tight families: share of goals drawn on dead-end cells (a free cell with one free
+  /// neighbour) rather than on any free cell; this project's choice.
+  double dead_end_goal_share = 0.7;
+  /// Tight families: goal-object placements drawn per layout, looking for one where an object
+  /// sits on another's wall-only route (it must move first).
+  int parking_placements = 30;
   std::string name_prefix;        ///< scene names: <prefix>-<index>; default: the family's name
 };
 

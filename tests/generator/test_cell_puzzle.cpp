@@ -90,3 +90,40 @@ TEST_CASE("text rows: y grows upwards; bad drawings are refused", "[generator][c
   CHECK_THROWS_AS(parse({"AO.."}), std::invalid_argument);
   CHECK_THROWS_AS(parse({"AOGA"}), std::invalid_argument);
 }
+
+TEST_CASE("the whole puzzle with one goal object is the single-object puzzle", "[generator][cell_puzzle]") {
+  const CellPuzzle p = parse({"..G",
+                              ".#.",
+                              "AOB"});
+  for (const BoxRule rule : {BoxRule::Removed, BoxRule::AsWalls, BoxRule::Movable}) {
+    const CellSolution one = solve_cell_puzzle(p, rule, 1000), whole = solve_whole_puzzle(p, rule, 1000);
+    CHECK(one.status == whole.status);
+    CHECK(one.manipulations == whole.manipulations);
+    CHECK(one.expanded == whole.expanded);
+    CHECK(one.object_route == whole.object_route);
+  }
+}
+
+TEST_CASE("two goals stacked in a one-cell pocket are filled deepest first", "[generator][cell_puzzle]") {
+  // The pocket is the column x = 2 above a hall two cells high; 'G' (the first object's goal) is
+  // its deepest cell, goal 2 the cell below. An object goes up the pocket only pushed from below
+  // (pulled in, the agent would be shut in above it), and a placed object closes the pocket, so
+  // the object with the deeper goal must go first, whichever it is.
+  CellPuzzle p = parse({"##G##",
+                        "##.##",
+                        "##.##",
+                        "....O",
+                        "..A.."});
+  p.more_goals.push_back({p.map.cell(0, 1), p.map.cell(2, 3)});
+  const CellSolution s = solve_whole_puzzle(p, BoxRule::Removed, 100000);
+  REQUIRE(s.solved());
+  CHECK(s.arrival_order == std::vector<int>{0, 1});
+  // By hand: 'O' pulled left twice to the pocket's mouth and pushed up three times, the other
+  // pulled right twice and pushed up twice: 9, the objects' Manhattan distances, so the fewest.
+  CHECK(s.manipulations == 9);
+  CellPuzzle swapped = p;
+  std::swap(swapped.goal, swapped.more_goals[0].goal);
+  const CellSolution t = solve_whole_puzzle(swapped, BoxRule::Removed, 100000);
+  REQUIRE(t.solved());
+  CHECK(t.arrival_order == std::vector<int>{1, 0});
+}
