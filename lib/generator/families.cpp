@@ -528,9 +528,11 @@ std::vector<Cell> wall_route(const CellMap& map, Cell object, Cell goal) {
   return route;
 }
 
-/// Whether a set of bodies as walls makes the whole puzzle unsolvable: first per goal object
-/// alone (every other body removed; removing bodies only frees cells, so one object unsolvable
-/// alone proves the whole unsolvable, and the search is small), then the whole puzzle.
+/// Whether the boxes are critical for the whole puzzle, proven cheaply: with them as walls some
+/// goal object alone (every other body removed) cannot reach its goal. Removing bodies only frees
+/// cells, so that proves the whole puzzle unsolvable with the boxes as walls; and each search is
+/// over one object (small). A proof over the whole puzzle would have to exhaust its states, which
+/// the budget rarely allows, so boxes critical only together are refused.
 CellSolution::Status whole_with_boxes_as_walls(const CellPuzzle& puzzle, int budget) {
   CellPuzzle alone{puzzle.map, puzzle.agent, kNoCell, kNoCell, puzzle.boxes, {}};
   std::vector<std::pair<Cell, Cell>> all{{puzzle.object, puzzle.goal}};
@@ -540,8 +542,7 @@ CellSolution::Status whole_with_boxes_as_walls(const CellPuzzle& puzzle, int bud
     if (solve_cell_puzzle(alone, BoxRule::AsWalls, budget).status == CellSolution::Status::Unsolvable)
       return CellSolution::Status::Unsolvable;
   }
-  if (puzzle.more_goals.empty()) return CellSolution::Status::Solved;
-  return solve_whole_puzzle(puzzle, BoxRule::AsWalls, budget).status;
+  return CellSolution::Status::Solved;
 }
 
 /// The boxes of a candidate and its certificate: up to p.box_placements placements of `k` boxes

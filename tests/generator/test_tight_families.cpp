@@ -39,8 +39,8 @@ void check_certificate(const GenerationParameters& p, int index, const Generated
   CHECK(whole.manipulations == made.scene.generator->certificate.at("manipulations"));
   CHECK(whole.manipulations >= p.min_manipulations);
   if (k > 0) {
-    // Critical boxes: as walls, some goal object alone cannot reach its goal, or the whole
-    // puzzle is proven unsolvable.
+    // Critical boxes: as walls, some goal object alone cannot reach its goal (which proves the
+    // whole puzzle unsolvable with them as walls).
     bool one_alone_blocked = false;
     std::vector<std::pair<Cell, Cell>> all{{puzzle.object, puzzle.goal}};
     for (const auto& g : puzzle.more_goals) all.emplace_back(g.object, g.goal);
@@ -50,8 +50,7 @@ void check_certificate(const GenerationParameters& p, int index, const Generated
                           solve_cell_puzzle(alone, BoxRule::AsWalls, p.solver_budget).status ==
                               CellSolution::Status::Unsolvable;
     }
-    CHECK((one_alone_blocked || solve_whole_puzzle(puzzle, BoxRule::AsWalls, p.solver_budget).status ==
-                                    CellSolution::Status::Unsolvable));
+    CHECK(one_alone_blocked);
   }
   CHECK_NOTHROW(check_initial_state(made.scene, "generated"));
 }
