@@ -38,7 +38,7 @@ constexpr int kExitInterruptedBase = 128;
 struct ProtocolOptions {
   bool all = false;
   std::string suite;  ///< a generated suite's folder; empty: the 15 tasks
-  std::string tasks, filter, out, shard, resume;
+  std::string tasks, filter, out, shard, resume, reproduce;
   int repeats = benchmark::ProtocolParameters{}.repeats;
   int jobs = 0;  ///< 0: the number of cores
   bool no_plots = false;
@@ -87,17 +87,6 @@ std::vector<benchmark::ProtocolConfig::Task> select_tasks(const ProtocolOptions&
     tasks.push_back({load_task_scene(file).task, file});
   }
   return tasks;
-}
-
-/// The planners of --planner: one name, a comma-separated list, or `all` (every listed planner).
-std::vector<std::string> select_planners(const std::string& text) {
-  std::vector<std::string> planners =
-      text == "all" ? PlannerRegistry::instance().names() : split_list(text);
-  if (planners.empty())
-    throw InputError("--planner", "", text == "all" ? "no planner is registered yet" : "no planner given");
-  reject_duplicates(planners, "--planner");
-  for (const auto& p : planners) benchmark::make_planner(p);  // unknown names: InputError
-  return planners;
 }
 
 std::vector<std::string> own_command_line() {
@@ -160,25 +149,37 @@ int report(const benchmark::ProtocolOutcome& outcome, bool plots) {
 int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
   const benchmark::SessionOptions session = session_options(o);
   if (!o.resume.empty()) return report(benchmark::resume_protocol(o.resume, session), !o.no_plots);
+  if (!o.reproduce.empty()) {
+    // The folder's exact configuration (tasks, variants, repeats, seeds, timeout, shard) into a
+    // new folder; its scenes must still be the ones it ran.
+    const fs::path manifest_file = fs::path(o.reproduce) / "manifest.json";
+    const benchmark::Manifest recorded = benchmark::Manifest::load(manifest_file);
+    recorded.check_scene_hashes(manifest_file);
+    const benchmark::ProtocolConfig& config = recorded.protocol();
+    const fs::path dir = o.out.empty() ? benchmark::default_run_dir(benchmark::ProtocolParameters{}.out_root, config.shard)
+                                       : fs::path(o.out);
+    std::cerr << fmt::format("segman_bench: reproducing {} ({} runs) -> {}\n", o.reproduce,
+                             config.run_list().size(), dir.string());
+    return report(benchmark::start_protocol(config, dir, session), !o.no_plots);
+  }
 
   benchmark::ProtocolConfig config;
   config.shard = o.shard.empty() ? benchmark::Shard{} : benchmark::Shard::parse(o.shard);
-  config.planners = select_planners(planning.planner);
+  config.variants = planning_variants(planning);
   config.tasks = select_tasks(o);
   config.repeats = o.repeats;
   config.base_seed = planning.seed;
   config.timeout_s = planning.timeout_s;
-  config.plan_shortening = !planning.no_shortening;
   const benchmark::ProtocolParameters defaults;
   const fs::path dir = o.out.empty() ? benchmark::default_run_dir(defaults.out_root, config.shard)
                                      : fs::path(o.out);
   std::cerr << fmt::format(
       "segman_bench: {} runs ({} tasks x {} planners x {} repeats{}), seeds {}..{}, timeout {} s, "
       "{}{} jobs -> {}\n",
-      config.run_list().size(), config.tasks.size(), config.planners.size(), config.repeats,
+      config.run_list().size(), config.tasks.size(), config.variants.size(), config.repeats,
       config.shard.whole() ? "" : ", shard " + config.shard.to_string(), config.base_seed,
       benchmark::seed_for_repeat(config.base_seed, config.repeats - 1), config.timeout_s,
-      config.plan_shortening ? "" : "plans not shortened, ", session.jobs, dir.string());
+      planning.no_shortening ? "plans not shortened, " : "", session.jobs, dir.string());
   return report(benchmark::start_protocol(config, dir, session), !o.no_plots);
 }
 
@@ -207,6 +208,9 @@ void add_protocol_options(CLI::App& app, Action& action,
   CLI::Option* resume = app.add_option_function<std::string>(
       "--resume", [o, select](const std::string& v) { o->resume = v; select(); },
       "continue the interrupted protocol of this run folder (its manifest.json sets the runs)");
+  CLI::Option* reproduce = app.add_option_function<std::string>(
+      "--reproduce", [o, select](const std::string& v) { o->reproduce = v; select(); },
+      "rerun the exact configuration of this run folder (its manifest.json) into a new --out");
   CLI::Option* repeats = app.add_option("--repeats", o->repeats, "runs per task and planner")
                              ->check(CLI::PositiveNumber)
                              ->capture_default_str();
@@ -219,7 +223,7 @@ void add_protocol_options(CLI::App& app, Action& action,
       "--shard", o->shard, "K/N: run only the K-th of N disjoint slices of the run list");
   CLI::Option* no_plots =
       app.add_flag("--no-plots", o->no_plots, "do not draw plots/ (charts, montage, plans)");
-  for (CLI::Option* opt : {all, suite, tasks, filter, resume, repeats, jobs, out, shard, no_plots}) {
+  for (CLI::Option* opt : {all, suite, tasks, filter, resume, reproduce, repeats, jobs, out, shard, no_plots}) {
     opt->group(group);
     opt->excludes("--scene");
   }
@@ -230,7 +234,14 @@ void add_protocol_options(CLI::App& app, Action& action,
   // A resumed protocol is the one recorded in its manifest: nothing may redefine it.
   resume->excludes(repeats, out, shard);
   resume->excludes(planning->seed_option, planning->timeout_option, planning->planner_option,
-                   planning->no_shortening_option);
+                   planning->no_shortening_option, planning->set_option, planning->params_option,
+                   planning->variants_option);
+  // Likewise a reproduced one.
+  reproduce->excludes(all, suite, tasks, filter, resume);
+  reproduce->excludes(repeats, shard);
+  reproduce->excludes(planning->seed_option, planning->timeout_option, planning->planner_option,
+                      planning->no_shortening_option, planning->set_option,
+                      planning->params_option, planning->variants_option);
 }
 
 void add_table_command(CLI::App& app, Action& action) {

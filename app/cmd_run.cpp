@@ -4,6 +4,7 @@
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/single_run.hpp"
 #include "commands.hpp"
+#include "parameter_table/parameter_table.hpp"
 #include "plot/plot.hpp"
 #include "planner/segman_planner.hpp"
 #include "manipulation_plan/plan_json.hpp"
@@ -44,8 +45,68 @@ std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app) {
   opts->no_shortening_option = app.add_flag(
       "--no-shortening", opts->no_shortening,
       "keep a solved plan's paths as the planner made them (by default every transit and carry "
-      "is replaced by its shortest path where the validator accepts it)");
+      "is replaced by its shortest path where the validator accepts it); the same as --set "
+      "shortening.enabled=false");
+  opts->set_option = app.add_option(
+      "--set", opts->sets,
+      "KEY=VALUE: set a parameter of every planner (dotted key, e.g. komo.solver=slsqp; "
+      "`segman_bench params --describe` lists them); repeatable");
+  opts->params_option = app.add_option(
+      "--params", opts->params_file,
+      "a JSON file of parameter overrides for every planner (dotted keys or nested objects)");
+  opts->variants_option = app.add_option(
+      "--variants", opts->variants_file,
+      "a JSON file of planner variants: {\"variants\": [{\"name\", \"planner\", \"parameters\"}]}");
   return opts;
+}
+
+std::vector<benchmark::PlannerVariant> planning_variants(const PlanningOptions& planning) {
+  std::vector<benchmark::PlannerVariant> variants;
+  const bool planner_given = planning.planner_option && planning.planner_option->count() > 0;
+  if (planning.variants_file.empty() || planner_given)
+    variants = benchmark::parse_planner_list(planning.planner);
+  if (!planning.variants_file.empty())
+    for (auto& v : benchmark::load_variants_file(planning.variants_file)) {
+      for (const auto& known : variants)
+        if (known.name == v.name)
+          throw InputError(planning.variants_file, "", quote(v.name) + " is also in --planner");
+      variants.push_back(std::move(v));
+    }
+  std::vector<benchmark::OverrideLayer> global;
+  if (!planning.params_file.empty())
+    global.push_back({planning.params_file, benchmark::load_parameters_file(planning.params_file)});
+  if (!planning.sets.empty()) global.push_back({"--set", benchmark::parse_set_options(planning.sets)});
+  if (planning.no_shortening)
+    global.push_back({"--no-shortening", {{"shortening", {{"enabled", false}}}}});
+  for (auto& v : variants) {
+    std::vector<benchmark::OverrideLayer> layers = global;
+    layers.push_back({"--planner " + quote(v.name), v.overrides});
+    benchmark::configure_planner(v.base, layers);  // InputError naming the key and its source
+    nlohmann::json merged = nlohmann::json::object();
+    for (const auto& layer : layers) merged = segman::merge_overrides(merged, layer.overrides);
+    v.overrides = merged;
+  }
+  return variants;
+}
+
+void add_params_command(CLI::App& app, Action& action,
+                        std::shared_ptr<const PlanningOptions> planning) {
+  auto describe = std::make_shared<bool>(false);
+  CLI::App* sub = app.add_subcommand(
+      "params", "print the effective parameters of --planner (with --set, --params) as JSON");
+  sub->add_flag("--describe", *describe, "with each parameter's unit, source, range and description");
+  sub->fallthrough();  // --planner, --set, --params after `params` are the top level's
+  sub->callback([&action, describe, planning] {
+    action = [describe, planning] {
+      const auto variants = planning_variants(*planning);
+      nlohmann::ordered_json out = nlohmann::ordered_json::object();
+      for (const auto& v : variants)
+        out[v.name] = *describe ? benchmark::describe_parameters(v.base, v.overrides)
+                                : benchmark::configure_planner(v).parameters;
+      std::cout << (variants.size() == 1 ? out.begin().value() : out).dump(2) << std::endl;
+      return kExitOk;
+    };
+  });
 }
 
 namespace {
@@ -55,19 +116,20 @@ struct RunOptions {
 };
 
 int run_once(const RunOptions& opts, const PlanningOptions& planning) {
-  if (planning.planner == "all" || planning.planner.find(',') != std::string::npos)
-    throw InputError("--planner", "", "a single run (--scene) takes one planner name");
-  auto planner = benchmark::make_planner(planning.planner);
+  const auto variants = planning_variants(planning);
+  if (variants.size() != 1)
+    throw InputError("--planner", "", "a single run (--scene) takes one planner");
+  const benchmark::PlannerVariant& variant = variants.front();
+  benchmark::ConfiguredPlanner configured = benchmark::configure_planner(variant);
+  auto& planner = configured.planner;
   if (!opts.dump_search.empty()) {
     auto* segman = dynamic_cast<SegmanPlanner*>(planner.get());
     if (!segman) throw InputError("--dump-search", "", "only the segman planner has a search to dump");
     segman->set_search_dump(opts.dump_search);
   }
   const Scene scene = load_task_scene(resolve_scene(opts.scene));
-  PlanShorteningParameters shortening;
-  shortening.enabled = !planning.no_shortening;
   const benchmark::SingleRunResult result = benchmark::plan_once(
-      scene, *planner, planning.planner, planning.seed, planning.timeout_s, shortening);
+      scene, *planner, variant.name, planning.seed, planning.timeout_s, configured.shortening);
   if (!opts.plan_out.empty() && result.plan) {
     try {
       save_plan(*result.plan, opts.plan_out);
@@ -86,7 +148,7 @@ int run_once(const RunOptions& opts, const PlanningOptions& planning) {
     }
   }
   if (!opts.result_json.empty()) benchmark::save_run_report(result, opts.result_json);
-  std::cout << benchmark::single_run_line(scene.task, planning.seed, planning.planner, result)
+  std::cout << benchmark::single_run_line(scene.task, planning.seed, variant.name, result)
             << std::endl;
   return result.status == benchmark::RunStatus::Solved ? kExitOk : kExitNegative;
 }

@@ -42,6 +42,7 @@ int run_command_line(int argc, char** argv) {
   add_generate_command(app, action);
   const auto planning = add_planning_options(app);
   add_run_option(app, action, planning);
+  add_params_command(app, action, planning);
   add_protocol_options(app, action, planning);
   add_table_command(app, action);
 

@@ -3,6 +3,8 @@
 // code: 0 success, 1 a negative but valid answer (plan invalid, not solved), 2 bad input.
 #pragma once
 
+#include "benchmark/planner_variant.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -10,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace segman::app {
 
@@ -55,13 +58,25 @@ struct PlanningOptions {
   std::uint64_t seed = 0;
   double timeout_s = 0.0;
   std::string planner;
-  bool no_shortening = false;  ///< solved plans keep their paths (planner/plan_shortening.hpp)
+  bool no_shortening = false;  ///< solved plans keep their paths (= --set shortening.enabled=false)
+  std::vector<std::string> sets;  ///< --set KEY=VALUE, for every planner
+  std::string params_file;        ///< --params FILE.json, for every planner
+  std::string variants_file;      ///< --variants FILE.json, more planners
   CLI::Option* seed_option = nullptr;
   CLI::Option* timeout_option = nullptr;
   CLI::Option* planner_option = nullptr;
   CLI::Option* no_shortening_option = nullptr;
+  CLI::Option* set_option = nullptr;
+  CLI::Option* params_option = nullptr;
+  CLI::Option* variants_option = nullptr;
 };
 std::shared_ptr<PlanningOptions> add_planning_options(CLI::App& app);
+/// The planner variants of --planner and --variants, each with the --params, --set and
+/// --no-shortening overrides under its own (InputError naming the key and its source).
+std::vector<benchmark::PlannerVariant> planning_variants(const PlanningOptions& planning);
+/// `params [--planner NAME] [--describe]`: the effective parameters as JSON (cmd_run.cpp).
+void add_params_command(CLI::App& app, Action& action,
+                        std::shared_ptr<const PlanningOptions> planning);
 /// `--scene NAME_OR_FILE [--plan-out FILE]`: one planning run (cmd_run.cpp).
 void add_run_option(CLI::App& app, Action& action, std::shared_ptr<const PlanningOptions> planning);
 /// `--all | --suite | --tasks | --filter | --resume` with --repeats, --jobs, --out, --shard: the benchmark

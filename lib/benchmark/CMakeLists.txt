@@ -10,8 +10,11 @@ add_library(segman_benchmark STATIC ${sources})
 target_include_directories(segman_benchmark PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(segman_benchmark PUBLIC segman_csv segman_planner spdlog::spdlog)
 # What manifest.json records about the build: the source tree (for `git rev-parse` at run time),
-# the compiler and the build type.
+# the compiler, its flags and the build type.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}" build_cxx_flags)
 target_compile_definitions(segman_benchmark PRIVATE
   SEGMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SEGMAN_CXX_FLAGS="${build_cxx_flags}"
   SEGMAN_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   SEGMAN_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -3,7 +3,17 @@
 #include "scene/input_file.hpp"
 
 #include "benchmark/csv.hpp"
+#include "benchmark/sha256.hpp"
+#include "manipulation_plan/validator.hpp"
+#include "parameter_table/parameter_table.hpp"
 #include "scene/input_error.hpp"
+#include "world/world_parameters.hpp"
+
+#include <CGAL/version.h>
+#include <Eigen/Core>
+#include <box2d/box2d.h>
+#include <nlopt.h>
+#include <ompl/config.h>
 
 #include <unistd.h>
 
@@ -21,7 +31,52 @@ namespace segman::benchmark {
 
 namespace {
 
-constexpr int kManifestVersion = 1;
+constexpr int kManifestVersion = 2;
+constexpr const char* kCheckout = "checkout";
+constexpr const char* kRunFolder = "run_folder";
+
+/// The versions of the libraries the planners are built on.
+nlohmann::ordered_json library_versions() {
+  int major = 0, minor = 0, bugfix = 0;
+  nlopt_version(&major, &minor, &bugfix);
+  // Debian's OMPL 1.5 leaves OMPL_VERSION empty; the numbers are set.
+  return {{"ompl", std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+                       std::to_string(OMPL_PATCH_VERSION)},
+          {"box2d", std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
+                        std::to_string(b2_version.revision)},
+          {"cgal", CGAL_VERSION_STR},
+          {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+                        "." + std::to_string(EIGEN_MINOR_VERSION)},
+          {"nlopt", std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix)},
+          {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
+                                std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
+                                std::to_string(NLOHMANN_JSON_VERSION_PATCH)}};
+}
+
+/// `file` under the checkout: relative to it; else relative to the run folder.
+std::pair<std::string, std::string> portable_path(const std::filesystem::path& file,
+                                                  const std::filesystem::path& run_dir) {
+  namespace fs = std::filesystem;
+  const fs::path absolute = fs::weakly_canonical(fs::absolute(file));
+  const fs::path checkout = fs::weakly_canonical(fs::path(SEGMAN_SOURCE_DIR));
+  const fs::path inside = absolute.lexically_relative(checkout);
+  if (!inside.empty() && *inside.begin() != "..") return {inside.generic_string(), kCheckout};
+  const fs::path from_run = absolute.lexically_relative(fs::weakly_canonical(fs::absolute(run_dir)));
+  return {from_run.generic_string(), kRunFolder};
+}
+
+/// Where a recorded scene file is now (portable_path's inverse; a format 1 absolute path as is).
+std::filesystem::path resolve_recorded(const std::string& recorded, const std::string& root,
+                                       const std::filesystem::path& run_dir) {
+  namespace fs = std::filesystem;
+  fs::path file = recorded;
+  if (file.is_relative()) {
+    file = root == kCheckout ? fs::path(SEGMAN_SOURCE_DIR) / recorded : run_dir / recorded;
+    file = file.lexically_normal();
+  }
+  // A run folder in another clone, or moved: the same trailing path near it.
+  return fs::exists(file) ? file : locate_moved_file(recorded, run_dir);
+}
 constexpr const char* kSeedRule = "seed = base seed + repeat, repeat = 0 .. repeats-1";
 
 /// The first line printed by `command`, or "" when it fails.
@@ -81,8 +136,14 @@ std::vector<std::string> ProtocolConfig::task_names() const {
   return names;
 }
 
+std::vector<std::string> ProtocolConfig::planner_names() const {
+  std::vector<std::string> names;
+  for (const auto& v : variants) names.push_back(v.name);
+  return names;
+}
+
 std::vector<RunSpec> ProtocolConfig::run_list() const {
-  return make_run_list(task_names(), planners, repeats, base_seed, shard);
+  return make_run_list(task_names(), planner_names(), repeats, base_seed, shard);
 }
 
 std::string local_time_now(const char* format) {
@@ -113,22 +174,58 @@ Session Session::starting_now(std::vector<std::string> argv, int jobs) {
   return s;
 }
 
-Manifest::Manifest(const ProtocolConfig& protocol, const Session& session) : protocol_(protocol) {
+Manifest::Manifest(const ProtocolConfig& protocol, const Session& session,
+                   const std::filesystem::path& run_dir)
+    : protocol_(protocol) {
   nlohmann::ordered_json tasks = nlohmann::ordered_json::array();
-  for (const auto& t : protocol.tasks)
-    tasks.push_back({{"task", t.task}, {"scene_file", t.scene_file.string()}});
+  for (auto& t : protocol_.tasks) {
+    if (t.sha256.empty()) t.sha256 = sha256_of_file(t.scene_file);
+    const auto [path, root] = portable_path(t.scene_file, run_dir);
+    tasks.push_back({{"task", t.task}, {"scene_file", path}, {"scene_root", root}, {"sha256", t.sha256}});
+  }
+  nlohmann::ordered_json variants = nlohmann::ordered_json::array();
+  bool all_shorten = true;
+  for (const auto& v : protocol_.variants) {
+    const ConfiguredPlanner made = configure_planner(v);
+    all_shorten = all_shorten && made.shortening.enabled;
+    variants.push_back({{"name", v.name},
+                        {"planner", v.base},
+                        {"overrides", v.overrides},
+                        {"parameters", made.parameters}});
+  }
   json_ = {{"format_version", kManifestVersion},
            {"seed", protocol.base_seed},
            {"seed_rule", kSeedRule},
            {"repeats", protocol.repeats},
            {"timeout_s", protocol.timeout_s},
            {"shard", protocol.shard.to_string()},
-           {"plan_shortening", protocol.plan_shortening},
-           {"planners", protocol.planners},
+           {"plan_shortening", all_shorten},
+           {"planners", protocol_.planner_names()},
+           {"planner_variants", variants},
            {"tasks", tasks},
+           {"rules",
+            {{"validator_tolerances", parameters_to_json(ValidatorTolerances{})},
+             {"world", parameters_to_json(WorldParameters{})}}},
            {"runs", protocol.run_list().size()}};
   json_.update(session_json(session));
+  json_["build"] = {{"compiler", SEGMAN_COMPILER},
+                    {"build_type", SEGMAN_BUILD_TYPE},
+                    {"cxx_flags", SEGMAN_CXX_FLAGS},
+                    {"libraries", library_versions()}};
   json_["resumes"] = nlohmann::ordered_json::array();
+}
+
+void Manifest::check_scene_hashes(const std::filesystem::path& path) const {
+  for (std::size_t i = 0; i < protocol_.tasks.size(); ++i) {
+    const auto& t = protocol_.tasks[i];
+    if (t.sha256.empty()) continue;
+    const std::string now = sha256_of_file(t.scene_file);
+    if (now != t.sha256)
+      throw InputError(path.string(), "tasks[" + std::to_string(i) + "].sha256",
+                       "the scene of task " + quote(t.task) + " (" + quote(t.scene_file.string()) +
+                           ") changed since the protocol started (SHA-256 " + now.substr(0, 12) +
+                           "..., recorded " + t.sha256.substr(0, 12) + "...)");
+  }
 }
 
 Manifest Manifest::load(const std::filesystem::path& path) {
@@ -147,18 +244,34 @@ Manifest Manifest::from_json(nlohmann::ordered_json json, const std::filesystem:
   Manifest m;
   m.json_ = std::move(json);
   try {
-    if (m.json_.at("format_version").get<int>() != kManifestVersion)
+    const int version = m.json_.at("format_version").get<int>();
+    if (version != 1 && version != kManifestVersion)
       throw InputError(path.string(), "format_version", "unsupported");
     ProtocolConfig& p = m.protocol_;
+    const std::filesystem::path run_dir = path.parent_path();
     for (const auto& t : m.json_.at("tasks"))
       p.tasks.push_back({t.at("task").get<std::string>(),
-                         locate_moved_file(t.at("scene_file").get<std::string>(), path.parent_path())});
-    p.planners = m.json_.at("planners").get<std::vector<std::string>>();
+                         resolve_recorded(t.at("scene_file").get<std::string>(),
+                                          t.value("scene_root", std::string(kCheckout)), run_dir),
+                         t.value("sha256", std::string())});
+    if (m.json_.contains("planner_variants")) {
+      for (const auto& v : m.json_.at("planner_variants"))
+        p.variants.push_back({v.at("name").get<std::string>(), v.at("planner").get<std::string>(),
+                              v.value("overrides", nlohmann::json::object())});
+    } else {
+      // Format 1: registered planners with their defaults; shortening as "plan_shortening" says
+      // (absent: written before the shortening existed, its runs were not shortened).
+      const bool shortened = m.json_.value("plan_shortening", false);
+      for (const auto& name : m.json_.at("planners").get<std::vector<std::string>>()) {
+        PlannerVariant v{name, name};
+        if (!shortened) v.overrides = {{"shortening", {{"enabled", false}}}};
+        p.variants.push_back(std::move(v));
+      }
+    }
     p.repeats = m.json_.at("repeats").get<int>();
     p.base_seed = m.json_.at("seed").get<std::uint64_t>();
     p.timeout_s = m.json_.at("timeout_s").get<double>();
     p.shard = Shard::parse(m.json_.at("shard").get<std::string>());
-    p.plan_shortening = m.json_.value("plan_shortening", false);
     if (!m.json_.contains("resumes")) m.json_["resumes"] = nlohmann::ordered_json::array();
   } catch (const nlohmann::ordered_json::exception& e) {
     throw InputError(path.string(), "", std::string("malformed manifest: ") + e.what());

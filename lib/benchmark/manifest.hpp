@@ -1,17 +1,29 @@
-// manifest.json of a run folder: what was run (the protocol, enough to resume it), how (command
-// line, build, machine) and when. The first session's fields are at the top level; each
-// `--resume` appends its own session to "resumes".
+// manifest.json of a run folder: what was run (the protocol, enough to resume or reproduce it),
+// how (command line, build, machine) and when. The first session's fields are at the top level;
+// each `--resume` appends its own session to "resumes".
 //
-//   {"format_version": 1, "command_line": "segman_bench --all --repeats 10",
+//   {"format_version": 2, "command_line": "segman_bench --all --repeats 10",
 //    "seed": 1, "seed_rule": "...", "repeats": 10, "timeout_s": 1000, "shard": "1/1",
-//    "plan_shortening": true,
-//    "planners": ["segman"], "tasks": [{"task": "corner", "scene_file": "/.../corner.json"}],
+//    "plan_shortening": true,                      (every variant shortens: a summary)
+//    "planners": ["segman", "segman-slsqp"],
+//    "planner_variants": [{"name": "segman-slsqp", "planner": "segman",
+//                          "overrides": {"komo": {"solver": "slsqp"}},
+//                          "parameters": {... every value ...}}],
+//    "tasks": [{"task": "corner", "scene_file": "scenes/corner.json", "scene_root": "checkout",
+//               "sha256": "..."}],
+//    "rules": {"validator_tolerances": {...}, "world": {...}},
 //    "runs": 150, "jobs": 2, "git_commit": "...", "git_dirty": false, "compiler": "GNU 12.2.0",
-//    "build_type": "Release", "machine": {"hostname": "...", "cores": 2, "cpu_model": "..."},
+//    "build_type": "Release", "build": {"cxx_flags": "...", "libraries": {"ompl": "1.5.2", ...}},
+//    "machine": {"hostname": "...", "cores": 2, "cpu_model": "..."},
 //    "start_time": "2025-01-01T12:00:00+0100", "end_time": "...", "interrupted": false,
 //    "resumes": []}
+//
+// No absolute path of the machine: a scene inside the checkout is recorded relative to it
+// ("scene_root": "checkout"), any other relative to the run folder ("run_folder"). Format 1
+// manifests (absolute scene paths, no variants, no hashes) are still read.
 #pragma once
 
+#include "benchmark/planner_variant.hpp"
 #include "benchmark/protocol_parameters.hpp"
 #include "benchmark/run_list.hpp"
 
@@ -29,19 +41,20 @@ struct ProtocolConfig {
   struct Task {
     std::string task;
     std::filesystem::path scene_file;
+    /// SHA-256 of the scene file's content (sha256.hpp) when the protocol started; empty in a
+    /// format 1 manifest.
+    std::string sha256;
   };
   std::vector<Task> tasks;
-  std::vector<std::string> planners;
+  /// The planners, each a variant (planner_variant.hpp); runs.csv names them by variant name.
+  std::vector<PlannerVariant> variants;
   int repeats = ProtocolParameters{}.repeats;
   std::uint64_t base_seed = ProtocolParameters{}.base_seed;
   double timeout_s = ProtocolParameters{}.timeout_s;
   Shard shard;
-  /// Whether each run shortens its solved plan (planner/plan_shortening.hpp; `--no-shortening`
-  /// turns it off). A manifest written before the shortening existed says nothing: its runs were
-  /// not shortened, and a resume goes on without.
-  bool plan_shortening = true;
 
   std::vector<std::string> task_names() const;
+  std::vector<std::string> planner_names() const;
   std::vector<RunSpec> run_list() const;
 };
 
@@ -69,8 +82,11 @@ inline std::string iso_time_now() { return local_time_now("%Y-%m-%dT%H:%M:%S%z")
 
 class Manifest {
  public:
-  /// A new manifest for `protocol`, first session `session`.
-  Manifest(const ProtocolConfig& protocol, const Session& session);
+  /// A new manifest for `protocol`, first session `session`, of the run folder `run_dir`
+  /// (scene paths are written relative to the checkout or to it). Every variant is configured
+  /// (configure_planner) for its effective parameters: InputError on a bad override.
+  Manifest(const ProtocolConfig& protocol, const Session& session,
+           const std::filesystem::path& run_dir);
   /// Reads `path`; InputError when missing or malformed. A task's scene file that is not where
   /// the manifest says (a run folder in another clone or moved) is looked up by the end of its
   /// path under the folders above the manifest (locate_moved_file).
@@ -79,6 +95,9 @@ class Manifest {
   static Manifest from_json(nlohmann::ordered_json json, const std::filesystem::path& path);
 
   const ProtocolConfig& protocol() const { return protocol_; }
+  /// InputError naming the manifest and the task when a scene file's content no longer has the
+  /// recorded SHA-256 (a resume would mix runs of two scenes). Tasks without a hash pass.
+  void check_scene_hashes(const std::filesystem::path& path) const;
   /// Appends a resume session.
   void add_resume(const Session& session);
   /// Sets end_time and interrupted on the latest session.

@@ -1,5 +1,8 @@
 #include "benchmark/ompl_log.hpp"
 
+#include "benchmark/planner_variant.hpp"
+#include "parameter_table/parameter_table.hpp"
+
 #include "benchmark/csv.hpp"
 #include "manipulation_plan/plan_json.hpp"
 #include "manipulation_plan/polyline.hpp"
@@ -113,18 +116,31 @@ std::vector<std::string> run_values(const OmplRun& run) {
 /// The "common properties" of a planner: how its runs were made, the same in every log.
 std::vector<std::string> planner_settings(const std::string& planner, const OmplRunFacts& facts) {
   std::vector<std::string> lines;
-  const std::string description = PlannerRegistry::instance().description(planner);
+  const auto configuration = facts.planners.find(planner);
+  const bool known = configuration != facts.planners.end();
+  const std::string base = known ? configuration->second.base : planner;
+  const std::string description = PlannerRegistry::instance().description(base);
   if (!description.empty()) lines.push_back("description = " + flat(description));
+  if (known && base != planner) lines.push_back("variant of = " + flat(base));
   std::string commits;
   for (const auto& c : facts.commits) commits += (commits.empty() ? "" : ", ") + c;
   lines.push_back("commit = " + (commits.empty() ? facts.commit : commits));
-  lines.push_back("parameters = the defaults of its parameter structs at that commit "
-                  "(docs/design.md, Parameters and their sources)");
+  if (!known)
+    lines.push_back("parameters = the defaults of its parameter structs at that commit");
   if (facts.timeout_s) lines.push_back(fmt::format("timeout = {} s", *facts.timeout_s));
   if (!facts.seed_rule.empty()) lines.push_back("seed rule = " + flat(facts.seed_rule));
-  lines.push_back(fmt::format("replay = segman_bench --scene TASK --seed SEED --planner {}{}",
-                              flat(planner),
+  std::string selection = "--planner " + flat(planner);
+  if (known && !configuration->second.arguments.empty()) {
+    selection.clear();
+    for (const auto& a : configuration->second.arguments)
+      selection += (selection.empty() ? "" : " ") + flat(a);
+  }
+  lines.push_back(fmt::format("replay = segman_bench --scene TASK --seed SEED {}{}", selection,
                               facts.timeout_s ? fmt::format(" --timeout {}", *facts.timeout_s) : ""));
+  // Every parameter value the runs were made with, one property each.
+  if (known)
+    for (const auto& [key, value] : configuration->second.parameters)
+      lines.push_back(flat(key) + " = " + flat(value));
   return lines;
 }
 
@@ -160,6 +176,23 @@ OmplRunFacts ompl_run_facts(const nlohmann::json& manifest) {
       const auto file = field<std::string>(t, "scene_file");
       if (task && file) facts.scene_files.emplace_back(*task, *file);
     }
+  if (const auto variants = m->find("planner_variants");
+      variants != m->end() && variants->is_array()) {
+    for (const auto& v : *variants) {
+      const auto name = field<std::string>(v, "name");
+      const auto base = field<std::string>(v, "planner");
+      if (!name || !base) continue;
+      OmplRunFacts::PlannerConfiguration configuration;
+      configuration.base = *base;
+      if (v.contains("parameters"))
+        for (const auto& [key, value] : flatten_to_dotted_keys(v["parameters"]))
+          configuration.parameters.emplace_back(key, value.is_string() ? value.get<std::string>()
+                                                                       : value.dump());
+      configuration.arguments = variant_arguments(
+          {*name, *base, v.value("overrides", nlohmann::json::object())});
+      facts.planners[*name] = std::move(configuration);
+    }
+  }
   return facts;
 }
 

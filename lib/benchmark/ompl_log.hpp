@@ -34,6 +34,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -70,6 +71,14 @@ struct OmplRunFacts {
   std::string compiler, build_type, command_line;
   /// Task -> scene file.
   std::vector<std::pair<std::string, std::string>> scene_files;
+  /// Per planner (variant) name: its registered planner, and every parameter value under its
+  /// dotted key (the manifest's "planner_variants"; empty for a format 1 manifest).
+  struct PlannerConfiguration {
+    std::string base;
+    std::vector<std::pair<std::string, std::string>> parameters;
+    std::vector<std::string> arguments;  ///< the command-line arguments that select it
+  };
+  std::map<std::string, PlannerConfiguration> planners;
 };
 /// Facts from a manifest.json's contents (a run folder's or a merged folder's).
 OmplRunFacts ompl_run_facts(const nlohmann::json& manifest);

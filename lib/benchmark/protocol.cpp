@@ -47,7 +47,7 @@ FolderManifest read_folder_manifest(const fs::path& dir, int depth = 0) {
   if (!json.is_object() || !json.contains("merged_from")) {
     const Manifest manifest = Manifest::from_json(std::move(json), path);
     folder.tasks = manifest.protocol().task_names();
-    folder.planners = manifest.protocol().planners;
+    folder.planners = manifest.protocol().planner_names();
     for (const auto& task : manifest.protocol().tasks)
       folder.scene_files.emplace(task.task, task.scene_file);
     return folder;
@@ -64,7 +64,9 @@ FolderManifest read_folder_manifest(const fs::path& dir, int depth = 0) {
   for (const auto& source : json["merged_from"]) {
     if (!source.is_object() || !source.contains("folder") || !source["folder"].is_string()) continue;
     try {
-      const FolderManifest from = read_folder_manifest(source["folder"].get<std::string>(), depth + 1);
+      const fs::path recorded = source["folder"].get<std::string>();
+      const FolderManifest from =
+          read_folder_manifest(recorded.is_relative() ? dir / recorded : recorded, depth + 1);
       folder.scene_files.insert(from.scene_files.begin(), from.scene_files.end());
     } catch (const InputError& e) {
       spdlog::warn("suite summary: {}", e.what());
@@ -126,7 +128,7 @@ ProtocolOutcome run_session(const fs::path& run_dir, Manifest& manifest,
   runner_options.run_dir = run_dir;
   runner_options.jobs = options.jobs;
   runner_options.timeout_s = config.timeout_s;
-  runner_options.plan_shortening = config.plan_shortening;
+  for (const auto& v : config.variants) runner_options.planner_arguments[v.name] = variant_arguments(v);
   ProtocolRunner runner(runner_options, std::move(tasks));
 
   ProtocolOutcome outcome;
@@ -182,7 +184,7 @@ ProtocolOutcome start_protocol(const ProtocolConfig& config, const fs::path& run
                                const SessionOptions& options) {
   auto tasks = load_tasks(config);  // a bad scene fails before the folder is created
   create_run_dir(run_dir);
-  Manifest manifest(config, Session::starting_now(options.argv, options.jobs));
+  Manifest manifest(config, Session::starting_now(options.argv, options.jobs), run_dir);
   manifest.save(run_dir / kManifest);
   write_runs_csv(run_dir / kRuns, {});
   return run_session(run_dir, manifest, {}, std::move(tasks), options);
@@ -192,6 +194,8 @@ ProtocolOutcome resume_protocol(const fs::path& run_dir, const SessionOptions& o
   if (!fs::is_directory(run_dir))
     throw InputError("--resume", "", quote(run_dir.string()) + " is not a folder");
   Manifest manifest = Manifest::load(run_dir / kManifest);
+  manifest.check_scene_hashes(run_dir / kManifest);  // the same scenes, or no resume
+  for (const auto& v : manifest.protocol().variants) configure_planner(v);  // still valid overrides
   auto tasks = load_tasks(manifest.protocol());  // the scenes must load before anything is touched
   const RunsCsvContents contents = read_runs_csv(run_dir / kRuns);
   if (contents.dropped_truncated_row)
@@ -284,7 +288,9 @@ MergedRuns build_tables(const std::vector<fs::path>& run_dirs, const std::option
   write_runs_csv(out / kRuns, merged.records);
   nlohmann::ordered_json sources = nlohmann::ordered_json::array();
   for (const auto& dir : run_dirs) {
-    nlohmann::ordered_json source = {{"folder", fs::absolute(dir).lexically_normal().string()}};
+    // Relative to the merged folder: no absolute path of the machine in a run folder.
+    nlohmann::ordered_json source = {
+        {"folder", fs::absolute(dir).lexically_normal().lexically_relative(fs::absolute(out).lexically_normal()).generic_string()}};
     if (fs::is_regular_file(dir / kManifest)) source["manifest"] = Manifest::load(dir / kManifest).json();
     sources.push_back(source);
   }

@@ -70,12 +70,15 @@ struct ActiveRun {
 
 std::vector<std::string> run_command(const RunnerOptions& options, const RunSpec& run,
                                      const TaskInfo& task, const RunFiles& files) {
-  std::vector<std::string> command{options.executable.string(), "--scene",       task.scene_file.string(),
-                                   "--planner",                 run.planner,     "--seed",
-                                   std::to_string(run.seed),    "--timeout",     fmt::format("{}", options.timeout_s),
-                                   "--plan-out",                files.plan.string(), "--result-json",
-                                   files.report.string()};
-  if (!options.plan_shortening) command.push_back("--no-shortening");
+  std::vector<std::string> command{options.executable.string(), "--scene", task.scene_file.string()};
+  const auto variant = options.planner_arguments.find(run.planner);
+  if (variant != options.planner_arguments.end())
+    command.insert(command.end(), variant->second.begin(), variant->second.end());
+  else
+    command.insert(command.end(), {"--planner", run.planner});
+  command.insert(command.end(), {"--seed", std::to_string(run.seed), "--timeout",
+                                 fmt::format("{}", options.timeout_s), "--plan-out",
+                                 files.plan.string(), "--result-json", files.report.string()});
   return command;
 }
 

@@ -32,13 +32,15 @@ struct RunnerOptions {
   double timeout_s = ProtocolParameters{}.timeout_s;
   double kill_grace_s = ProtocolParameters{}.kill_grace_s;
   double progress_refresh_s = ProtocolParameters{}.progress_refresh_s;
-  bool plan_shortening = true;  ///< false: each run gets --no-shortening
+  /// Per planner (variant) name: the arguments that select it in a run (variant_arguments:
+  /// --planner NAME=BASE and its --set overrides); a planner not listed gets --planner NAME.
+  std::map<std::string, std::vector<std::string>> planner_arguments;
 };
 
 /// The command line of one run: the single-run command of segman_bench, plus the files through
 /// which the runner collects its result:
-///   <exe> --scene <scene file> --planner P --seed S --timeout T --plan-out F --result-json R
-///         [--no-shortening]
+///   <exe> --scene <scene file> --planner P [--set K=V ...] --seed S --timeout T --plan-out F
+///         --result-json R
 std::vector<std::string> run_command(const RunnerOptions& options, const RunSpec& run,
                                      const TaskInfo& task, const RunFiles& files);
 

@@ -28,6 +28,8 @@ namespace segman {
 
 /// Every tolerance of the validator, in metres. The defaults are the benchmark's stated
 /// tolerances (docs/design.md): a plan is "solved" only if it passes with these.
+class ParameterVisitor;
+
 struct ValidatorTolerances {
   /// Segments are checked at points at most this far apart along the agent polyline (the carried
   /// body moves rigidly with it), and again between two of them wherever the distances measured
@@ -55,6 +57,8 @@ struct ValidatorTolerances {
   /// At a release, one physics step may move no body further than this (World::is_stable). 1 mm.
   double stability_max_motion = 1e-3;
 };
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(ValidatorTolerances& p, ParameterVisitor& v);
 
 /// Names of the violation kinds (Violation::kind), one per check.
 namespace violation_kind {

@@ -39,6 +39,8 @@
 
 namespace segman {
 
+class ParameterVisitor;
+
 /// A narrow passage: its narrowest point, how narrow, and which way one crosses it.
 struct Bottleneck {
   Vec2 position = Vec2::Zero();  ///< a grid cell centre, the passage's narrowest cell
@@ -72,6 +74,8 @@ struct BottleneckParameters {
   /// corridors (0.35 and 0.4 m wide) have a bottleneck at each mouth.
   double max_flat_length_in_widths = 1.5;
 };
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(BottleneckParameters& p, ParameterVisitor& v);
 
 /// The bottlenecks of the World as it is now: obstacles are the walls and every body not in
 /// `ignore` (pass the bodies a planner moves, e.g. the goal object; in some scenes, e.g. Wall

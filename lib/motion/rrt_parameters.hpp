@@ -6,6 +6,8 @@
 
 namespace segman {
 
+class ParameterVisitor;
+
 /// Parameters of one Bi-RRT (OMPL RRTConnect) query. Defaults are the reference values for a pick
 /// path; `object_path(level)` gives the reference values for the object-as-agent path.
 struct RrtParameters {
@@ -140,5 +142,8 @@ struct RrtParameters {
     return p;
   }
 };
+
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(RrtParameters& p, ParameterVisitor& v);
 
 }  // namespace segman

@@ -27,6 +27,8 @@
 
 namespace segman {
 
+class ParameterVisitor;
+
 /// The configuration-space obstacle of `moving` (relative to the reference point) against
 /// `fixed` (world frame): fixed + (-moving).
 RoundedBox configuration_obstacle(const RoundedBox& fixed, const RoundedBox& moving);
@@ -80,6 +82,8 @@ struct ShortestPathParameters {
     return ShortestPathParameters{2.5e-4, 5e-4, InsideEndpoint::Leave, 2.5e-4};
   }
 };
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(ShortestPathParameters& p, ParameterVisitor& v);
 
 /// A path among polygons.
 struct PolygonPath {

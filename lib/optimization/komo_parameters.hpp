@@ -4,6 +4,8 @@
 
 namespace segman {
 
+class ParameterVisitor;
+
 /// Parameters of the KOMO-style (k = 2) optimization problems: pick, pick-and-place and path
 /// smoothing. Values marked *ref* are those of the public reference implementation; the others
 /// are this implementation's numerical choices, each explained.
@@ -209,5 +211,8 @@ struct KomoParameters {
   /// (the second pass smooths across the first one's fixed window ends).
   int smoothing_passes = 2;
 };
+
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(KomoParameters& p, ParameterVisitor& v);
 
 }  // namespace segman

@@ -21,6 +21,8 @@
 
 namespace segman {
 
+class ParameterVisitor;
+
 /// The parameters of the shortening. Not part of the paper or the reference: this project's.
 struct PlanShorteningParameters {
   /// Whether solved plans are shortened at all (`--no-shortening` turns it off).
@@ -33,6 +35,8 @@ struct PlanShorteningParameters {
   /// kept, metres: below a millimetre the validation costs more than the path gains.
   double min_gain_m = 1e-3;
 };
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(PlanShorteningParameters& p, ParameterVisitor& v);
 
 /// What a shortening did.
 struct ShorteningCounts {

@@ -5,6 +5,8 @@
 #include "manipulation_plan/plan.hpp"
 #include "scene/scene.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -52,6 +54,13 @@ class Planner {
   virtual std::string name() const = 0;
   /// Plans for `scene`. Every random choice is drawn from `seed`: same seed, same plan.
   virtual PlanningOutcome solve(const Scene& scene, std::uint64_t seed, const Deadline& deadline) = 0;
+  /// Every parameter value the planner runs with, as JSON (parameter_table/parameter_table.hpp;
+  /// with `describe`, each with its unit, source, range and description). An empty object for a
+  /// planner without parameters.
+  virtual nlohmann::ordered_json parameters_json(bool describe = false) const {
+    (void)describe;
+    return nlohmann::ordered_json::object();
+  }
 };
 
 /// Planners by name. The built-in planners are listed explicitly in planner_registry.cpp (no
@@ -61,11 +70,18 @@ class Planner {
 class PlannerRegistry {
  public:
   using Factory = std::function<std::unique_ptr<Planner>()>;
+  /// A planner with parameters: made from the overrides of its defaults (nested JSON, see
+  /// apply_parameters); throws ParameterError for a bad override.
+  using ConfigurableFactory = std::function<std::unique_ptr<Planner>(const nlohmann::json&)>;
   static PlannerRegistry& instance();
   void add(const std::string& name, const std::string& description, Factory factory,
            bool hidden = false);
-  /// nullptr for an unknown name.
-  std::unique_ptr<Planner> make(const std::string& name) const;
+  void add_configurable(const std::string& name, const std::string& description,
+                        ConfigurableFactory factory);
+  /// nullptr for an unknown name. `overrides` (a JSON object) change the planner's parameters;
+  /// ParameterError when one is bad, or when the planner has none and `overrides` is not empty.
+  std::unique_ptr<Planner> make(const std::string& name,
+                                const nlohmann::json& overrides = nlohmann::json::object()) const;
   /// The names of the non-hidden planners, in registration order.
   std::vector<std::string> names() const;
   std::string description(const std::string& name) const;
@@ -73,7 +89,7 @@ class PlannerRegistry {
  private:
   struct Entry {
     std::string name, description;
-    Factory factory;
+    ConfigurableFactory factory;
     bool hidden;
   };
   std::vector<Entry> entries_;

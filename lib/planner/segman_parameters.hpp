@@ -5,11 +5,14 @@
 
 #include "motion/rrt_parameters.hpp"
 #include "optimization/komo_parameters.hpp"
+#include "planner/phase1/adaptive_subgoal_selection.hpp"
 #include "planner/phase2/phase2_parameters.hpp"
 
 #include <array>
 
 namespace segman {
+
+class ParameterVisitor;
 
 struct SegmanParameters {
   // ---- Phase I: hybrid manipulation with adaptive subgoal selection (paper IV-A). ----
@@ -19,11 +22,14 @@ struct SegmanParameters {
   /// subgoal_spacing[l] between subgoals and solves each pick-and-place with slices[l] steps per
   /// phase; a finer path makes each pick-and-place shorter, so easier, at the cost of more PnPs.
   static constexpr int kGranularityLevels = 3;
-  /// Arc length between consecutive subgoals of the resampled object path, metres. The reference
-  /// resamples the raw RRT path; these spacings are this implementation's choice: at level 0 a
-  /// subgoal every 0.5 m (several agent diameters, so open stretches take few PnPs; Algorithm 1
-  /// tries the goal first anyway), halved at each finer level.
+  /// Arc length between consecutive subgoals of the resampled object path on each level, metres
+  /// (project; the reference resamples the raw RRT path): 0.25 m at level 0 (over half an agent
+  /// diameter, so open stretches take few PnPs; Algorithm 1 tries the goal first anyway), then
+  /// 0.1 m and 0.04 m, the finest about one RRT step.
   std::array<double, kGranularityLevels> subgoal_spacing = {0.25, 0.1, 0.04};
+  /// How the subgoals along an object path are chosen: Algorithm 1 (paper IV-A), or, for the
+  /// ablation study, every waypoint of the resampled path in order (a fixed granularity).
+  SubgoalPolicy subgoal_policy = SubgoalPolicy::Adaptive;
   /// Steps per phase of the pick-and-place problem on each level (*ref* 20, 30, 50).
   std::array<int, kGranularityLevels> slices = {20, 30, 50};
   /// ... but a short pick-and-place gets fewer (HybridManipulation::slices_for): one step per
@@ -117,5 +123,8 @@ struct SegmanParameters {
   KomoParameters komo;
   Phase2Parameters phase2;
 };
+
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(SegmanParameters& p, ParameterVisitor& v);
 
 }  // namespace segman

@@ -1,5 +1,7 @@
 #include "planner/segman_planner.hpp"
 
+#include "parameter_table/parameter_table.hpp"
+
 #include "planner/blockage_rounds.hpp"
 #include "planner/manipulation_state.hpp"
 #include "planner/pick_and_place_merging.hpp"
@@ -42,7 +44,7 @@ PlanningOutcome SegmanPlanner::plan_once(const Scene& scene, std::uint64_t seed,
                                          std::mt19937_64& rng, const Deadline& deadline) {
   using Status = PlanningOutcome::Status;
   World world(scene);
-  HybridManipulation phase_one(scene, world, params_, rng, deadline);
+  HybridManipulation phase_one(scene, world, params_, rng, deadline, params_.subgoal_policy);
   ObstacleRemoval phase_two(scene, world, params_, rng, deadline);
   phase_two.set_record_pictures(!search_dump_.empty());
 
@@ -78,6 +80,10 @@ PlanningOutcome SegmanPlanner::plan_once(const Scene& scene, std::uint64_t seed,
                   merging.merged, merging.attempts, before, outcome.plan.pnp_count());
   }
   return outcome;
+}
+
+nlohmann::ordered_json SegmanPlanner::parameters_json(bool describe) const {
+  return parameters_to_json(params_, describe);
 }
 
 }  // namespace segman

@@ -17,6 +17,7 @@ class SegmanPlanner final : public Planner {
   explicit SegmanPlanner(SegmanParameters params = {}) : params_(std::move(params)) {}
   std::string name() const override { return "segman"; }
   PlanningOutcome solve(const Scene& scene, std::uint64_t seed, const Deadline& deadline) override;
+  nlohmann::ordered_json parameters_json(bool describe = false) const override;
 
   const SegmanParameters& parameters() const { return params_; }
 

@@ -5,6 +5,8 @@
 
 namespace segman {
 
+class ParameterVisitor;
+
 struct WorldParameters {
   /// Core rectangles thinner than this (half extent, metres) are widened to it, the corner radius
   /// shrinking by as much, so the outer extents stay exact. A rounded box with r = min(size)/2 (a
@@ -39,5 +41,8 @@ struct WorldParameters {
   /// "0.1 to 10 m" sweet spot still holds for the scaled objects (0.1 m boxes become 1 m).
   double stability_length_scale = 10.0;
 };
+
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(WorldParameters& p, ParameterVisitor& v);
 
 }  // namespace segman

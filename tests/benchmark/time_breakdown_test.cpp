@@ -5,6 +5,7 @@
 
 #include "benchmark/run_record.hpp"
 #include "benchmark/single_run.hpp"
+#include "support/diagnostic_planners.hpp"
 #include "world/scene_check.hpp"
 
 #include <catch2/catch.hpp>
@@ -52,7 +53,11 @@ TEST_CASE("time breakdown: a real Corner run reports its optimizer, Bi-RRT and c
   CHECK_FALSE(load_run_report(dir / "old.result.json").profile);
 
   // The next run starts from zero: a planner that optimizes nothing reports nothing.
-  const auto failing = make_planner("diag-fail");
+  // (The diagnostics are not in the shipped registry: a copy of it gets them.)
+  PlannerRegistry registry = PlannerRegistry::instance();
+  register_diagnostic_planners(registry);
+  const auto failing = registry.make("diag-fail");
+  REQUIRE(failing);
   const SingleRunResult failed = plan_once(scene, *failing, "diag-fail", 1, 60.0);
   REQUIRE(failed.profile);
   CHECK(failed.profile->solver_runs == 0);

@@ -1,9 +1,10 @@
-// The solver of the k-order programs in a benchmark run, from the environment variable
-// SEGMAN_KOMO_SOLVER ("slsqp" or "al"; unset: KomoParameters' default). Only the benchmark
-// binaries read it: solvers are compared build against build without a user-facing flag.
+// The solver of the k-order programs in a micro-benchmark run, from the environment variable
+// SEGMAN_KOMO_SOLVER ("slsqp" or "al"; unset: KomoParameters' default), read through the
+// parameter table like `segman_bench --set komo.solver=...` (the application's way to choose it).
 #pragma once
 
 #include "optimization/komo_parameters.hpp"
+#include "parameter_table/parameter_table.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -15,20 +16,17 @@ namespace segman::bench {
 inline KomoParameters with_solver_from_environment(KomoParameters params) {
   const char* name = std::getenv("SEGMAN_KOMO_SOLVER");
   if (name == nullptr || *name == '\0') return params;
-  const std::string value = name;
-  if (value == "slsqp") {
-    params.solver = KomoParameters::Solver::Slsqp;
-  } else if (value == "al") {
-    params.solver = KomoParameters::Solver::AugmentedLagrangian;
-  } else {
-    std::fprintf(stderr, "SEGMAN_KOMO_SOLVER must be slsqp or al, not %s\n", name);
+  try {
+    apply_parameters(params, nlohmann::json{{"solver", name}});
+  } catch (const ParameterError& e) {
+    std::fprintf(stderr, "SEGMAN_KOMO_SOLVER: %s\n", e.what());
     std::exit(2);
   }
   return params;
 }
 
-inline const char* solver_name(const KomoParameters& params) {
-  return params.solver == KomoParameters::Solver::Slsqp ? "slsqp" : "al";
+inline std::string solver_name(const KomoParameters& params) {
+  return parameters_to_json(params).at("solver").get<std::string>();
 }
 
 }  // namespace segman::bench

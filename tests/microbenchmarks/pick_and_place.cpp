@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
   holding.subgoal = world.body_position(body) + Vec2(-0.35, 0.35);
 
   std::printf("1. pick-and-place on Corner, %d slices per phase, %d runs each, solver %s\n",
-              slices, runs, bench::solver_name(bench::with_solver_from_environment({})));
+              slices, runs, bench::solver_name(bench::with_solver_from_environment({})).c_str());
   time_problem("from-start", world, from_start, runs);
   time_problem("holding", world, holding, runs);
   Scene pushed = corner;

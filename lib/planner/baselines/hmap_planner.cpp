@@ -1,5 +1,7 @@
 #include "planner/baselines/hmap_planner.hpp"
 
+#include "parameter_table/parameter_table.hpp"
+
 #include "motion/free_space.hpp"
 #include "manipulation_plan/polyline.hpp"
 #include "planner/blockage_rounds.hpp"
@@ -154,7 +156,7 @@ PlanningOutcome HmapPlanner::solve(const Scene& scene, std::uint64_t seed,
   World world(scene);
   std::mt19937_64 rng(seed);
   HybridManipulation waypoints(scene, world, params_.phase1, rng, deadline,
-                               SubgoalPolicy::EveryWaypoint);
+                               params_.phase1.subgoal_policy);
   BlockingObstacleRelocation relocation(scene, world, params_, rng, deadline);
   const ClearBlockage relocate = [&](ManipulationState& state, const Blockage& blocked,
                                      int) -> std::optional<ClearingFailure> {
@@ -170,6 +172,10 @@ PlanningOutcome HmapPlanner::solve(const Scene& scene, std::uint64_t seed,
                                params_.max_relocation_rounds, relocate, name(), seed);
   counts_ = waypoints.subgoal_counts();
   return outcome;
+}
+
+nlohmann::ordered_json HmapPlanner::parameters_json(bool describe) const {
+  return parameters_to_json(params_, describe);
 }
 
 }  // namespace segman

@@ -23,6 +23,8 @@
 
 namespace segman {
 
+class ParameterVisitor;
+
 struct HmapParameters {
   /// Phase I and the primitives (SeGMan's values), except the subgoal spacing below.
   SegmanParameters phase1 = with_waypoint_spacing(SegmanParameters{});
@@ -45,15 +47,19 @@ struct HmapParameters {
 
   static SegmanParameters with_waypoint_spacing(SegmanParameters p) {
     p.subgoal_spacing = kWaypointSpacing;
+    p.subgoal_policy = SubgoalPolicy::EveryWaypoint;
     return p;
   }
 };
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(HmapParameters& p, ParameterVisitor& v);
 
 class HmapPlanner final : public Planner {
  public:
   explicit HmapPlanner(HmapParameters params = {}) : params_(std::move(params)) {}
   std::string name() const override { return "hmap"; }
   PlanningOutcome solve(const Scene& scene, std::uint64_t seed, const Deadline& deadline) override;
+  nlohmann::ordered_json parameters_json(bool describe = false) const override;
 
   /// The goal object's subgoals over the last solve(): every reached one is one pick-and-place.
   const SubgoalCounts& subgoal_counts() const { return counts_; }

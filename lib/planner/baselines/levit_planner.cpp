@@ -1,5 +1,7 @@
 #include "planner/baselines/levit_planner.hpp"
 
+#include "parameter_table/parameter_table.hpp"
+
 #include "motion/bi_rrt.hpp"
 #include "motion/free_space.hpp"
 #include "motion/goal_distance_field.hpp"
@@ -307,6 +309,10 @@ PlanningOutcome LevitPlanner::solve(const Scene& scene, std::uint64_t seed,
   PlanningOutcome outcome = search.run(name());
   if (outcome.status == PlanningOutcome::Status::Solved) outcome.plan.seed = seed;
   return outcome;
+}
+
+nlohmann::ordered_json LevitPlanner::parameters_json(bool describe) const {
+  return parameters_to_json(params_, describe);
 }
 
 }  // namespace segman

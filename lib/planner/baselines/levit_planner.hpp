@@ -36,6 +36,8 @@
 
 namespace segman {
 
+class ParameterVisitor;
+
 struct LevitParameters {
   /// The primitives (pick plans, Bi-RRT, pick-and-place) with SeGMan's values: the comparison
   /// is between the searches, not the primitives.
@@ -82,6 +84,8 @@ struct LevitParameters {
   /// (Wall: every node expanded after 31 s, seed 2); [1] does not say how the two mix.
   double bottleneck_share = 0.5;
 };
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(LevitParameters& p, ParameterVisitor& v);
 
 class LevitPlanner final : public Planner {
  public:
@@ -92,6 +96,7 @@ class LevitPlanner final : public Planner {
     return subgoals_ == Subgoals::Random ? "levit-random" : "levit-bottleneck";
   }
   PlanningOutcome solve(const Scene& scene, std::uint64_t seed, const Deadline& deadline) override;
+  nlohmann::ordered_json parameters_json(bool describe = false) const override;
 
   /// Nodes expanded and subproblems tried / solved in the last solve().
   struct Effort {

@@ -19,18 +19,21 @@ double exploration(double factor, int visits) { return factor * std::sqrt(1.0 / 
 
 double paper_node_score(const NodeStats& node, const Phase2Parameters& params) {
   check(node);
-  const double reachability = node.reachable_objects + 1.0;  // S_r(n) = r + 1
-  const double inner = reachability * node.configuration_score / node.object_set_size;
-  return exploration(params.paper_alpha, node.visits) +
-         std::pow(params.paper_gamma, node.visits) * node.cluster_ratio * inner * inner;
+  const double reachability = params.score_reachability ? node.reachable_objects + 1.0 : 1.0;  // S_r(n) = r + 1
+  const double set_factor = params.score_subset_weight ? 1.0 / node.object_set_size : 1.0;
+  const double cluster = params.score_subset_weight ? node.cluster_ratio : 1.0;
+  const double inner = reachability * node.configuration_score * set_factor;
+  return (params.score_exploration ? exploration(params.paper_alpha, node.visits) : 0.0) +
+         std::pow(params.paper_gamma, node.visits) * cluster * inner * inner;
 }
 
 double reference_node_score(const NodeStats& node, const Phase2Parameters& params) {
   check(node);
-  const double multiplier = 1.0 + node.reachable_other_objects;
-  const double exploitation =
-      node.configuration_score * std::sqrt(node.subset_weight) * multiplier;
-  return exploitation * exploitation + exploration(params.reference_exploration, node.visits);
+  const double multiplier = params.score_reachability ? 1.0 + node.reachable_other_objects : 1.0;
+  const double weight = params.score_subset_weight ? node.subset_weight : 1.0;
+  const double exploitation = node.configuration_score * std::sqrt(weight) * multiplier;
+  return exploitation * exploitation +
+         (params.score_exploration ? exploration(params.reference_exploration, node.visits) : 0.0);
 }
 
 double node_score(const NodeStats& node, const Phase2Parameters& params) {

@@ -137,6 +137,38 @@ SubsetClusters link_subsets(const std::vector<ObjectSet>& subsets,
   return clusters;
 }
 
+SubsetClusters shuffle_cluster_members(const SubsetClusters& clusters,
+                                      const std::vector<ObjectSet>& subsets, std::mt19937_64& rng) {
+  const int n = static_cast<int>(subsets.size());
+  if (static_cast<int>(clusters.cluster_of.size()) != n)
+    throw std::invalid_argument("shuffle_cluster_members: clusters do not match the subsets");
+  std::vector<int> drawn(n);
+  std::iota(drawn.begin(), drawn.end(), 0);
+  std::shuffle(drawn.begin(), drawn.end(), rng);
+  // Cluster c takes the drawn subsets at the positions of its old members: same member counts.
+  std::vector<std::vector<int>> members;
+  for (const auto& old : clusters.members) {
+    std::vector<int> now;
+    for (int i : old) now.push_back(drawn[i]);
+    std::sort(now.begin(), now.end());
+    members.push_back(std::move(now));
+  }
+  std::sort(members.begin(), members.end());  // numbered by their smallest member, as link_subsets
+  SubsetClusters shuffled;
+  shuffled.cluster_of.assign(n, -1);
+  for (const auto& m : members) {
+    const int c = shuffled.cluster_count();
+    shuffled.members.push_back(m);
+    shuffled.sizes.push_back(0);
+    for (int i : m) {
+      shuffled.cluster_of[i] = c;
+      shuffled.sizes[c] += static_cast<int>(subsets[i].size());
+    }
+  }
+  for (int size : shuffled.sizes) shuffled.largest_size = std::max(shuffled.largest_size, size);
+  return shuffled;
+}
+
 SubsetClusters cluster_object_sets(const std::vector<ObjectSet>& subsets,
                                    const std::vector<std::vector<Vec2>>& paths,
                                    const SegmentRegion& region, const Phase2Parameters& params) {

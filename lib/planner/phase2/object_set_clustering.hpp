@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include <random>
 #include <vector>
 
 namespace segman {
@@ -62,6 +63,12 @@ struct SubsetClusters {
 /// components (union-find). Clusters are numbered by their smallest member.
 SubsetClusters link_subsets(const std::vector<ObjectSet>& subsets,
                             const Eigen::MatrixXd& normalised_distances, double threshold);
+
+/// The ablation of the clustering (Phase2Parameters::subset_clustering = random): as many
+/// clusters as `clusters` has, of the same member counts, their members drawn at random from
+/// `subsets`; |C_i| recomputed. Clusters are numbered by their smallest member.
+SubsetClusters shuffle_cluster_members(const SubsetClusters& clusters,
+                                      const std::vector<ObjectSet>& subsets, std::mt19937_64& rng);
 
 /// The whole of IV-B.2 after elimination: segments of `paths[i]` (the path found with
 /// subsets[i] removed) inside `region`, their DTW matrix normalised and linked per `params`.

@@ -27,11 +27,11 @@ EliminationBatch ObjectSetSelection::next_batch(std::mt19937_64& rng, const Dead
     survivors_.push_back({*subset, path.waypoints, batch.batch});
     ++batch.survivors;
   }
-  if (batch.survivors > 0) cluster();
+  if (batch.survivors > 0) cluster(rng);
   return batch;
 }
 
-void ObjectSetSelection::cluster() {
+void ObjectSetSelection::cluster(std::mt19937_64& rng) {
   // The segment region: the bounding box of the squares around every survivor's objects, at
   // their positions when Phase II started (*ref* find_collision_pairs).
   std::vector<Vec2> centres;
@@ -47,6 +47,8 @@ void ObjectSetSelection::cluster() {
   distances_ = dtw_distance_matrix(segments_);
   normalised_ = normalise_distances(distances_, params_.distance_normalisation);
   clusters_ = link_subsets(subsets, normalised_, params_.cluster_link_threshold);
+  if (params_.subset_clustering == SubsetClustering::Random)
+    clusters_ = shuffle_cluster_members(clusters_, subsets, rng);
 
   // New weights; the discounts already applied carry over (see the file comment).
   std::vector<int> selections(survivors_.size(), 0);

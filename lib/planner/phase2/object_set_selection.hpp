@@ -68,7 +68,7 @@ class ObjectSetSelection {
   void discount(int index) { scores_->discount(index); }
 
  private:
-  void cluster();
+  void cluster(std::mt19937_64& rng);
 
   const BlockedPathQuery& query_;
   ObjectSubsetGenerator generator_;

@@ -448,6 +448,11 @@ std::optional<int> ForwardSearch::select() {
 }
 
 void ForwardSearch::score_configuration(SearchNode& node) {
+  if (p2_.log_scoring == LogScoring::Uniform) {  // the ablation: no LOG ranks the nodes
+    node.logs.clear();
+    node.configuration_score = 1.0;
+    return;
+  }
   ScopedTimer timer(record_.effort.log_s);
   const SearchTree& tree = trees_[node.tree];
   // *ref*'s LOG scenes draw neither the agent nor the goal object (occupied_footprints).

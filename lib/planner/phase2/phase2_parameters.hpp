@@ -11,6 +11,8 @@
 
 namespace segman {
 
+class ParameterVisitor;
+
 /// How the pairwise DTW distances between path segments are mapped to [0, 1] before linking
 /// (paper IV-B.2: "normalised"; the paper does not say how).
 enum class DistanceNormalisation {
@@ -29,6 +31,18 @@ enum class NodeScoreVariant {
   Reference,
   /// Paper eq. 2: alpha * sqrt(1/V_n) + gamma^V_n * (|C_i| / max_k |C_k|) * ((1/|o_set|) S_r S_x)^2.
   Paper,
+};
+
+/// How the surviving obstacle subsets are grouped into clusters (paper IV-B.2).
+enum class SubsetClustering {
+  Dtw,     ///< the paper's: DTW distances of the removal-path segments, linked below a threshold
+  Random,  ///< ablation: clusters of the same sizes as DTW's, their members drawn at random
+};
+
+/// What the configuration score S_x of a node is (paper IV-B.3).
+enum class LogScoring {
+  Occupancy,  ///< the paper's: green and blue areas of the local occupancy grids
+  Uniform,    ///< ablation: 1 for every node (the LOG does not rank nodes)
 };
 
 struct Phase2Parameters {
@@ -123,6 +137,8 @@ struct Phase2Parameters {
   /// A subset's weight S_o is multiplied by this each time one of its nodes is selected again
   /// (*ref* select_node weight_discount = 0.8).
   double reselection_discount = 0.8;
+  /// Clustering of the survivors (ablation switch: random, of the same cluster sizes).
+  SubsetClustering subset_clustering = SubsetClustering::Dtw;
 
   // ---- IV-B.3 local occupancy grid (LOG) ----
   /// The reference renders a LOG with a top-down camera: 30 x 30 px, 3.1 m above the floor,
@@ -131,6 +147,8 @@ struct Phase2Parameters {
   /// 0.0107 m^2. Here the window is a square of that side, intersected with the floor (outside
   /// the floor the reference camera sees background, which is neither green nor blue).
   int log_camera_pixels = 30;
+  /// The node's configuration score S_x (ablation switch: uniform).
+  LogScoring log_scoring = LogScoring::Occupancy;
   double log_camera_height = 3.1;       ///< metres above the floor (*ref* camera frames)
   double log_camera_focal_length = 1.0; ///< rai focalLength, relative to the image height
   /// Score of one green (free) cell of the reference image (*ref* scene_score: +0.0022 per pixel).
@@ -169,6 +187,12 @@ struct Phase2Parameters {
   /// gamma of eq. 2 (the paper gives no value; default: the reference's per-selection discount
   /// 0.8, which plays the same role on the exploitation term).
   double paper_gamma = 0.8;
+  /// The terms of the node score, each switchable for the ablation study (docs/experiments.md):
+  /// the subset weight w_o (paper: the cluster ratio and 1/|o_set|), the reachability multiplier
+  /// m (paper: S_r) and the exploration term c0 sqrt(1/V_n) (paper: alpha sqrt(1/V_n)).
+  bool score_subset_weight = true;
+  bool score_reachability = true;
+  bool score_exploration = true;
 
   /// Side of the square LOG window in metres (3.1 m with the reference camera).
   double log_window_side() const { return log_camera_height / log_camera_focal_length; }
@@ -179,7 +203,8 @@ struct Phase2Parameters {
   /// Score per square metre of green: w = 0.0022 / 0.0107 m^-2.
   double green_score_per_m2() const { return green_score_per_cell / log_cell_area; }
 
-  /// Throws std::invalid_argument naming the first nonsensical value.
+  /// Throws std::invalid_argument naming the first nonsensical value (the field table's ranges,
+  /// phase2_parameters.cpp, say the same for `--set`).
   void validate() const {
     auto require = [](bool ok, const char* what) {
       if (!ok) throw std::invalid_argument(std::string("Phase2Parameters: ") + what);
@@ -215,5 +240,8 @@ struct Phase2Parameters {
     require(paper_gamma > 0.0, "paper_gamma must be > 0");
   }
 };
+
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(Phase2Parameters& p, ParameterVisitor& v);
 
 }  // namespace segman
