@@ -158,6 +158,8 @@ std::string local_time_now(const char* format) {
 Session Session::starting_now(std::vector<std::string> argv, int jobs) {
   Session s;
   s.argv = std::move(argv);
+  // The executable by its name: where it lies is the machine's, not the run's.
+  if (!s.argv.empty()) s.argv.front() = std::filesystem::path(s.argv.front()).filename().string();
   s.jobs = jobs;
   const std::string git = std::string("git -C '") + SEGMAN_SOURCE_DIR + "' ";
   if (const auto commit = command_output(git + "rev-parse HEAD 2>/dev/null"); !commit.empty()) {
