@@ -98,7 +98,7 @@ TEST_CASE("variants: a variant equal to the defaults gives the default planner's
         plain.parameters);
 }
 
-TEST_CASE("variants: each variant is a planner of the protocol; the manifest reproduces it",
+TEST_CASE("variants: each variant is a planner of the protocol and the manifest reproduces it",
           "[benchmark][parameters][manifest]") {
   TempDir tmp;
   const fs::path scene = tmp / "corner.json";
