@@ -39,7 +39,7 @@ constexpr int kExitInterruptedBase = 128;
 struct ProtocolOptions {
   bool all = false;
   std::string suite;  ///< a generated suite's folder; empty: the 15 tasks
-  std::string tasks, filter, out, shard, resume;
+  std::string tasks, filter, out, shard, resume, reproduce;
   std::string planners_file;  ///< --planners: external planners' definitions
   int repeats = benchmark::ProtocolParameters{}.repeats;
   int jobs = 0;  ///< 0: the number of cores
@@ -91,12 +91,12 @@ std::vector<benchmark::ProtocolConfig::Task> select_tasks(const ProtocolOptions&
   return tasks;
 }
 
-/// The planners of --planner: one name, a comma-separated list, or `all` (every registered
-/// planner and every one of --planners). Names of --planners and one `exec:NAME=COMMAND`, which
-/// runs to the end of the text (its command may hold commas), are external planners: their
-/// definitions go to `external`.
-std::vector<std::string> select_planners(const std::string& text, const std::string& planners_file,
-                                         std::vector<benchmark::ExternalPlanner>& external) {
+/// The external planners of --planner (names of --planners, and one `exec:NAME=COMMAND`, which
+/// runs to the end of the text: its command may hold commas) go to `external`; what is left of
+/// the text (built-in planners and variants, or `all`) is returned for planning_variants. With
+/// `all`, every planner of --planners is taken too.
+std::string split_external_planners(const std::string& text, const std::string& planners_file,
+                                    std::vector<benchmark::ExternalPlanner>& external) {
   std::vector<benchmark::ExternalPlanner> defined;
   if (!planners_file.empty()) defined = benchmark::load_planners_file(planners_file);
   std::string names_text = text;
@@ -107,33 +107,28 @@ std::vector<std::string> select_planners(const std::string& text, const std::str
     exec = benchmark::parse_exec_planner(text.substr(start));
     names_text = text.substr(0, exec_at);
   }
-  std::vector<std::string> planners;
-  if (names_text == "all") {
-    planners = PlannerRegistry::instance().names();
-    for (const auto& p : defined) planners.push_back(p.name);
-  } else {
-    planners = split_list(names_text);
-  }
-  if (exec) {
-    defined.push_back(*exec);
-    planners.push_back(exec->name);
-  }
-  if (planners.empty())
-    throw InputError("--planner", "", text == "all" ? "no planner is registered yet" : "no planner given");
-  reject_duplicates(planners, "--planner");
   const auto registered = PlannerRegistry::instance().names();
   for (const auto& p : defined)
     if (std::find(registered.begin(), registered.end(), p.name) != registered.end())
       throw InputError("--planner", "", "external planner " + quote(p.name) + " has the name of a built-in planner");
-  for (const auto& p : planners) {
-    const auto found = std::find_if(defined.begin(), defined.end(),
-                                    [&p](const benchmark::ExternalPlanner& d) { return d.name == p; });
-    if (found != defined.end())
-      external.push_back(*found);
-    else
-      benchmark::make_planner(p);  // unknown names: InputError
+  std::vector<std::string> internal;
+  if (names_text == "all") {
+    internal.push_back("all");
+    external = defined;
+  } else {
+    for (const auto& p : split_list(names_text)) {
+      const auto found = std::find_if(defined.begin(), defined.end(),
+                                      [&p](const benchmark::ExternalPlanner& d) { return d.name == p; });
+      if (found != defined.end())
+        external.push_back(*found);
+      else
+        internal.push_back(p);
+    }
   }
-  return planners;
+  if (exec) external.push_back(*exec);
+  std::string rest;
+  for (const auto& p : internal) rest += (rest.empty() ? "" : ",") + p;
+  return rest;
 }
 
 std::vector<std::string> own_command_line() {
@@ -196,15 +191,34 @@ int report(const benchmark::ProtocolOutcome& outcome, bool plots) {
 int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
   const benchmark::SessionOptions session = session_options(o);
   if (!o.resume.empty()) return report(benchmark::resume_protocol(o.resume, session), !o.no_plots);
+  if (!o.reproduce.empty()) {
+    // The folder's exact configuration (tasks, variants, repeats, seeds, timeout, shard) into a
+    // new folder; its scenes must still be the ones it ran.
+    const fs::path manifest_file = fs::path(o.reproduce) / "manifest.json";
+    const benchmark::Manifest recorded = benchmark::Manifest::load(manifest_file);
+    recorded.check_scene_hashes(manifest_file);
+    const benchmark::ProtocolConfig& config = recorded.protocol();
+    const fs::path dir = o.out.empty() ? benchmark::default_run_dir(benchmark::ProtocolParameters{}.out_root, config.shard)
+                                       : fs::path(o.out);
+    std::cerr << fmt::format("segman_bench: reproducing {} ({} runs) -> {}\n", o.reproduce,
+                             config.run_list().size(), dir.string());
+    return report(benchmark::start_protocol(config, dir, session), !o.no_plots);
+  }
 
   benchmark::ProtocolConfig config;
   config.shard = o.shard.empty() ? benchmark::Shard{} : benchmark::Shard::parse(o.shard);
-  config.planners = select_planners(planning.planner, o.planners_file, config.external_planners);
+  {
+    PlanningOptions internal = planning;
+    internal.planner = split_external_planners(planning.planner, o.planners_file, config.external_planners);
+    if (!internal.planner.empty() || !internal.variants_file.empty())
+      config.variants = planning_variants(internal);
+    if (config.variants.empty() && config.external_planners.empty())
+      throw InputError("--planner", "", "no planner given");
+  }
   config.tasks = select_tasks(o);
   config.repeats = o.repeats;
   config.base_seed = planning.seed;
   config.timeout_s = planning.timeout_s;
-  config.plan_shortening = !planning.no_shortening;
   config.clearance_m = planning.clearance_m;
   const benchmark::ProtocolParameters defaults;
   const fs::path dir = o.out.empty() ? benchmark::default_run_dir(defaults.out_root, config.shard)
@@ -212,10 +226,10 @@ int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
   std::cerr << fmt::format(
       "segman_bench: {} runs ({} tasks x {} planners x {} repeats{}), seeds {}..{}, timeout {} s, "
       "{}{} jobs -> {}\n",
-      config.run_list().size(), config.tasks.size(), config.planners.size(), config.repeats,
+      config.run_list().size(), config.tasks.size(), config.variants.size(), config.repeats,
       config.shard.whole() ? "" : ", shard " + config.shard.to_string(), config.base_seed,
       benchmark::seed_for_repeat(config.base_seed, config.repeats - 1), config.timeout_s,
-      config.plan_shortening ? "" : "plans not shortened, ", session.jobs, dir.string());
+      planning.no_shortening ? "plans not shortened, " : "", session.jobs, dir.string());
   return report(benchmark::start_protocol(config, dir, session), !o.no_plots);
 }
 
@@ -244,6 +258,9 @@ void add_protocol_options(CLI::App& app, Action& action,
   CLI::Option* resume = app.add_option_function<std::string>(
       "--resume", [o, select](const std::string& v) { o->resume = v; select(); },
       "continue the interrupted protocol of this run folder (its manifest.json sets the runs)");
+  CLI::Option* reproduce = app.add_option_function<std::string>(
+      "--reproduce", [o, select](const std::string& v) { o->reproduce = v; select(); },
+      "rerun the exact configuration of this run folder (its manifest.json) into a new --out");
   CLI::Option* repeats = app.add_option("--repeats", o->repeats, "runs per task and planner")
                              ->check(CLI::PositiveNumber)
                              ->capture_default_str();
@@ -260,8 +277,8 @@ void add_protocol_options(CLI::App& app, Action& action,
       "--planners", o->planners_file,
       "a JSON file of external planners (name, command, description, working_dir, environment; "
       "docs/external-planners.md) whose names --planner then accepts");
-  for (CLI::Option* opt : {all, suite, tasks, filter, resume, repeats, jobs, out, shard, no_plots,
-                           planners_file}) {
+  for (CLI::Option* opt : {all, suite, tasks, filter, resume, reproduce, repeats, jobs, out, shard,
+                           no_plots, planners_file}) {
     opt->group(group);
     opt->excludes("--scene");
   }
@@ -272,7 +289,14 @@ void add_protocol_options(CLI::App& app, Action& action,
   // A resumed protocol is the one recorded in its manifest: nothing may redefine it.
   resume->excludes(repeats, out, shard, planners_file);
   resume->excludes(planning->seed_option, planning->timeout_option, planning->planner_option,
-                   planning->no_shortening_option, planning->clearance_option);
+                   planning->no_shortening_option, planning->set_option, planning->params_option,
+                   planning->variants_option, planning->clearance_option);
+  // Likewise a reproduced one.
+  reproduce->excludes(all, suite, tasks, filter, resume);
+  reproduce->excludes(repeats, shard);
+  reproduce->excludes(planning->seed_option, planning->timeout_option, planning->planner_option,
+                      planning->no_shortening_option, planning->set_option,
+                      planning->params_option, planning->variants_option, planning->clearance_option);
 }
 
 void add_table_command(CLI::App& app, Action& action) {

@@ -36,18 +36,21 @@ struct RunnerOptions {
   double timeout_s = ProtocolParameters{}.timeout_s;
   double kill_grace_s = ProtocolParameters{}.kill_grace_s;
   double progress_refresh_s = ProtocolParameters{}.progress_refresh_s;
-  bool plan_shortening = true;  ///< false: each run gets --no-shortening
   /// The external planners by name: their runs execute their command (external_command)
   /// instead of the single-run command.
   std::map<std::string, ExternalPlanner> external_planners;
-  /// Each run's --clearance, and the margin of the path bound the runner measures, metres.
+  /// The margin of the path bound the runner measures, metres (the runs get theirs through
+  /// their parameters, shortening.clearance_m).
   double clearance_m = PlanShorteningParameters{}.clearance_m;
+  /// Per planner (variant) name: the arguments that select it in a run (variant_arguments:
+  /// --planner NAME=BASE and its --set overrides); a planner not listed gets --planner NAME.
+  std::map<std::string, std::vector<std::string>> planner_arguments;
 };
 
 /// The command line of one run: the single-run command of segman_bench, plus the files through
 /// which the runner collects its result:
-///   <exe> --scene <scene file> --planner P --seed S --timeout T --plan-out F --result-json R
-///         --clearance M [--no-shortening]
+///   <exe> --scene <scene file> --planner P [--set K=V ...] --seed S --timeout T --plan-out F
+///         --result-json R
 std::vector<std::string> run_command(const RunnerOptions& options, const RunSpec& run,
                                      const TaskInfo& task, const RunFiles& files);
 

@@ -35,6 +35,8 @@
 
 namespace segman {
 
+class ParameterVisitor;
+
 /// A convex polygon (vertices counter-clockwise, no two equal in a row) and its bounding box.
 struct ConvexPolygon {
   std::vector<Vec2> vertices;
@@ -103,6 +105,8 @@ struct ShortestPathParameters {
     return ShortestPathParameters{0.0, 5e-4, InsideEndpoint::Leave, 0.0, true};
   }
 };
+/// The field table (parameter_table/parameter_table.hpp).
+void visit_parameters(ShortestPathParameters& p, ParameterVisitor& v);
 
 /// A path among polygons.
 struct PolygonPath {
