@@ -108,7 +108,9 @@ std::string split_external_planners(const std::string& text, const std::string& 
     names_text = text.substr(0, exec_at);
   }
   const auto registered = PlannerRegistry::instance().names();
-  for (const auto& p : defined)
+  std::vector<benchmark::ExternalPlanner> checked = defined;
+  if (exec) checked.push_back(*exec);
+  for (const auto& p : checked)
     if (std::find(registered.begin(), registered.end(), p.name) != registered.end())
       throw InputError("--planner", "", "external planner " + quote(p.name) + " has the name of a built-in planner");
   std::vector<std::string> internal;
@@ -214,6 +216,8 @@ int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
       config.variants = planning_variants(internal);
     if (config.variants.empty() && config.external_planners.empty())
       throw InputError("--planner", "", "no planner given");
+    std::vector<std::string> names = config.planner_names();
+    reject_duplicates(names, "--planner");
   }
   config.tasks = select_tasks(o);
   config.repeats = o.repeats;
@@ -226,7 +230,7 @@ int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
   std::cerr << fmt::format(
       "segman_bench: {} runs ({} tasks x {} planners x {} repeats{}), seeds {}..{}, timeout {} s, "
       "{}{} jobs -> {}\n",
-      config.run_list().size(), config.tasks.size(), config.variants.size(), config.repeats,
+      config.run_list().size(), config.tasks.size(), config.planner_names().size(), config.repeats,
       config.shard.whole() ? "" : ", shard " + config.shard.to_string(), config.base_seed,
       benchmark::seed_for_repeat(config.base_seed, config.repeats - 1), config.timeout_s,
       planning.no_shortening ? "plans not shortened, " : "", session.jobs, dir.string());

@@ -94,13 +94,18 @@ TEST_CASE("json schema: every scene the reader accepts is valid, structural faul
     CHECK(verdicts.at(f) == "ok " + f);
   }
   // What the reader alone refuses: rules a schema cannot state (uniqueness across lists, references
-  // to bodies, geometry against the arena, a corner radius against its box's extents).
+  // to bodies, geometry against the arena, a corner radius against its box's extents, a polygon's
+  // geometry).
   const std::set<std::string> beyond_schema{
       "agent-outside-arena", "body-outside-arena", "corner-radius-too-large", "duplicate-agent-name",
       "duplicate-body-and-wall-name", "duplicate-part-name", "duplicate-wall-name", "goal-object-listed-twice",
       "goal-outside-arena", "goal-without-object", "inverted-arena", "obstacle-is-goal-object",
       "obstacle-is-second-goal-object", "two-objects-one-goal", "unknown-goal-object", "unknown-obstacle",
-      "wall-outside-arena"};
+      "wall-outside-arena",
+      // format 4: a polygon's order, convexity, distinct vertices and area, and a turned
+      // shape's exact extents against the arena
+      "polygon-clockwise", "polygon-nonconvex", "polygon-repeated-vertex", "polygon-self-intersecting",
+      "polygon-zero-area", "turned-goal-outside-arena", "turned-wall-outside-arena"};
   int refused_by_schema = 0;
   for (const auto& f : refused) {
     INFO(f);
