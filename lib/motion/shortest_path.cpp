@@ -224,16 +224,7 @@ std::optional<ConvexPolygon> rounded_polygon(const Vec2& center, const Vec2& cor
         polygon.vertices.push_back(p);
     }
   }
-  while (polygon.vertices.size() > 1 &&
-         (polygon.vertices.front() - polygon.vertices.back()).norm() <= kOnSide)
-    polygon.vertices.pop_back();
-  if (polygon.vertices.size() < 3) return std::nullopt;
-  polygon.lower = polygon.upper = polygon.vertices.front();
-  for (const Vec2& v : polygon.vertices) {
-    polygon.lower = polygon.lower.cwiseMin(v);
-    polygon.upper = polygon.upper.cwiseMax(v);
-  }
-  return polygon;
+  return closed(std::move(polygon));
 }
 
 }  // namespace
