@@ -44,7 +44,7 @@ class AugmentedLagrangian {
 
   /// Starts lambda and kappa from a previous run of the same program (see Multipliers). The
   /// penalty starts afresh: the last run may have raised it up to 10^4-fold, and carrying that
-  /// over gave worse plans (docs/design.md, "Measurements").
+  /// over gave worse plans (measured: docs/CHANGELOG.md).
   void warm_start(const KOrderProgram::Multipliers& previous) {
     if (previous.equality.size() == lambda_.size()) lambda_ = previous.equality;
     for (std::size_t j = 0; j < kappa_.size(); ++j) {

@@ -50,7 +50,7 @@ struct KomoParameters {
   };
   /// The augmented Lagrangian is the default (project): 4-40x faster per pick-and-place than
   /// SLSQP on the micro-benchmark, and on the 15 tasks (seeds 1-10) as many solved runs with no
-  /// more PnPs on the mean (docs/design.md, "Measurements").
+  /// more PnPs on the mean (measured: docs/CHANGELOG.md).
   Solver solver = Solver::AugmentedLagrangian;
 
   // ---- SLSQP (see k_order_program.hpp for why) and the tolerances both solvers meet. ----

@@ -35,11 +35,8 @@ struct SegmanParameters {
   /// ... but a short pick-and-place gets fewer (HybridManipulation::slices_for): one step per
   /// slice_step metres of the longer of its reach and carry, at least min_slices. This
   /// implementation's choice, made with SLSQP (whose dense QP grows with the cube of the
-  /// variables); the dense check adds checkpoints where a coarse step cuts a corner. 3 cm (was
-  /// 1 cm): the long steps Algorithm 1 tries first at the finest level are the expensive
-  /// failures; run interleaved seed by seed (seeds 1-10), Maze Hard's median fell from 1.74 s to
-  /// 0.87-0.93 s, Wall's from 1.32 s to 0.79-0.96 s, with every task still 10/10 and mean PnPs
-  /// within 0.2.
+  /// variables); the dense check adds checkpoints where a coarse step cuts a corner. 3 cm: the long steps Algorithm 1 tries first at the finest level are the expensive
+  /// failures, and fewer slices halve them at the same solve rate (measured: docs/CHANGELOG.md).
   double slice_step = 0.03;
   int min_slices = 10;
   /// Outer iterations of Phase I: a new pick plan and object path each (*ref* 20).
@@ -47,9 +44,8 @@ struct SegmanParameters {
   /// Once an outer iteration of a Phase I run has got down to the finest granularity level, the
   /// later ones (a new pick plan, new object paths) start there: the coarser levels failed from
   /// where the object is now, or a few centimetres back along the same path. This
-  /// implementation's choice; the reference starts every iteration at level 0. On Maze Hard
-  /// (seeds 1-30) it took the median planning time from 1.52 s to 1.02 s, the mean PnP from 18.6
-  /// to 18.9; on seeds 1-10 no other task runs a second outer iteration.
+  /// implementation's choice; the reference starts every iteration at level 0. It speeds up
+  /// Maze Hard, the one task that runs several outer iterations (measured: docs/CHANGELOG.md).
   bool resume_at_finest_level = true;
   /// If positive, a Phase I run stops (fails, and SeGMan starts again: max_restarts) once this
   /// many outer iterations in a row have ended with the goal object within stall_diameters agent

@@ -66,10 +66,9 @@ struct Phase2Parameters {
   double stuck_room_diameters = 1.0;
   /// Test every new child for termination as soon as it is made (the paper: the search ends
   /// "when a node is found" with the path), rather than only once it wins a selection, as *ref*
-  /// does. Off (*ref*): a clearing child may wait expansions behind its parent's re-selections
-  /// (rooms-016, seed 1: 4.7 s, 1.9 s with the test), but the eager tests cost a pick plan per
-  /// child on type 0 and change the random draws after them: Four Blocks, seeds 1-10, median
-  /// 1.21 s -> 2.33 s (35 termination tests instead of 3 on seed 4).
+  /// does. Off (*ref*): a clearing child may wait expansions behind its parent's re-selections,
+  /// but the eager tests cost a pick plan per child on type 0 and change the random draws after
+  /// them, which made Four Blocks slower on the whole (measured: docs/CHANGELOG.md).
   bool check_new_children = false;
   /// Children kept per expanded object, best scores first (*ref* generate_subnode sample_count=3).
   int children_kept = 3;
