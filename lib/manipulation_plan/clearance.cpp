@@ -59,9 +59,8 @@ double bounds_gap(const Vec2& lo, const Vec2& hi, const RoundedBox& box) {
 /// The signed distance of `p` to a convex shape in its general form (core polygon in the world
 /// frame, grown by its skin): outside, the distance to the nearest core edge; inside, minus the
 /// distance to the nearest edge's line.
-double convex_signed_distance(const Vec2& p, const RoundedBox& shape) {
-  const std::vector<Vec2> core = core_vertices(shape);
-  if (core.size() == 1) return (p - core[0]).norm() - shape.corner_radius;
+double convex_signed_distance(const Vec2& p, const std::vector<Vec2>& core, double skin) {
+  if (core.size() == 1) return (p - core[0]).norm() - skin;
   bool inside = core.size() >= 3;
   double outside = std::numeric_limits<double>::infinity(), depth = inside ? -std::numeric_limits<double>::infinity() : 0.0;
   for (std::size_t i = 0; i < core.size(); ++i) {
@@ -75,7 +74,7 @@ double convex_signed_distance(const Vec2& p, const RoundedBox& shape) {
       depth = std::max(depth, -side);
     }
   }
-  return (inside ? depth : outside) - shape.corner_radius;
+  return (inside ? depth : outside) - skin;
 }
 
 }  // namespace
@@ -102,7 +101,7 @@ RoundedBox configuration_obstacle(const RoundedBox& fixed, const RoundedBox& mov
 
 
 double signed_distance(const Vec2& p, const RoundedBox& box) {
-  if (!is_axis_aligned(box)) return convex_signed_distance(p, box);
+  if (!is_axis_aligned(box)) return convex_signed_distance(p, core_vertices(box), box.corner_radius);
   const Vec2 core_half = (box.size / 2).array() - box.corner_radius;
   const Vec2 q = (p - box.center).cwiseAbs() - core_half;
   return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0) - box.corner_radius;
@@ -112,7 +111,8 @@ double segment_clearance(const Vec2& a, const Vec2& b, const RoundedBox& box) {
   if (!is_axis_aligned(box)) {
     // A convex shape's signed distance is convex along the segment: golden-section search to
     // well below a micrometre over segments of the arena's size.
-    const auto at = [&](double t) { return signed_distance(a + t * (b - a), box); };
+    const std::vector<Vec2> core = core_vertices(box);  // once, not at every probe
+    const auto at = [&](double t) { return convex_signed_distance(a + t * (b - a), core, box.corner_radius); };
     const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
     double lo = 0.0, hi = 1.0, x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
     double f1 = at(x1), f2 = at(x2);
