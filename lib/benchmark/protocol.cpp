@@ -131,7 +131,10 @@ ProtocolOutcome run_session(const fs::path& run_dir, Manifest& manifest,
   for (const auto& planner : config.external_planners)
     runner_options.external_planners.emplace(planner.name, planner);
   runner_options.clearance_m = config.clearance_m;
-  for (const auto& v : config.variants) runner_options.planner_arguments[v.name] = variant_arguments(v);
+  for (const auto& v : config.variants) {
+    runner_options.planner_arguments[v.name] = variant_arguments(v);
+    runner_options.clearance_by_planner[v.name] = configure_planner(v).shortening.clearance_m;
+  }
   ProtocolRunner runner(runner_options, std::move(tasks));
 
   ProtocolOutcome outcome;

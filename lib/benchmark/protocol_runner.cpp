@@ -83,6 +83,11 @@ std::vector<std::string> run_command(const RunnerOptions& options, const RunSpec
   return command;
 }
 
+double ProtocolRunner::clearance_of(const std::string& planner) const {
+  const auto found = options_.clearance_by_planner.find(planner);
+  return found != options_.clearance_by_planner.end() ? found->second : options_.clearance_m;
+}
+
 ProtocolRunner::ProtocolRunner(RunnerOptions options, std::map<std::string, TaskInfo> tasks)
     : options_(std::move(options)), tasks_(std::move(tasks)) {
   if (options_.jobs < 1) throw std::invalid_argument("ProtocolRunner: jobs must be >= 1");
@@ -145,7 +150,7 @@ RunnerSummary ProtocolRunner::run(const std::vector<RunSpec>& pending, RunsCsvWr
         const EndedRun ended{*exit, it->cut_off, Seconds(Clock::now() - it->start).count(),
                              options_.timeout_s, it->external};
         const RunRecord record =
-            judge_run(it->run, tasks_.at(it->run.task), it->files, ended, options_.clearance_m);
+            judge_run(it->run, tasks_.at(it->run.task), it->files, ended, clearance_of(it->run.planner));
         sink.write(record);
         ++summary.recorded;
         progress.run_finished(record);

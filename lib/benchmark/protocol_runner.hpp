@@ -39,9 +39,10 @@ struct RunnerOptions {
   /// The external planners by name: their runs execute their command (external_command)
   /// instead of the single-run command.
   std::map<std::string, ExternalPlanner> external_planners;
-  /// The margin of the path bound the runner measures, metres (the runs get theirs through
-  /// their parameters, shortening.clearance_m).
+  /// The margin of the path bound the runner measures, metres: per planner (variant) name its
+  /// own shortening.clearance_m (the margin its runs keep), else this one (external planners).
   double clearance_m = PlanShorteningParameters{}.clearance_m;
+  std::map<std::string, double> clearance_by_planner;
   /// Per planner (variant) name: the arguments that select it in a run (variant_arguments:
   /// --planner NAME=BASE and its --set overrides); a planner not listed gets --planner NAME.
   std::map<std::string, std::vector<std::string>> planner_arguments;
@@ -69,6 +70,7 @@ class ProtocolRunner {
                     ProgressReporter& progress);
 
  private:
+  double clearance_of(const std::string& planner) const;  ///< the margin of its path bound
   RunnerOptions options_;
   std::map<std::string, TaskInfo> tasks_;
 };
