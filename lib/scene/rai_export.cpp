@@ -6,14 +6,26 @@
 #include <cctype>
 #include <cmath>
 #include <charconv>
+#include <set>
 #include <sstream>
 
 namespace segman {
 namespace {
 
+/// Discs are written as spheres: rai computes a sphere's distances exactly (a point and a radius),
+/// while it meshes a cylinder with 16 sides, up to 3.8 mm inside a 0.2 m disc (3.5 mm for the
+/// reference's ssCylinder), so that a plan made in rai would touch by penetrating. Centred on the
+/// shapes' mid-height, a sphere's distance to the upright boxes, spheres and flat polygons is the
+/// planar one. The floor is then no contact shape (a sphere reaches below its top); it only
+/// bounds the arena.
 /// Heights of the exported shapes (metres): rai is 3D, the scene is not; any value reads back.
+/// Those of the published SeGMan's rai scenes: the floor's top at z = 0.1 and every shape 0.2 tall
+/// standing on it, centred at z = 0.2, the height at which its code places the subgoals a carried
+/// object must reach (a 3D position constraint: at another height no carry is feasible).
 constexpr double kHeight = 0.2;
 constexpr double kFloorThickness = 0.1;
+constexpr double kFloorTop = 0.1;
+constexpr double kCentre = kFloorTop + kHeight / 2;
 
 /// The shortest text that reads back as the same double (std::to_chars).
 std::string num(double x) {
@@ -27,26 +39,34 @@ class RaiWriter {
   RaiWriter(const Scene& scene, const std::string& file) : scene_(scene), file_(file) {}
 
   std::string text() {
+    for (const NamedBox& w : scene_.walls) names_.insert(w.name);
+    names_.insert(scene_.agent.name);
+    for (const Body& b : scene_.bodies)
+      for (const NamedBox& part : b.parts) names_.insert(part.name);
+    for (const Body& b : scene_.bodies) names_.insert(b.name);
+    for (const ObjectGoal& g : scene_.object_goals()) names_.insert(g.goal.name);
     os_ << "# " << scene_.task << " (" << scene_.paper_name << ", " << scene_.category
         << "), written by segman_bench export-rai\n";
     os_ << "world {}\n";
     const Vec2 c = 0.5 * (scene_.arena_min + scene_.arena_max), s = scene_.arena_max - scene_.arena_min;
-    os_ << "floor (world) { shape:ssBox, Q:[" << num(c.x()) << " " << num(c.y()) << " " << num(-kFloorThickness / 2)
-        << "], size:[" << num(s.x()) << " " << num(s.y()) << " " << num(kFloorThickness) << " 0], contact:1 }\n";
+    os_ << "floor (world) { shape:ssBox, Q:[" << num(c.x()) << " " << num(c.y()) << " " << num(kFloorTop - kFloorThickness / 2)
+        << "], size:[" << num(s.x()) << " " << num(s.y()) << " " << num(kFloorThickness) << " 0], contact:0 }\n";
     for (std::size_t i = 0; i < scene_.walls.size(); ++i) {
       const NamedBox& w = scene_.walls[i];
-      frame(w.name, "walls[" + std::to_string(i) + "].name", "world", w.box, kHeight / 2, "");
+      frame(w.name, "walls[" + std::to_string(i) + "].name", "world", w.box, kCentre, "");
     }
     const Agent& a = scene_.agent;
-    os_ << name(a.name, "agent.name") << " (world) { shape:cylinder, Q:[" << num(a.position.x()) << " "
-        << num(a.position.y()) << " " << num(kHeight / 2) << "], size:[" << num(kHeight) << " " << num(a.radius)
-        << "], joint:transXY, contact:1, logical:{gripper} }\n";
+    joint_frame(name(a.name, "agent.name"), "agent.name");
+    os_ << a.name << " (" << a.name << "Joint) { shape:sphere, Q:[" << num(a.position.x()) << " "
+        << num(a.position.y()) << " 0], size:[" << num(a.radius) << "], joint:transXY, limits:[" << num(scene_.arena_min.x()) << " " << num(scene_.arena_max.x()) << " "
+        << num(scene_.arena_min.y()) << " " << num(scene_.arena_max.y())
+        << "], sampleUniform:1, contact:1, logical:{gripper} }\n";
     const std::vector<ObjectGoal> goals = scene_.object_goals();
     for (std::size_t b = 0; b < scene_.bodies.size(); ++b) body(b, goals);
     for (std::size_t k = 0; k < goals.size(); ++k) {
       const Goal& g = goals[k].goal;
       const std::string field = k == 0 ? "goal.name" : "goal_objects[" + std::to_string(k) + "].goal.name";
-      os_ << name(g.name, field) << " (world) { shape:box, Q:" << pose(g.center, 0.0, g.angle) << ", size:["
+      os_ << name(g.name, field) << " (world) { shape:box, Q:" << pose(g.center, kFloorTop, g.angle) << ", size:["
           << num(g.size.x()) << " " << num(g.size.y()) << " 0.01], contact:0, logical:{goal} }\n";
     }
     if (goals.size() > 1) check_pairing(goals);
@@ -60,6 +80,18 @@ class RaiWriter {
       if (std::isspace(static_cast<unsigned char>(ch)) || std::string("(){}[],:\"'<>").find(ch) != std::string::npos)
         throw InputError(file_, field, "name " + quote(n) + " cannot be a rai frame name (blank, bracket or quote)");
     return n;
+  }
+
+  /// `<n>Joint`, the fixed frame under world that holds a jointed frame's height: rai keeps only
+  /// the x, y of a transXY joint's own pose (its z would drop to 0, into the floor), and the rai
+  /// scenes of the published SeGMan put the agent and every body under such a frame, which its
+  /// code looks up by that name.
+  void joint_frame(const std::string& n, const std::string& field) {
+    const std::string joint = n + "Joint";
+    if (names_.count(joint))
+      throw InputError(file_, field, "rai names the joint frame of " + quote(n) + " " + quote(joint) +
+                                         ", which is the name of another of the scene's frames");
+    os_ << joint << " (world) { Q:[0 0 " << num(kCentre) << "] }\n";
   }
 
   static std::string pose(const Vec2& p, double z, double angle) {
@@ -77,8 +109,7 @@ class RaiWriter {
             << num(s.size.y()) << " " << num(kHeight) << " " << num(s.corner_radius) << "]";
         break;
       case ShapeKind::Disc:
-        os_ << "shape:cylinder, Q:" << pose(s.center, z, s.angle) << ", size:[" << num(kHeight) << " "
-            << num(s.corner_radius) << "]";
+        os_ << "shape:sphere, Q:" << pose(s.center, z, s.angle) << ", size:[" << num(s.corner_radius) << "]";
         break;
       case ShapeKind::Polygon:
         os_ << "shape:ssCvx, Q:" << pose(s.center, z, s.angle) << ", core:[";
@@ -100,19 +131,21 @@ class RaiWriter {
       if (o == body.name) marker = ", logical:{movable_o}";
     const Vec2& p = body.position;
     std::size_t first_child = 0;
+    joint_frame(name(body.name, path + ".name"), path + ".name");
+    const std::string joint = body.name + "Joint";
     if (body.parts.front().name == body.name) {
       // The root carries the first part: its pose is the body's plus the part's offset, so the
       // part offset rides in a frame of its own when it is not zero.
       const RoundedBox& part = body.parts.front().box;
       if (part.center == Vec2::Zero()) {
-        frame(body.name, path + ".name", "world", [&] { RoundedBox s = part; s.center = p; return s; }(),
-              kHeight / 2, ", joint:rigid" + marker);
+        frame(body.name, path + ".name", joint, [&] { RoundedBox s = part; s.center = p; return s; }(), 0.0,
+              ", joint:rigid" + marker);
         first_child = 1;
       }
     }
     if (first_child == 0)
-      os_ << name(body.name, path + ".name") << " (world) { Q:[" << num(p.x()) << " " << num(p.y()) << " "
-          << num(kHeight / 2) << "], joint:rigid" << marker << " }\n";
+      os_ << body.name << " (" << joint << ") { Q:[" << num(p.x()) << " " << num(p.y()) << " 0], joint:rigid"
+          << marker << " }\n";
     for (std::size_t k = first_child; k < body.parts.size(); ++k) {
       const NamedBox& part = body.parts[k];
       if (part.name == body.name)
@@ -144,6 +177,7 @@ class RaiWriter {
 
   const Scene& scene_;
   const std::string& file_;
+  std::set<std::string> names_;  ///< every frame name of the scene
   std::ostringstream os_;
 };
 
