@@ -41,6 +41,7 @@ struct ProtocolOptions {
   std::string suite;  ///< a generated suite's folder; empty: the 15 tasks
   std::string tasks, filter, out, shard, resume, reproduce;
   std::string planners_file;  ///< --planners: external planners' definitions
+  std::string scene_format;   ///< --scene-format: the scene file the exec: planner gets
   int repeats = benchmark::ProtocolParameters{}.repeats;
   int jobs = 0;  ///< 0: the number of cores
   bool no_plots = false;
@@ -94,8 +95,10 @@ std::vector<benchmark::ProtocolConfig::Task> select_tasks(const ProtocolOptions&
 /// The external planners of --planner (names of --planners, and one `exec:NAME=COMMAND`, which
 /// runs to the end of the text: its command may hold commas) go to `external`; what is left of
 /// the text (built-in planners and variants, or `all`) is returned for planning_variants. With
-/// `all`, every planner of --planners is taken too.
+/// `all`, every planner of --planners is taken too. `scene_format` (--scene-format, empty when
+/// not given) is the exec: planner's.
 std::string split_external_planners(const std::string& text, const std::string& planners_file,
+                                    const std::string& scene_format,
                                     std::vector<benchmark::ExternalPlanner>& external) {
   std::vector<benchmark::ExternalPlanner> defined;
   if (!planners_file.empty()) defined = benchmark::load_planners_file(planners_file);
@@ -106,6 +109,13 @@ std::string split_external_planners(const std::string& text, const std::string& 
     const auto start = exec_at == 0 ? 0 : exec_at + 1;
     exec = benchmark::parse_exec_planner(text.substr(start));
     names_text = text.substr(0, exec_at);
+  }
+  if (!scene_format.empty()) {
+    if (!exec)
+      throw InputError("--scene-format", "",
+                       "applies to the exec:NAME=COMMAND planner of --planner, and there is none "
+                       "(a planners file sets each planner's scene_format)");
+    exec->scene_format = benchmark::parse_scene_format(scene_format, "--scene-format", "");
   }
   const auto registered = PlannerRegistry::instance().names();
   std::vector<benchmark::ExternalPlanner> checked = defined;
@@ -211,7 +221,8 @@ int run_protocol(const ProtocolOptions& o, const PlanningOptions& planning) {
   config.shard = o.shard.empty() ? benchmark::Shard{} : benchmark::Shard::parse(o.shard);
   {
     PlanningOptions internal = planning;
-    internal.planner = split_external_planners(planning.planner, o.planners_file, config.external_planners);
+    internal.planner = split_external_planners(planning.planner, o.planners_file, o.scene_format,
+                                               config.external_planners);
     if (!internal.planner.empty() || !internal.variants_file.empty())
       config.variants = planning_variants(internal);
     if (config.variants.empty() && config.external_planners.empty())
@@ -281,8 +292,12 @@ void add_protocol_options(CLI::App& app, Action& action,
       "--planners", o->planners_file,
       "a JSON file of external planners (name, command, description, working_dir, environment; "
       "docs/external-planners.md) whose names --planner then accepts");
+  CLI::Option* scene_format = app.add_option(
+      "--scene-format", o->scene_format,
+      "json or rai: the scene file the exec:NAME=COMMAND planner gets (rai: a .g file written by "
+      "export-rai, the JSON where the scene cannot be exported; default json)");
   for (CLI::Option* opt : {all, suite, tasks, filter, resume, reproduce, repeats, jobs, out, shard,
-                           no_plots, planners_file}) {
+                           no_plots, planners_file, scene_format}) {
     opt->group(group);
     opt->excludes("--scene");
   }
@@ -291,13 +306,13 @@ void add_protocol_options(CLI::App& app, Action& action,
   filter->excludes(resume);
   suite->excludes(resume);
   // A resumed protocol is the one recorded in its manifest: nothing may redefine it.
-  resume->excludes(repeats, out, shard, planners_file);
+  resume->excludes(repeats, out, shard, planners_file, scene_format);
   resume->excludes(planning->seed_option, planning->timeout_option, planning->planner_option,
                    planning->no_shortening_option, planning->set_option, planning->params_option,
                    planning->variants_option, planning->clearance_option);
   // Likewise a reproduced one.
   reproduce->excludes(all, suite, tasks, filter, resume);
-  reproduce->excludes(repeats, shard);
+  reproduce->excludes(repeats, shard, scene_format);
   reproduce->excludes(planning->seed_option, planning->timeout_option, planning->planner_option,
                       planning->no_shortening_option, planning->set_option,
                       planning->params_option, planning->variants_option, planning->clearance_option);

@@ -43,6 +43,14 @@ void check_planner_name(const std::string& name, const std::string& where, const
   if (name == "all") throw bad("is reserved (--planner all)");
 }
 
+std::string to_string(SceneFormat format) { return format == SceneFormat::Rai ? "rai" : "json"; }
+
+SceneFormat parse_scene_format(const std::string& text, const std::string& where, const std::string& field) {
+  if (text == "json") return SceneFormat::Json;
+  if (text == "rai") return SceneFormat::Rai;
+  throw InputError(where, field, quote(text) + " is not a scene format (json or rai)");
+}
+
 nlohmann::ordered_json ExternalPlanner::to_json() const {
   nlohmann::ordered_json env = nlohmann::ordered_json::object();
   for (const auto& [key, value] : environment) env[key] = value;
@@ -50,14 +58,15 @@ nlohmann::ordered_json ExternalPlanner::to_json() const {
           {"command", command},
           {"description", description},
           {"working_dir", working_dir.string()},
-          {"environment", env}};
+          {"environment", env},
+          {"scene_format", to_string(scene_format)}};
 }
 
 ExternalPlanner ExternalPlanner::from_json(const nlohmann::json& json, const std::string& file,
                                            const std::string& field) {
   if (!json.is_object()) throw InputError(file, field, "not an object");
   static const std::set<std::string> known{"name", "command", "description", "working_dir",
-                                           "environment"};
+                                           "environment", "scene_format"};
   for (const auto& item : json.items())
     if (!known.count(item.key())) throw InputError(file, field + "." + item.key(), "unknown key");
   ExternalPlanner p;
@@ -67,6 +76,9 @@ ExternalPlanner ExternalPlanner::from_json(const nlohmann::json& json, const std
   if (p.command.find_first_not_of(" \t") == std::string::npos)
     throw InputError(file, field + ".command", "empty");
   p.description = string_field(json, "description", false, file, field);
+  if (json.contains("scene_format"))
+    p.scene_format = parse_scene_format(string_field(json, "scene_format", true, file, field), file,
+                                        field + ".scene_format");
   p.working_dir = string_field(json, "working_dir", false, file, field);
   if (json.contains("environment")) {
     const auto& env = json["environment"];

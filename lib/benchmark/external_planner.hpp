@@ -5,9 +5,12 @@
 // description, a working folder and extra environment variables. Given on the command line as
 // `--planner exec:NAME=COMMAND` or in a planners file (`--planners FILE.json`):
 //   {"planners": [{"name": "lattice", "command": "python3 lattice.py",
-//                  "description": "...", "working_dir": ".", "environment": {"K": "V"}}]}
+//                  "description": "...", "working_dir": ".", "environment": {"K": "V"},
+//                  "scene_format": "json"}]}
 // (only `name` and `command` are required; a relative working_dir is relative to the file's
-// folder, and the file's folder is the default).
+// folder, and the file's folder is the default). scene_format "rai" hands the planner the scene
+// as a rai .g file written by export-rai (scene/rai_export.hpp) where the scene can be written so,
+// else its JSON file.
 //
 // Per run the runner executes, in the working folder, with the runner's environment plus the
 // planner's,
@@ -39,12 +42,24 @@ struct ExternalPlannerParameters {
   const char* shell = "/bin/sh";
 };
 
+/// The scene file an external planner is given.
+enum class SceneFormat {
+  Json,  ///< the task's scene file (formats.md, "Scenes")
+  Rai,   ///< a rai .g file written by export-rai; the JSON file where the scene cannot be exported
+};
+
+/// "json" / "rai".
+std::string to_string(SceneFormat format);
+/// "json" or "rai"; InputError(where, field, ...) otherwise.
+SceneFormat parse_scene_format(const std::string& text, const std::string& where, const std::string& field);
+
 struct ExternalPlanner {
   std::string name;
   std::string command;
   std::string description;
   std::filesystem::path working_dir;               ///< absolute
   std::map<std::string, std::string> environment;  ///< added to the runner's environment
+  SceneFormat scene_format = SceneFormat::Json;
 
   /// As recorded in manifest.json (and read back by a resume).
   nlohmann::ordered_json to_json() const;

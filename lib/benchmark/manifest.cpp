@@ -65,7 +65,7 @@ std::pair<std::string, std::string> portable_path(const std::filesystem::path& f
   return {from_run.generic_string(), kRunFolder};
 }
 
-/// Where a recorded scene file is now (portable_path's inverse; a format 1 absolute path as is).
+/// Where a recorded scene file (or working folder) is now (portable_path's inverse; a format 1 absolute path as is).
 std::filesystem::path resolve_recorded(const std::string& recorded, const std::string& root,
                                        const std::filesystem::path& run_dir) {
   namespace fs = std::filesystem;
@@ -213,7 +213,15 @@ Manifest::Manifest(const ProtocolConfig& protocol, const Session& session,
            {"runs", protocol.run_list().size()}};
   if (!protocol.external_planners.empty()) {
     auto& external = json_["external_planners"] = nlohmann::ordered_json::array();
-    for (const auto& planner : protocol.external_planners) external.push_back(planner.to_json());
+    for (const auto& planner : protocol.external_planners) {
+      // The working folder as the scene files: relative to the checkout or to the run folder, so
+      // that a committed manifest names no machine's absolute path.
+      nlohmann::ordered_json entry = planner.to_json();
+      const auto [path, root] = portable_path(planner.working_dir, run_dir);
+      entry["working_dir"] = path;
+      entry["working_dir_root"] = root;
+      external.push_back(std::move(entry));
+    }
   }
   json_.update(session_json(session));
   json_["build"] = {{"compiler", SEGMAN_COMPILER},
@@ -281,9 +289,16 @@ Manifest Manifest::from_json(nlohmann::ordered_json json, const std::filesystem:
     p.timeout_s = m.json_.at("timeout_s").get<double>();
     p.shard = Shard::parse(m.json_.at("shard").get<std::string>());
     if (m.json_.contains("external_planners"))
-      for (std::size_t i = 0; i < m.json_["external_planners"].size(); ++i)
-        p.external_planners.push_back(ExternalPlanner::from_json(
-            m.json_["external_planners"][i], path.string(), "external_planners[" + std::to_string(i) + "]"));
+      for (std::size_t i = 0; i < m.json_["external_planners"].size(); ++i) {
+        nlohmann::json entry = m.json_["external_planners"][i];
+        // Absent in manifests that recorded the working folder as an absolute path.
+        const std::string root = entry.value("working_dir_root", std::string(kCheckout));
+        entry.erase("working_dir_root");
+        ExternalPlanner planner =
+            ExternalPlanner::from_json(entry, path.string(), "external_planners[" + std::to_string(i) + "]");
+        planner.working_dir = resolve_recorded(planner.working_dir.string(), root, run_dir);
+        p.external_planners.push_back(std::move(planner));
+      }
     p.clearance_m = m.json_.value("clearance_m", 0.0);
     if (!m.json_.contains("resumes")) m.json_["resumes"] = nlohmann::ordered_json::array();
   } catch (const nlohmann::ordered_json::exception& e) {

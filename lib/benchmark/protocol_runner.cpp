@@ -1,5 +1,8 @@
 #include "benchmark/protocol_runner.hpp"
 
+#include "scene/input_error.hpp"
+#include "scene/rai_export.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -94,6 +97,20 @@ ProtocolRunner::ProtocolRunner(RunnerOptions options, std::map<std::string, Task
   if (!(options_.timeout_s > 0.0)) throw std::invalid_argument("ProtocolRunner: timeout <= 0");
 }
 
+std::filesystem::path ProtocolRunner::scene_for(const ExternalPlanner& planner, const TaskInfo& task) {
+  if (planner.scene_format != SceneFormat::Rai) return task.scene_file;
+  const auto cached = rai_scenes_.find(task.task);
+  if (cached != rai_scenes_.end()) return cached->second;
+  std::filesystem::path file = options_.run_dir / "rai" / (task.task + ".g");
+  try {
+    std::filesystem::create_directories(file.parent_path());
+    export_rai(task.scene, file, task.scene_file.string());
+  } catch (const InputError&) {
+    file = task.scene_file;  // not writable as rai (rai_export.hpp): the planner gets the JSON
+  }
+  return rai_scenes_[task.task] = file;
+}
+
 RunnerSummary ProtocolRunner::run(const std::vector<RunSpec>& pending, RunsCsvWriter& sink,
                                   ProgressReporter& progress) {
   RunnerSummary summary;
@@ -119,7 +136,7 @@ RunnerSummary ProtocolRunner::run(const std::vector<RunSpec>& pending, RunsCsvWr
       for (const auto& [key, value] : external->second.environment) extras.environment.push_back(key + "=" + value);
       extras.max_file_bytes = ExternalPlannerParameters{}.max_file_bytes;
     }
-    const auto argv = is_external ? external_command(external->second, task.scene_file, run.seed,
+    const auto argv = is_external ? external_command(external->second, scene_for(external->second, task), run.seed,
                                                      options_.timeout_s, files.plan)
                                   : run_command(options_, run, task, files);
     const auto start = Clock::now();

@@ -71,8 +71,13 @@ class ProtocolRunner {
 
  private:
   double clearance_of(const std::string& planner) const;  ///< the margin of its path bound
+  /// The scene file an external planner gets for `task`: its JSON file, or for scene_format rai
+  /// the rai file export-rai writes once per task into the run folder's rai/ (the JSON file
+  /// where the scene cannot be written as rai).
+  std::filesystem::path scene_for(const ExternalPlanner& planner, const TaskInfo& task);
   RunnerOptions options_;
   std::map<std::string, TaskInfo> tasks_;
+  std::map<std::string, std::filesystem::path> rai_scenes_;  ///< by task: scene_for's cache
 };
 
 }  // namespace segman::benchmark

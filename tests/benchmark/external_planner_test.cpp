@@ -26,6 +26,12 @@ std::map<std::string, RunRecord> rows_by_planner(const fs::path& run_dir) {
   return rows;
 }
 
+std::map<std::string, RunRecord> rows_by_task(const fs::path& run_dir) {
+  std::map<std::string, RunRecord> rows;
+  for (auto& r : read_runs_csv(run_dir / "runs.csv").records) rows[r.run.task] = r;
+  return rows;
+}
+
 /// Whether process `pid` is gone (or a zombie: it runs no more).
 bool process_gone(pid_t pid) {
   std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
@@ -84,7 +90,62 @@ TEST_CASE("external planner: a claimed plan is validated like a built-in planner
   CHECK(manifest["external_planners"][0]["name"] == "replay");
   CHECK(manifest["external_planners"][0]["command"] ==
         kData + "replay.sh tests/data/hostile/plan-for-corner.json");
-  CHECK(manifest["external_planners"][0]["working_dir"] == fs::current_path().string());
+  // The working folder (the checkout, where the test runs) relative to the checkout: a committed
+  // manifest names no machine's absolute path.
+  CHECK(manifest["external_planners"][0]["working_dir"] == ".");
+  CHECK(manifest["external_planners"][0]["working_dir_root"] == "checkout");
+  CHECK(manifest["external_planners"][0]["scene_format"] == "json");
+}
+
+TEST_CASE("external planner: --scene-format rai gives it the rai file export-rai writes", "[benchmark][external][rai]") {
+  TempDir tmp;
+  const fs::path out = tmp / "run";
+  // The script gives up, naming the scene file it got and that file's first line. Corner can be
+  // written as rai; the multi-object scene's goal objects do not pair with their goals by number
+  // as rai files pair them (rai_export.hpp), so its planner gets the JSON.
+  const std::string unpaired = "scenes/multi-object/grid-000.json";
+  const BenchResult r = run_bench({"--tasks", "corner," + unpaired, "--planner",
+                                   "exec:which=" + kData + "which-scene.sh", "--scene-format", "rai",
+                                   "--repeats", "1", "--timeout", "30", "--jobs", "1", "--no-plots",
+                                   "--out", out.string()},
+                                  tmp.path());
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  auto rows = rows_by_task(out);
+  REQUIRE(rows.size() == 2);
+  CHECK(rows["corner"].status == RunStatus::Failed);
+  CHECK(rows["corner"].reason == "corner.g: # corner (Corner, no-obstacle), written by segman_bench export-rai");
+  CHECK(fs::is_regular_file(out / "rai" / "corner.g"));
+  std::string task;
+  for (const auto& [name, row] : rows)
+    if (name != "corner") task = name;
+  INFO(task);
+  CHECK(rows[task].status == RunStatus::Failed);
+  CHECK(rows[task].reason == "grid-000.json: {");
+  const auto manifest = nlohmann::json::parse(read_text(out / "manifest.json"));
+  CHECK(manifest["external_planners"][0]["scene_format"] == "rai");
+
+  // The same from a planners file; a format it does not know is a one-line error.
+  write_json(tmp / "planners.json",
+             {{"planners", {{{"name", "which"}, {"command", (fs::current_path() / kData / "which-scene.sh").string()},
+                             {"scene_format", "rai"}}}}});
+  const BenchResult f = run_bench({"--tasks", "wall", "--planners", (tmp / "planners.json").string(), "--planner",
+                                   "which", "--repeats", "1", "--jobs", "1", "--no-plots", "--out",
+                                   (tmp / "run2").string()},
+                                  tmp.path());
+  INFO(f.err);
+  REQUIRE(f.exit_code == 0);
+  const auto row = read_runs_csv(tmp / "run2" / "runs.csv").records;
+  REQUIRE(row.size() == 1);
+  CHECK(row[0].reason == "wall.g: # wall (Wall, no-obstacle), written by segman_bench export-rai");
+  write_json(tmp / "bad.json", {{"planners", {{{"name", "x"}, {"command", "true"}, {"scene_format", "urdf"}}}}});
+  const BenchResult bad = run_bench({"--tasks", "corner", "--planners", (tmp / "bad.json").string(), "--planner", "x"},
+                                    tmp.path());
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("planners[0].scene_format: 'urdf' is not a scene format (json or rai)"));
+  const BenchResult alone = run_bench({"--tasks", "corner", "--planner", "segman", "--scene-format", "rai"}, tmp.path());
+  CHECK(alone.exit_code == 2);
+  CHECK_THAT(alone.err, Catch::Contains("--scene-format: applies to the exec:NAME=COMMAND planner"));
 }
 
 TEST_CASE("external planner: hostile planners each get a status and a one-line reason", "[benchmark][external]") {
