@@ -3,6 +3,7 @@
 #include "scene/input_error.hpp"
 #include "scene/input_file.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <charconv>
@@ -12,12 +13,12 @@
 namespace segman {
 namespace {
 
-/// Discs are written as spheres: rai computes a sphere's distances exactly (a point and a radius),
-/// while it meshes a cylinder with 16 sides, up to 3.8 mm inside a 0.2 m disc (3.5 mm for the
-/// reference's ssCylinder), so that a plan made in rai would touch by penetrating. Centred on the
-/// shapes' mid-height, a sphere's distance to the upright boxes, spheres and flat polygons is the
-/// planar one. The floor is then no contact shape (a sphere reaches below its top); it only
-/// bounds the arena.
+/// The agent is an ssCylinder rounded by 2 cm, as in the published scenes. rai meshes cylinders with
+/// 16 sides: its agent lies up to 3.5 mm inside the disc (a plain cylinder up to 3.8 mm), so a plan
+/// made in rai can penetrate by that much in the scene's exact geometry (docs/external-planners.md).
+/// A sphere would be exact, but the reference's optimizer then gets stuck on walls it passes with
+/// its own agent model (its first pick failed on Wall and Wall Easy).
+constexpr double kAgentRounding = 0.02;
 /// Heights of the exported shapes (metres): rai is 3D, the scene is not; any value reads back.
 /// Those of the published SeGMan's rai scenes: the floor's top at z = 0.1 and every shape 0.2 tall
 /// standing on it, centred at z = 0.2, the height at which its code places the subgoals a carried
@@ -50,15 +51,16 @@ class RaiWriter {
     os_ << "world {}\n";
     const Vec2 c = 0.5 * (scene_.arena_min + scene_.arena_max), s = scene_.arena_max - scene_.arena_min;
     os_ << "floor (world) { shape:ssBox, Q:[" << num(c.x()) << " " << num(c.y()) << " " << num(kFloorTop - kFloorThickness / 2)
-        << "], size:[" << num(s.x()) << " " << num(s.y()) << " " << num(kFloorThickness) << " 0], contact:0 }\n";
+        << "], size:[" << num(s.x()) << " " << num(s.y()) << " " << num(kFloorThickness) << " 0], contact:1 }\n";
     for (std::size_t i = 0; i < scene_.walls.size(); ++i) {
       const NamedBox& w = scene_.walls[i];
       frame(w.name, "walls[" + std::to_string(i) + "].name", "world", w.box, kCentre, "");
     }
     const Agent& a = scene_.agent;
     joint_frame(name(a.name, "agent.name"), "agent.name");
-    os_ << a.name << " (" << a.name << "Joint) { shape:sphere, Q:[" << num(a.position.x()) << " "
-        << num(a.position.y()) << " 0], size:[" << num(a.radius) << "], joint:transXY, limits:[" << num(scene_.arena_min.x()) << " " << num(scene_.arena_max.x()) << " "
+    os_ << a.name << " (" << a.name << "Joint) { shape:ssCylinder, Q:[" << num(a.position.x()) << " "
+        << num(a.position.y()) << " 0], size:[" << num(kHeight) << " " << num(a.radius) << " " << num(std::min(kAgentRounding, a.radius / 2))
+        << "], joint:transXY, limits:[" << num(scene_.arena_min.x()) << " " << num(scene_.arena_max.x()) << " "
         << num(scene_.arena_min.y()) << " " << num(scene_.arena_max.y())
         << "], sampleUniform:1, contact:1, logical:{gripper} }\n";
     const std::vector<ObjectGoal> goals = scene_.object_goals();
@@ -109,7 +111,8 @@ class RaiWriter {
             << num(s.size.y()) << " " << num(kHeight) << " " << num(s.corner_radius) << "]";
         break;
       case ShapeKind::Disc:
-        os_ << "shape:sphere, Q:" << pose(s.center, z, s.angle) << ", size:[" << num(s.corner_radius) << "]";
+        os_ << "shape:cylinder, Q:" << pose(s.center, z, s.angle) << ", size:[" << num(kHeight) << " "
+            << num(s.corner_radius) << "]";
         break;
       case ShapeKind::Polygon:
         os_ << "shape:ssCvx, Q:" << pose(s.center, z, s.angle) << ", core:[";

@@ -1,16 +1,15 @@
 // Writes a Scene as a rai `.g` file that import_rai (rai_import.hpp) reads back to the same scene
 // (`segman_bench export-rai`), so that rai-based tools can run the project's scenes.
 //
-// The file: a `world` root; `floor` (an ssBox whose extents are the arena, not a contact shape);
-// every wall as a contact shape under `world`; the agent as a sphere with joint transXY marked
-// `gripper`, its
+// The file: a `world` root; `floor` (an ssBox whose extents are the arena); every wall as a
+// contact shape under `world`; the agent as an ssCylinder with joint transXY marked `gripper`, its
 // limits the arena and sampled uniformly within them (rai's path finder needs limits); each
 // body as a frame with `joint: rigid` carrying its first part (when that part bears the body's
 // name) and the other parts as child frames; the agent and each body under a fixed frame
 // `<name>Joint` that holds its height (rai keeps only x, y of a transXY joint's own pose; the rai
 // scenes of the published SeGMan, which its code reads, are laid out so); the goal as a non-contact box marked `goal`. The goal
 // object is marked `movable_go`, the movable obstacles `movable_o`. Shapes: a box is an ssBox
-// [sx sy h r], a disc a sphere [r] (rai meshes cylinders; its sphere distances are exact), a polygon an ssCvx whose `core` lists its vertices (z = 0)
+// [sx sy h r], a disc a cylinder [h r], a polygon an ssCvx whose `core` lists its vertices (z = 0)
 // and `size` [r] its skin; a turn is the quaternion of the pose [x y z qw 0 0 qz]. Numbers are
 // written as the shortest text that reads back as the same double: positions come back exactly,
 // angles within ~1e-15 rad.

@@ -23,7 +23,7 @@ enum class RaiShape { kNone, kBox, kDisc, kPolygon, kUnsupported };
 RaiShape shape_kind(const std::string& shape) {
   if (shape.empty() || shape == "camera" || shape == "marker") return RaiShape::kNone;
   if (shape == "ssBox" || shape == "box") return RaiShape::kBox;
-  if (shape == "ssCylinder" || shape == "cylinder" || shape == "sphere") return RaiShape::kDisc;
+  if (shape == "ssCylinder" || shape == "cylinder") return RaiShape::kDisc;
   if (shape == "ssCvx") return RaiShape::kPolygon;
   return RaiShape::kUnsupported;
 }
@@ -183,7 +183,7 @@ class SceneBuilder {
     if (!f.contact) return false;
     const RaiShape kind = shape_kind(f.shape);
     if (kind == RaiShape::kUnsupported)
-      fail(index, "shape " + quote(f.shape) + " is not supported (ssBox, box, ssCylinder, cylinder, sphere, ssCvx)");
+      fail(index, "shape " + quote(f.shape) + " is not supported (ssBox, box, ssCylinder, cylinder, ssCvx)");
     return kind != RaiShape::kNone;
   }
 
@@ -266,10 +266,6 @@ class SceneBuilder {
   }
 
   double disc_radius(int index) const {
-    if (tree_.frames()[index].shape == "sphere") {
-      need_size(index, 1, "[radius]");
-      return tree_.frames()[index].size[0];
-    }
     need_size(index, 2, "[height radius ...]");
     return tree_.frames()[index].size[1];
   }
@@ -298,7 +294,7 @@ class SceneBuilder {
   void read_agent(Scene& scene) const {
     const Frame& f = tree_.frames()[agent_];
     if (shape_kind(f.shape) != RaiShape::kDisc)
-      fail(agent_, "the agent must be an ssCylinder, cylinder or sphere, has shape " + quote(f.shape));
+      fail(agent_, "the agent must be an ssCylinder or cylinder, has shape " + quote(f.shape));
     planar_angle(agent_, tree_.world_pose(agent_).linear());
     scene.agent.name = f.name;
     scene.agent.position = world_xy(agent_);

@@ -3,8 +3,8 @@
 // Syntax: rai_graph.hpp; frames and poses: rai_frames.hpp. The mapping to the 2D task:
 //
 //   arena       the box of the frame `floor` (centre +- size/2)
-//   agent       the frame named `agent`: an ssCylinder (size [height radius corner]), cylinder
-//               (size [height radius]) or sphere (size [radius]); its world x, y and radius
+//   agent       the frame named `agent`: an ssCylinder (size [height radius corner]) or cylinder
+//               (size [height radius]); its world x, y and radius
 //   bodies      every frame with `joint: rigid` (other than the agent), in file order, with its
 //               contact shapes and those of its descendants that have no joint of their own as
 //               parts (Lock's obj1 with obj1_s1, obj1_s2); part centres relative to the body frame
@@ -21,7 +21,7 @@
 // `goal` frame of the same trailing number (obj1 with goal1, ...), make a multi-object scene whose
 // first goal object is the first such frame in the file.
 // Shapes: ssBox size [sx sy sz r] -> extents sx, sy and corner radius r; box [sx sy sz] -> r = 0;
-// a cylinder or sphere used as a wall or body part becomes a disc (shape "disc", scene format 4). Heights (z) are ignored. Frames without a shape, camera and
+// a cylinder used as a wall or body part becomes a disc (shape "disc", scene format 4). Heights (z) are ignored. Frames without a shape, camera and
 // marker frames, and non-contact shapes (goal_visible, goalLarge, ...) are not geometry.
 //
 // Rotations: a shape may have any rotation about z however the file writes it (Q or X, a
