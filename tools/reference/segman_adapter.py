@@ -118,10 +118,10 @@ def main():
                         help="the reference's source folder (default: $SEGMAN_REFERENCE_SRC)")
     parser.add_argument("--record", type=Path,
                         help="also write the trajectory (for fs_to_plan.py --trajectory); with "
-                             "SEGMAN_REFERENCE_RECORD=1, next to the plan as PLAN.trajectory.json")
+                             "SEGMAN_REFERENCE_RECORD=1, next to the plan as PLAN.reference-fs.json")
     args = parser.parse_args()
     if args.record is None and os.environ.get("SEGMAN_REFERENCE_RECORD") == "1":
-        args.record = args.plan_out.with_suffix(".trajectory.json")
+        args.record = args.plan_out.with_suffix(".reference-fs.json")
 
     src = Path(args.reference_src) if args.reference_src else None
     if src is None or not (src / "src" / "SeGMan.py").is_file():
