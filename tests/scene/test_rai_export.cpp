@@ -109,3 +109,19 @@ TEST_CASE("names rai cannot hold are refused naming the field", "[rai][export]")
   REQUIRE_THROWS_WITH(scene_to_rai(s, "out.g"), Catch::Contains("out.g: walls[1].name: ") &&
                                                     Catch::Contains("cannot be a rai frame name"));
 }
+
+TEST_CASE("a frame named as another's joint frame is refused naming the field", "[rai][export]") {
+  // The agent and each body sit under a frame <name>Joint (rai_export.hpp): a wall of that name
+  // would be read back as that frame.
+  Scene s = load_scene(test::test_data("scene/minimal.json"));
+  REQUIRE(!s.bodies.empty());
+  s.walls[1].name = s.bodies[0].name + "Joint";
+  REQUIRE_THROWS_WITH(scene_to_rai(s, "out.g"), Catch::Contains("out.g: bodies[0].name: ") &&
+                                                    Catch::Contains("which is the name of another of the scene's frames"));
+  // The joint frames themselves: the agent and the bodies under them, at the published scenes'
+  // height (the floor's top at z = 0.1, shapes centred at 0.2).
+  const std::string text = scene_to_rai(load_scene(test::test_data("scene/minimal.json")), "out.g");
+  CHECK_THAT(text, Catch::Contains(s.agent.name + "Joint (world) { Q:[0 0 0.2] }"));
+  CHECK_THAT(text, Catch::Contains(s.agent.name + " (" + s.agent.name + "Joint) { shape:ssCylinder"));
+  CHECK_THAT(text, Catch::Contains(s.bodies[0].name + " (" + s.bodies[0].name + "Joint) {"));
+}
