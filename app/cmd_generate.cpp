@@ -39,7 +39,7 @@ Range<T> parse_range(const std::string& text, const std::string& flag) {
 }
 
 struct GenerateOptions {
-  std::string family = "grid", out, movables, wall_density, rooms, clutter, prefix, goals;
+  std::string family = "grid", out, movables, wall_density, rooms, clutter, prefix, goals, rotate;
   int count = 10;
   std::uint64_t seed = 1;
   int cells = 0, goal_distance = 0, attempts = 0, solver_budget = 0, min_manipulations = -1;
@@ -52,6 +52,7 @@ generator::GenerationParameters parameters(const GenerateOptions& o) {
                                    : o.family == "bays"    ? generator::Family::Bays
                                    : o.family == "maze"    ? generator::Family::Maze
                                    : o.family == "pockets" ? generator::Family::Pockets
+                                   : o.family == "clutter" ? generator::Family::Clutter
                                                            : generator::Family::Grid;
   generator::GenerationParameters p = generator::default_parameters(family);
   p.count = o.count;
@@ -70,7 +71,15 @@ generator::GenerationParameters parameters(const GenerateOptions& o) {
   if (!o.rooms.empty()) p.rooms.rooms_per_side = parse_range<int>(o.rooms, "--rooms");
   if (!o.clutter.empty()) {
     const auto clutter = parse_range<double>(o.clutter, "--clutter");
-    (family == generator::Family::Pockets ? p.pockets.centre_clutter : p.rooms.clutter) = clutter;
+    (family == generator::Family::Pockets   ? p.pockets.centre_clutter
+     : family == generator::Family::Clutter ? p.clutter.density
+                                            : p.rooms.clutter) = clutter;
+  }
+  if (!o.rotate.empty()) {
+    char* end = nullptr;
+    p.rotate_degrees = std::strtod(o.rotate.c_str(), &end);
+    if (end != o.rotate.c_str() + o.rotate.size() || o.rotate.empty())
+      throw InputError("--rotate", "", fmt::format("'{}' is not a number of degrees", o.rotate.substr(0, 40)));
   }
   if (o.min_manipulations >= 0) p.min_manipulations = o.min_manipulations;
   if (o.goal_distance) p.min_goal_distance = o.goal_distance;
@@ -123,8 +132,11 @@ void add_generate_command(CLI::App& app, Action& action) {
                   "on 25 x 25 cells); the tight families, certified as a whole puzzle with goals "
                   "leaning to dead ends: bays (a two-cell hall with one-cell dead-end bays), maze "
                   "(one-cell corridors with a few loops and halls), pockets (goals stacked in "
-                  "dead-end pockets, deepest first)")
-      ->check(CLI::IsMember({"grid", "rooms", "large", "bays", "maze", "pockets"}))
+                  "dead-end pockets, deepest first); clutter (continuous, not on a lattice: turned "
+                  "barriers with narrow gates, the movables in the gates, turned boxes, discs and "
+                  "polygons strewn off a witness plan the validator accepts, written to "
+                  "OUT/witnesses/)")
+      ->check(CLI::IsMember({"grid", "rooms", "large", "bays", "maze", "pockets", "clutter"}))
       ->capture_default_str();
   sub->add_option("--count", o->count, "scenes to make")->capture_default_str();
   sub->add_option("--seed", o->seed, "suite seed: the same seed and knobs make the same scenes")
@@ -133,7 +145,7 @@ void add_generate_command(CLI::App& app, Action& action) {
   sub->add_option("--prefix", o->prefix, "scene names <prefix>-<index> (default: the family)");
   sub->add_option("--movables", o->movables,
                   "boxes that must be moved, N or MIN-MAX spread evenly over the scenes "
-                  "(default 0-6; rooms, bays, maze, pockets 0-4)");
+                  "(default 0-6; rooms, bays, maze, pockets 0-4; clutter at most 9)");
   sub->add_option("--wall-density", o->wall_density,
                   fmt::format("grid, large, bays: share of wall cells, N or MIN-MAX drawn per scene "
                               "(default {}-{}; bays {}-{})", grid.grid.wall_density.min, grid.grid.wall_density.max,
@@ -141,9 +153,15 @@ void add_generate_command(CLI::App& app, Action& action) {
   sub->add_option("--rooms", o->rooms, fmt::format("rooms: rooms per side, N or MIN-MAX (default {}-{})",
                                                    grid.rooms.rooms_per_side.min, grid.rooms.rooms_per_side.max));
   sub->add_option("--clutter", o->clutter, fmt::format("rooms, pockets: share of wall cells inside rooms "
-                                                       "or the centre (default {}-{}; pockets {}-{})",
+                                                       "or the centre (default {}-{}; pockets {}-{}); "
+                                                       "clutter: share of the interior covered by free "
+                                                       "clutter, drawn per scene (default {}-{})",
                                                        grid.rooms.clutter.min, grid.rooms.clutter.max,
-                                                       grid.pockets.centre_clutter.min, grid.pockets.centre_clutter.max));
+                                                       grid.pockets.centre_clutter.min, grid.pockets.centre_clutter.max,
+                                                       grid.clutter.density.min, grid.clutter.density.max));
+  sub->add_option("--rotate", o->rotate,
+                  "degrees: turn every scene (and a clutter scene's witness) counter-clockwise about "
+                  "the arena's centre, as `transform --rotate` does (default 0)");
   sub->add_option("--cells", o->cells, "cells per side (default 13; large 25)");
   sub->add_option("--cell-size", o->cell_size, fmt::format("cell side, m (default {})", grid.lattice.cell_size));
   sub->add_option("--agent-radius", o->agent_radius,

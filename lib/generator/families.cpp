@@ -1,5 +1,10 @@
 #include "generator/families.hpp"
 
+#include "generator/clutter.hpp"
+#include "generator/draw.hpp"
+#include "manipulation_plan/validator.hpp"
+#include "scene/scene_transform.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -21,6 +26,7 @@ const char* family_name(Family family) {
     case Family::Bays: return "bays";
     case Family::Maze: return "maze";
     case Family::Pockets: return "pockets";
+    case Family::Clutter: return "clutter";
   }
   return "?";
 }
@@ -49,37 +55,16 @@ GenerationParameters default_parameters(Family family) {
       p.solver_budget = 60000;
       p.min_goal_distance = 3;
       break;
+    case Family::Clutter:
+      // Most clutter candidates are refused within a millisecond (barriers too close, no room to
+      // park a movable); scenes with 6 movables needed up to ~80 000 (this project's measurement).
+      p.attempts = 100000;
+      break;
   }
   return p;
 }
 
 namespace {
-
-/// Random numbers from the raw 64-bit stream only, so that a suite is the same whatever the
-/// standard library's distributions do.
-class Draw {
- public:
-  explicit Draw(std::uint64_t seed) : engine_(seed) {}
-  double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double between(double lo, double hi) { return lo + (hi - lo) * unit(); }
-  int below(int n) { return static_cast<int>(engine_() % static_cast<std::uint64_t>(n)); }
-  int between(int lo, int hi) { return lo + below(hi - lo + 1); }
-  template <class T>
-  void shuffle(std::vector<T>& v) {
-    for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[static_cast<std::size_t>(below(static_cast<int>(i)))]);
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
-
-/// SplitMix64: decorrelates the per-scene seeds of one suite seed.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 struct Layout {
   CellMap map;
@@ -370,19 +355,6 @@ std::vector<Cell> largest_component(const CellMap& map) {
   return best;
 }
 
-/// Why candidates were refused, counted, for the message when a scene cannot be made.
-struct Refusals {
-  std::map<std::string, int> counts;
-  void add(const std::string& why) { ++counts[why]; }
-  std::string most_common() const {
-    std::string best;
-    int n = 0;
-    for (const auto& [why, k] : counts)
-      if (k > n) best = why, n = k;
-    return best.empty() ? "no candidate" : fmt::format("{} ({} of the candidates)", best, n);
-  }
-};
-
 /// Boxes for `puzzle`: `k` distinct cells the relaxed solution passes through (never the agent's,
 /// the object's or the goal's cell). Doorways and the route's last cell before the goal first
 /// (the rooms family's blockers), the rest at random.
@@ -470,25 +442,32 @@ std::optional<std::vector<CellPuzzle::ObjectGoalCells>> place_goal_objects(
   return kept;
 }
 
-/// The scene of a certified puzzle with its name, category, source and generator record.
-GeneratedScene make_scene(const GenerationParameters& p, int index, const Layout& layout,
-                          const CellPuzzle& puzzle, const CellSolution& relaxed,
-                          const CellSolution& certified, int attempt) {
-  const int k = static_cast<int>(puzzle.boxes.size());
-  GeneratedScene made{scene_from_puzzle(puzzle, p.lattice), puzzle, certified, attempt};
-  Scene& scene = made.scene;
+/// A generated scene's name, category, source and the common part of its generator record.
+void label_scene(const GenerationParameters& p, int index, Scene& scene) {
   const std::string prefix = p.name_prefix.empty() ? family_name(p.family) : p.name_prefix;
   scene.task = fmt::format("{}-{:03d}", prefix, index);
   scene.paper_name = fmt::format("{}{} {:03d}", static_cast<char>(std::toupper(prefix[0])), prefix.substr(1), index);
-  scene.category = k > 0 ? "with-obstacle" : "no-obstacle";
+  scene.category = scene.movable_obstacles.empty() ? "no-obstacle" : "with-obstacle";
   scene.source = fmt::format("{} --family {} --seed {} (scene {})", kGeneratorProgram,
                              family_name(p.family), p.seed, index);
-  GeneratorRecord record;
+  GeneratorRecord& record = scene.generator ? *scene.generator : scene.generator.emplace();
   record.program = kGeneratorProgram;
   record.version = kGeneratorVersion;
   record.family = family_name(p.family);
   record.seed = p.seed;
   record.index = index;
+}
+
+/// The scene of a certified puzzle with its name, category, source and generator record.
+GeneratedScene make_scene(const GenerationParameters& p, int index, const Layout& layout,
+                          const CellPuzzle& puzzle, const CellSolution& relaxed,
+                          const CellSolution& certified, int attempt) {
+  const int k = static_cast<int>(puzzle.boxes.size());
+  GeneratedScene made{scene_from_puzzle(puzzle, p.lattice), puzzle, certified, attempt, std::nullopt};
+  Scene& scene = made.scene;
+  scene.generator = GeneratorRecord{};
+  label_scene(p, index, scene);
+  GeneratorRecord& record = *scene.generator;
   record.parameters = layout.parameters;
   record.parameters["cells"] = p.lattice.cells;
   record.parameters["cell_size"] = p.lattice.cell_size;
@@ -505,7 +484,6 @@ GeneratedScene make_scene(const GenerationParameters& p, int index, const Layout
   record.certificate["box_moves"] = certified.box_moves;
   record.certificate["states_expanded"] = certified.expanded;
   record.certificate["attempts"] = attempt;
-  scene.generator = std::move(record);
   return made;
 }
 
@@ -590,7 +568,7 @@ std::optional<CellSolution> certify_boxes(const GenerationParameters& p, int k, 
 /// the relaxed solution's cells, and the whole puzzle certified: solvable with every goal object
 /// and box movable together, unsolvable with the boxes as walls, at least p.min_manipulations.
 std::optional<GeneratedScene> generate_tight_scene(const GenerationParameters& p, int index, std::string* why) {
-  Draw draw(mix(mix(p.seed) ^ static_cast<std::uint64_t>(index)));
+  Draw draw = scene_draw(p.seed, index);
   const int k = movables_for(p, index);
   const int goal_count = goals_for(p, index);
   Refusals refusals;
@@ -731,10 +709,26 @@ int goals_for(const GenerationParameters& p, int index) {
   return p.goals.min + (index / span) % (p.goals.max - p.goals.min + 1);
 }
 
-std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int index,
-                                             std::string* why) {
-  if (tight_family(p.family)) return generate_tight_scene(p, index, why);
-  Draw draw(mix(mix(p.seed) ^ static_cast<std::uint64_t>(index)));
+namespace {
+
+/// A scene of the clutter family, named and labelled.
+std::optional<GeneratedScene> generate_clutter(const GenerationParameters& p, int index, std::string* why) {
+  std::optional<ClutterScene> made = generate_clutter_scene(p, index, why);
+  if (!made) return std::nullopt;
+  GeneratedScene out{std::move(made->scene), CellPuzzle{CellMap(1, 1), kNoCell, kNoCell, kNoCell, {}, {}}, {},
+                     made->attempts, std::nullopt};
+  label_scene(p, index, out.scene);
+  GeneratorRecord& record = *out.scene.generator;
+  record.parameters["min_goal_distance"] = p.clutter.min_goal_distance;
+  if (goals_for(p, index) > 1) record.parameters["goals"] = goals_for(p, index);
+  made->witness.task = out.scene.task;
+  made->witness.seed = p.seed;
+  out.witness = std::move(made->witness);
+  return out;
+}
+
+std::optional<GeneratedScene> generate_cell_scene(const GenerationParameters& p, int index, std::string* why) {
+  Draw draw = scene_draw(p.seed, index);
   const int k = movables_for(p, index);
   const int goal_count = goals_for(p, index);
   Refusals refusals;
@@ -787,6 +781,29 @@ std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int 
   }
   if (why) *why = refusals.most_common();
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int index, std::string* why) {
+  std::optional<GeneratedScene> made = p.family == Family::Clutter ? generate_clutter(p, index, why)
+                                       : tight_family(p.family)    ? generate_tight_scene(p, index, why)
+                                                                   : generate_cell_scene(p, index, why);
+  if (!made || p.rotate_degrees == 0.0) return made;
+  const PlaneTransform turn{p.rotate_degrees, false, Vec2::Zero()};
+  Scene turned = transform_scene(made->scene, turn);
+  turned.task = made->scene.task;
+  turned.source = made->scene.source + fmt::format(" --rotate {}", p.rotate_degrees);
+  turned.generator->parameters["rotate_degrees"] = p.rotate_degrees;
+  if (made->witness) {
+    made->witness = transform_plan(made->scene, *made->witness, turn);
+    if (!validate_plan(turned, *made->witness).valid) {
+      if (why) *why = "the turned witness does not validate";
+      return std::nullopt;
+    }
+  }
+  made->scene = std::move(turned);
+  return made;
 }
 
 Scene scene_from_puzzle(const CellPuzzle& puzzle, const LatticeParameters& lattice) {
@@ -877,6 +894,16 @@ void check_parameters(const GenerationParameters& p) {
   if (p.min_manipulations < 0 || p.min_manipulations > 1000) fail("--min-manipulations", "must be 0 to 1000");
   if (p.parking_placements < 1) fail("parking_placements", "must be at least 1");
   if (!(p.dead_end_goal_share >= 0.0 && p.dead_end_goal_share <= 1.0)) fail("dead_end_goal_share", "must be in [0, 1]");
+  if (!std::isfinite(p.rotate_degrees) || std::abs(p.rotate_degrees) > 360.0)
+    fail("--rotate", "must be a number of degrees within [-360, 360]");
+  if (p.family == Family::Clutter) {
+    const ClutterParameters& c = p.clutter;
+    if (!(c.density.min >= 0.0 && c.density.max <= 0.4 && c.density.max >= c.density.min))
+      fail("--clutter", "clutter: must be MIN-MAX within [0, 0.4] (share of the interior covered)");
+    if (p.movables.max > 9) fail("--movables", "clutter: at most 9 (3 in a row in each of 3 gates)");
+    if (p.goals.max > 2) fail("--goals", "clutter: 1 or 2 goal objects");
+    return;
+  }
   const double cells = static_cast<double>(l.cells) * l.cells;
   double free_share = 1.0;
   if (p.family == Family::Rooms) {

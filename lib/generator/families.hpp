@@ -12,6 +12,7 @@
 
 #include "generator/cell_puzzle.hpp"
 #include "generator/generator_parameters.hpp"
+#include "manipulation_plan/plan.hpp"
 #include "scene/scene.hpp"
 
 #include <optional>
@@ -21,13 +22,17 @@ namespace segman::generator {
 
 struct GeneratedScene {
   Scene scene;
-  CellPuzzle puzzle;
+  CellPuzzle puzzle;      ///< the lattice families' certificate (in lattice cells, never turned)
   CellSolution solution;  ///< with the boxes movable (the relaxed one when there are none)
   int attempts = 0;       ///< candidate scenes drawn until one was certified
+  /// The clutter family's certificate: a plan the validator accepts on `scene` (turned with it).
+  std::optional<Plan> witness;
 };
 
 /// Scene number `index` of the suite `p`; std::nullopt when `p.attempts` candidates all failed
-/// the certificate (`why` then says which check failed most often).
+/// the certificate (`why` then says which check failed most often). With p.rotate_degrees the
+/// scene (and its witness) is turned about the arena's centre by transform_scene, keeping its
+/// name; the turned witness is validated again.
 std::optional<GeneratedScene> generate_scene(const GenerationParameters& p, int index,
                                              std::string* why = nullptr);
 

@@ -68,7 +68,34 @@ struct PocketsParameters {
   Range<int> stacked{2, 3};               ///< goals stacked in one pocket (multi-object scenes)
 };
 
-enum class Family { Grid, Rooms, Large, Bays, Maze, Pockets };
+/// `clutter`: continuous, not cell-aligned scenes (docs/planar-geometry.md, "The clutter family"):
+/// turned barriers across the arena, each with one narrow gate; the movables sit in the gates the
+/// goal object's route crosses; turned boxes, discs and convex polygons strewn off a witness
+/// solution that the validator accepts. Every default is this project's choice: the agent and
+/// body sizes are the lattice families' (LatticeParameters), so that both kinds of suite ask for
+/// the same fit.
+struct ClutterParameters {
+  double interior = 3.9;  ///< side of the square interior inside the fence, metres: the 15 tasks'
+  Range<double> density{0.02, 0.14};  ///< share of the interior covered by free clutter (summed areas)
+  Range<int> barriers{1, 3};  ///< barriers drawn per scene, raised to what the movables need (3 per gate)
+  double barrier_spacing = 0.95;  ///< metres between two barriers everywhere inside the interior, at least
+  double barrier_tilt = 0.15;     ///< radians: a barrier's normal within this of the scene's main axis
+  Range<double> barrier_thickness{0.06, 0.14};  ///< metres
+  /// Gap between a gate's jambs and the witness's moving shapes (each side), metres: what the
+  /// narrowest passage leaves the agent and the carried body beyond the witness's own motion.
+  Range<double> gate_gap{0.002, 0.025};
+  Range<double> clutter_gap{0.004, 0.10};  ///< the same for each clutter item, metres
+  Range<double> body_size{0.14, 0.22};     ///< goal object's and movables' extents, metres
+  double min_goal_distance = 1.4;  ///< metres from the goal object to its goal, straight line
+  /// Agent-body signed distance at a witness grasp, metres: inside the validator's 1 mm touch.
+  double grasp_gap = 2e-4;
+  /// Cells of the criticality proof (a conservative grid over the goal object's translations), metres.
+  double proof_cell = 0.02;
+  int clutter_tries = 500;  ///< clutter items drawn per scene, at most
+  int witness_tries = 400;  ///< relocation spots tried per movable
+};
+
+enum class Family { Grid, Rooms, Large, Bays, Maze, Pockets, Clutter };
 
 /// Whether `family` is one of the tight families (bays, maze, pockets): their multi-object
 /// scenes are certified as a whole (every goal object and box movable, together) and their goals
@@ -86,6 +113,10 @@ struct GenerationParameters {
   BaysParameters bays;
   MazeParameters maze;
   PocketsParameters pockets;
+  ClutterParameters clutter;
+  /// Degrees: every scene turned by this about the arena's centre (transform_scene), its witness
+  /// with it; 0 leaves the scenes as drawn.
+  double rotate_degrees = 0.0;
   Range<int> movables{0, 6};      ///< boxes that must be moved, spread over the suite
   /// Goal objects per scene, each with its own goal, spread over the suite independently of the
   /// movables. 1: the single-object scenes (the draws and the scenes are exactly those of a

@@ -1,6 +1,7 @@
 #include "generator/suite.hpp"
 
 #include "generator/families.hpp"
+#include "manipulation_plan/plan_json.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_json.hpp"
 #include "scene/task_index.hpp"
@@ -12,6 +13,8 @@
 namespace segman::generator {
 
 namespace fs = std::filesystem;
+
+fs::path witness_file(const fs::path& dir, const std::string& task) { return dir / kWitnessFolder / (task + ".json"); }
 
 SuiteOutcome write_suite(const fs::path& dir, const GenerationParameters& p,
                          const std::function<void(int, const std::string&)>& progress) {
@@ -42,6 +45,10 @@ SuiteOutcome write_suite(const fs::path& dir, const GenerationParameters& p,
       break;
     }
     save_scene(made->scene, dir / (made->scene.task + ".json"));
+    if (made->witness) {
+      fs::create_directories(dir / kWitnessFolder);
+      save_plan(*made->witness, witness_file(dir, made->scene.task));
+    }
     index.tasks.push_back(made->scene.task);
     save_task_index(index, index_file);
     outcome.written.push_back(made->scene.task);

@@ -20,8 +20,15 @@ struct SuiteOutcome {
   bool complete() const { return failed_index < 0; }
 };
 
+/// The folder of a suite that holds the witness plans of its clutter scenes (the certificate:
+/// `segman_bench validate --scene DIR/T.json --plan DIR/witnesses/T.json`).
+inline constexpr const char* kWitnessFolder = "witnesses";
+/// Where the witness of scene `task` of the suite `dir` is written.
+std::filesystem::path witness_file(const std::filesystem::path& dir, const std::string& task);
+
 /// Generates and writes every scene of `p` into `dir` (created if missing). Before anything is
 /// written: InputError when a scene name would clash with one in the index or a file in `dir`.
+/// A scene with a witness (the clutter family) gets it written to witness_file(dir, task).
 /// The index is rewritten after each scene, so a stopped run keeps what it made. A scene that
 /// cannot be certified within its attempts stops the suite there (nothing weaker is written).
 /// `progress(index, task)` is called after each scene.

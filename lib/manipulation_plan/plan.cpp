@@ -9,6 +9,15 @@
 
 namespace segman {
 
+Plan transform_plan(const Scene& scene, const Plan& plan, const PlaneTransform& t) {
+  Plan out = plan;
+  for (Segment& segment : out.segments) {
+    segment.offset = transform_direction(scene, t, segment.offset);
+    for (Vec2& p : segment.agent_path) p = transform_point(scene, t, p);
+  }
+  return out;
+}
+
 int Plan::pnp_count() const {
   return static_cast<int>(std::count_if(segments.begin(), segments.end(), [](const Segment& s) {
     return s.kind == Segment::Kind::Transfer;

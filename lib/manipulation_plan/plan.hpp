@@ -7,6 +7,7 @@
 #pragma once
 
 #include "scene/scene.hpp"
+#include "scene/scene_transform.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -51,6 +52,10 @@ struct Plan {
 /// transfer at the transfer's last agent point plus its offset; a transfer of a body the scene
 /// does not have moves nothing (the validator rejects such a plan).
 std::vector<Configuration> configurations_along(const Scene& scene, const Plan& plan);
+
+/// `plan` for the scene transform_scene(scene, t) makes: every agent point moved and every offset
+/// turned (and mirrored) as the scene is.
+Plan transform_plan(const Scene& scene, const Plan& plan, const PlaneTransform& t);
 
 /// How far a plan moves things, metres: what anyone executing it pays besides its PnP count.
 struct PlanLengths {

@@ -94,6 +94,14 @@ class Motion {
 
 }  // namespace
 
+Vec2 transform_point(const Scene& scene, const PlaneTransform& t, const Vec2& p) {
+  return Motion(scene, t).point(p);
+}
+
+Vec2 transform_direction(const Scene& scene, const PlaneTransform& t, const Vec2& v) {
+  return Motion(scene, t).linear(v);
+}
+
 Scene transform_scene(const Scene& scene, const PlaneTransform& t) {
   const Motion motion(scene, t);
   Scene out = scene;

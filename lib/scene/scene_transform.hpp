@@ -21,4 +21,9 @@ struct PlaneTransform {
 /// saying what was done (e.g. "maze-easy-rot30"), `source` the transform.
 Scene transform_scene(const Scene& scene, const PlaneTransform& t);
 
+/// Where the point `p` of `scene` goes under `t`: the motion transform_scene applies to it.
+Vec2 transform_point(const Scene& scene, const PlaneTransform& t, const Vec2& p);
+/// Where a direction or an offset of `scene` goes under `t` (turned and mirrored, not moved).
+Vec2 transform_direction(const Scene& scene, const PlaneTransform& t, const Vec2& v);
+
 }  // namespace segman

@@ -35,6 +35,16 @@ TEST_CASE("protocol CLI: bad input is exit 2 with one line", "[benchmark]") {
   check_rejected({"--scene", "corner", "--planner", "diag-fail,diag-hang"}, "one planner");
 }
 
+TEST_CASE("generate CLI: bad knobs are exit 2 with one line", "[benchmark][generator]") {
+  check_rejected({"generate", "--family", "clutter", "--clutter", "0.1-0.9", "--out", "x"}, "--clutter");
+  check_rejected({"generate", "--family", "clutter", "--clutter", "dense", "--out", "x"}, "--clutter");
+  check_rejected({"generate", "--family", "clutter", "--movables", "0-12", "--out", "x"}, "--movables");
+  check_rejected({"generate", "--family", "clutter", "--goals", "3", "--out", "x"}, "--goals");
+  check_rejected({"generate", "--family", "grid", "--rotate", "ten", "--out", "x"}, "--rotate");
+  check_rejected({"generate", "--family", "grid", "--rotate", "nan", "--out", "x"}, "--rotate");
+  check_rejected({"generate", "--family", "grid", "--rotate", "720", "--out", "x"}, "--rotate");
+}
+
 TEST_CASE("protocol CLI: the default planner is SeGMan", "[benchmark]") {
   TempDir tmp;
   const BenchResult result = run_bench({"--scene", "corner"}, tmp.path());

@@ -80,6 +80,7 @@ TEST_CASE("every committed scene round trips through export-rai and import-rai",
   const std::filesystem::path root = SEGMAN_SCENES_DIR;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
     if (entry.path().extension() != ".json" || entry.path().filename() == "index.json") continue;
+    if (entry.path().parent_path().filename() == "witnesses") continue;  // a suite's witness plans
     const Scene s = load_scene(entry.path());
     if (!s.more_goals.empty()) {
       // Several goal objects pair with their goals only by trailing number in rai files.
