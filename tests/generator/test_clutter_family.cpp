@@ -148,7 +148,7 @@ TEST_CASE("clutter: two goal objects, the second carried back through the gates"
   }
 }
 
-TEST_CASE("--rotate turns every family's scene, and a clutter witness with it", "[generator][clutter]") {
+TEST_CASE("clutter: generate with --rotate turns every family's scene, and a clutter witness with it", "[generator][clutter]") {
   GenerationParameters p = clutter(1);
   const auto plain = generate_scene(p, 0);
   p.rotate_degrees = 30.0;
