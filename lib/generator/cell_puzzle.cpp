@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
-#include <unordered_set>
 
 namespace segman::generator {
 namespace {
@@ -19,35 +18,52 @@ constexpr std::uint8_t kFree = 0, kWall = 1, kBody = 2;
 
 int opposite(int d) { return (d + 2) % 4; }
 
+/// The search's lower bound on the pushes and pulls still needed.
+enum class Bound {
+  /// The goal objects' wall-only distances to their goals, summed.
+  WallDistance,
+  /// Each goal object's fewest moves alone (every other body removed), from its cell and the
+  /// side of it the agent is on, summed: a table per goal (push_distances).
+  PushDistance,
+};
+
 class Search {
  public:
   /// goals[i] is goal object i's goal (state cell 1 + i).
-  Search(const CellMap& map, std::vector<Cell> goals)
-      : map_(map), goals_(std::move(goals)), objects_(goals_.size()),
-        walls_(static_cast<std::size_t>(map.cell_count())), occ_(walls_.size()),
-        mark_(walls_.size(), 0), neighbours_(4 * walls_.size()) {
-    for (const Cell g : goals_) heuristics_.push_back(map.distances(g));
+  Search(const CellMap& map, std::vector<Cell> goals, Bound bound)
+      : map_(map), goals_(std::move(goals)), objects_(goals_.size()), bound_(bound),
+        cells_(static_cast<std::size_t>(map.cell_count())), walls_(cells_), occ_(cells_),
+        mark_(cells_, 0), neighbours_(4 * cells_) {
     for (Cell c = 0; c < map.cell_count(); ++c) {
       walls_[static_cast<std::size_t>(c)] = map.is_wall(c) ? kWall : kFree;
       for (int d = 0; d < 4; ++d) neighbours_[static_cast<std::size_t>(4 * c + d)] = map.step(c, d);
+    }
+    if (bound_ == Bound::WallDistance) {
+      for (const Cell g : goals_) heuristics_.push_back(map.distances(g));
+    } else {
+      sides();
+      for (const Cell g : goals_) heuristics_.push_back(push_distances(g));
     }
   }
 
   CellSolution run(Cells start, int max_expansions) {
     CellSolution solution;
-    if (at_goals(start)) {
+    stride_ = start.size();
+    if (at_goals(start.data())) {
       solution.status = CellSolution::Status::Solved;
       solution.object_route = {start[1]};
-      solution.visited.assign(static_cast<std::size_t>(map_.cell_count()), 0);
+      solution.visited.assign(cells_, 0);
       for (std::size_t i = 0; i < objects_; ++i) solution.arrival_order.push_back(static_cast<int>(i));
       return solution;
     }
-    if (heuristic(start) < 0) return solution;  // walls alone block
-    fill_occupancy(start);
-    add(std::move(start), -1, 0);
+    if (heuristic(start.data()) < 0) return solution;  // the bound alone proves it unsolvable
+    fill_occupancy(start.data());
+    pool_.insert(pool_.end(), start.begin(), start.end());
+    add(-1, 0);
     while (!open_.empty()) {
-      const int index = std::get<2>(open_.top());
+      const auto [f, minus_cost, index] = open_.top();
       open_.pop();
+      if (-minus_cost != costs_[static_cast<std::size_t>(index)]) continue;  // reached cheaper since
       if (solution.expanded >= max_expansions) {
         solution.status = CellSolution::Status::BudgetExhausted;
         return solution;
@@ -62,24 +78,29 @@ class Search {
   }
 
  private:
-  struct Node {
-    Cells cells;
-    int parent;
-    int cost;  ///< pushes and pulls from the start
-  };
+  const Cell* cells_of(int node) const { return pool_.data() + static_cast<std::size_t>(node) * stride_; }
 
   /// Whether every goal object of `cells` is on its goal.
-  bool at_goals(const Cells& cells) const {
+  bool at_goals(const Cell* cells) const {
     for (std::size_t i = 0; i < objects_; ++i)
       if (cells[1 + i] != goals_[i]) return false;
     return true;
   }
-  /// The goal objects' wall-only distances to their goals, summed (each push or pull moves one
-  /// body one cell, so it is admissible); -1 when walls alone separate one from its goal.
-  int heuristic(const Cells& cells) const {
+  /// The lower bound (Bound) of the state `cells`; -1 when it proves the goals unreachable.
+  /// Each push or pull moves one body one cell, so a sum of per-object bounds is admissible; and
+  /// a move changes one object's term by at most one (the others' cells and, for PushDistance,
+  /// the agent's side of them stay), so it is consistent and A* keeps the fewest moves.
+  int heuristic(const Cell* cells) const {
     int h = 0;
     for (std::size_t i = 0; i < objects_; ++i) {
-      const int d = heuristics_[i][static_cast<std::size_t>(cells[1 + i])];
+      const Cell c = cells[1 + i];
+      int d = 0;
+      if (bound_ == Bound::WallDistance) {
+        d = heuristics_[i][static_cast<std::size_t>(c)];
+      } else if (c != goals_[i]) {
+        const int s = side_[static_cast<std::size_t>(c) * cells_ + static_cast<std::size_t>(cells[0])];
+        d = s < 0 ? -1 : heuristics_[i][static_cast<std::size_t>(4 * c + s)];
+      }
       if (d < 0) return -1;
       h += d;
     }
@@ -88,11 +109,71 @@ class Search {
 
   Cell neighbour(Cell c, int d) const { return neighbours_[static_cast<std::size_t>(4 * c + d)]; }
   bool free_now(Cell c) const { return c != kNoCell && occ_[static_cast<std::size_t>(c)] == kFree; }
+  bool open_cell(Cell c) const { return c != kNoCell && walls_[static_cast<std::size_t>(c)] == kFree; }
+
+  /// side_[c * cells + a]: with walls and a body on free cell c only, the side of c the agent at
+  /// free cell a is on, named by the first direction from c into a's component; -1 when that
+  /// component does not touch c (or a == c, or either is a wall).
+  void sides() {
+    side_.assign(cells_ * cells_, -1);
+    std::vector<Cell> queue;
+    for (Cell c = 0; c < map_.cell_count(); ++c) {
+      if (!open_cell(c)) continue;
+      std::int8_t* row = side_.data() + static_cast<std::size_t>(c) * cells_;
+      for (int d = 0; d < 4; ++d) {
+        const Cell n = neighbour(c, d);
+        if (!open_cell(n) || row[n] >= 0) continue;
+        queue.assign(1, n);
+        row[n] = static_cast<std::int8_t>(d);
+        for (std::size_t q = 0; q < queue.size(); ++q)
+          for (int e = 0; e < 4; ++e) {
+            const Cell m = neighbour(queue[q], e);
+            if (!open_cell(m) || m == c || row[m] >= 0) continue;
+            row[m] = static_cast<std::int8_t>(d);
+            queue.push_back(m);
+          }
+      }
+    }
+  }
+
+  /// The fewest moves of one object alone (walls only) from (cell c, agent side s) to `goal`, at
+  /// [4 * c + s]; -1 where it cannot get there. Every move is reversible (a push undone by a pull
+  /// and back), so a breadth-first search out from the goal gives the distances to it.
+  std::vector<int> push_distances(Cell goal) const {
+    std::vector<int> dist(4 * cells_, -1);
+    std::vector<int> queue;
+    const auto side = [&](Cell c, Cell a) { return side_[static_cast<std::size_t>(c) * cells_ + static_cast<std::size_t>(a)]; };
+    for (int d = 0; d < 4; ++d)
+      if (const Cell n = neighbour(goal, d); open_cell(n) && side(goal, n) == d) {
+        dist[static_cast<std::size_t>(4 * goal + d)] = 0;
+        queue.push_back(4 * goal + d);
+      }
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const Cell c = queue[q] / 4;
+      const int s = queue[q] % 4;
+      const int next_cost = dist[static_cast<std::size_t>(queue[q])] + 1;
+      const auto reach = [&](Cell to, Cell agent) {
+        const int t = 4 * to + side(to, agent);
+        if (dist[static_cast<std::size_t>(t)] >= 0) return;
+        dist[static_cast<std::size_t>(t)] = next_cost;
+        queue.push_back(t);
+      };
+      for (int d = 0; d < 4; ++d) {
+        const Cell ahead = neighbour(c, d);
+        if (!open_cell(ahead)) continue;
+        if (const Cell back = neighbour(c, opposite(d)); open_cell(back) && side(c, back) == s)
+          reach(ahead, c);  // push: the agent steps from back into c
+        if (const Cell beyond = neighbour(ahead, d); open_cell(beyond) && side(c, ahead) == s)
+          reach(ahead, beyond);  // pull: the agent steps from ahead to beyond
+      }
+    }
+    return dist;
+  }
 
   /// occ_ := the occupancy of a state (walls, its bodies, free).
-  void fill_occupancy(const Cells& cells) {
+  void fill_occupancy(const Cell* cells) {
     occ_ = walls_;
-    for (std::size_t i = 1; i < cells.size(); ++i) occ_[static_cast<std::size_t>(cells[i])] = kBody;
+    for (std::size_t i = 1; i < stride_; ++i) occ_[static_cast<std::size_t>(cells[i])] = kBody;
   }
 
   /// The agent's free region from `agent` in occ_ (BFS order) into region_; returns its smallest
@@ -114,38 +195,95 @@ class Search {
     return smallest;
   }
 
-  /// Adds the state `cells` (occ_ must be its occupancy) unless it was seen.
-  void add(Cells cells, int parent, int cost) {
-    if (cells.size() > 2 + objects_) std::sort(cells.begin() + 1 + static_cast<std::ptrdiff_t>(objects_), cells.end());
-    std::string key;
-    key.reserve(2 * cells.size());
-    const auto append = [&key](Cell c) {
-      key.push_back(static_cast<char>(c & 0xff));
-      key.push_back(static_cast<char>((c >> 8) & 0xff));
-    };
-    append(flood(cells[0]));
-    for (std::size_t i = 1; i < cells.size(); ++i) append(cells[i]);
-    if (!seen_.insert(std::move(key)).second) return;
-    const int h = heuristic(cells);
-    nodes_.push_back({std::move(cells), parent, cost});
-    // Ties on f go to the deeper state: on the plateaus of box moves that finds a solution
-    // sooner and keeps A*'s optimality.
-    open_.push({cost + h, -cost, static_cast<int>(nodes_.size()) - 1});
+  /// A hash of the key of the state `cells` whose region is named `name`.
+  std::uint64_t key_hash(Cell name, const Cell* cells) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(name);
+    for (std::size_t i = 1; i < stride_; ++i) {
+      h ^= static_cast<std::uint64_t>(cells[i]) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    }
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdULL;
+    h ^= h >> 33;
+    return h;
+  }
+  bool same_key(int node, Cell name, const Cell* cells) const {
+    if (names_[static_cast<std::size_t>(node)] != name) return false;
+    const Cell* other = cells_of(node);
+    for (std::size_t i = 1; i < stride_; ++i)
+      if (other[i] != cells[i]) return false;
+    return true;
+  }
+  void grow_table() {
+    std::vector<int> old = std::move(table_);
+    table_.assign(old.empty() ? 1024 : 2 * old.size(), -1);
+    for (const int node : old)
+      if (node >= 0) place(node, key_hash(names_[static_cast<std::size_t>(node)], cells_of(node)));
+  }
+  void place(int node, std::uint64_t hash) {
+    const std::size_t mask = table_.size() - 1;
+    for (std::size_t slot = hash & mask;; slot = (slot + 1) & mask)
+      if (table_[slot] < 0) {
+        table_[slot] = node;
+        return;
+      }
   }
 
-  /// Adds every successor of node `index`; returns the index of one with the object at the goal.
+  /// Adds the state at the pool's end (occ_ must be its occupancy) unless it was seen or the
+  /// bound proves it a dead end; the pool's end is dropped then. Returns whether it was added.
+  bool add(int parent, int cost) {
+    const std::size_t at = pool_.size() - stride_;
+    Cell* cells = pool_.data() + at;
+    if (stride_ > 2 + objects_) std::sort(cells + 1 + objects_, cells + stride_);
+    const int h = heuristic(cells);
+    if (h < 0) {
+      pool_.resize(at);
+      return false;
+    }
+    const Cell name = flood(cells[0]);
+    const std::uint64_t hash = key_hash(name, cells);
+    if (2 * (parents_.size() + 1) > table_.size()) grow_table();
+    const std::size_t mask = table_.size() - 1;
+    std::size_t slot = hash & mask;
+    for (; table_[slot] >= 0; slot = (slot + 1) & mask)
+      if (same_key(table_[slot], name, cells)) {
+        // Seen. The exact search (PushDistance) takes a cheaper way to it and opens it again,
+        // so that a state's cost is its fewest moves when it is expanded; WallDistance keeps
+        // the first way found, as the single-object certificate always has (its suites are
+        // made again exactly; its count is then an upper bound on the fewest, see the header).
+        const int seen = table_[slot];
+        if (bound_ == Bound::PushDistance && cost < costs_[static_cast<std::size_t>(seen)]) {
+          costs_[static_cast<std::size_t>(seen)] = cost;
+          parents_[static_cast<std::size_t>(seen)] = parent;
+          std::copy(cells, cells + stride_, pool_.data() + static_cast<std::size_t>(seen) * stride_);
+          open_.push({cost + h, -cost, seen});
+        }
+        pool_.resize(at);
+        return false;
+      }
+    const int node = static_cast<int>(parents_.size());
+    table_[slot] = node;
+    parents_.push_back(parent);
+    costs_.push_back(cost);
+    names_.push_back(name);
+    // Ties on f go to the deeper state: on the plateaus of box moves that finds a solution
+    // sooner and keeps A*'s optimality.
+    open_.push({cost + h, -cost, node});
+    return true;
+  }
+
+  /// Adds every successor of node `index`; returns the index of one with the objects at the goals.
   int expand(int index) {
-    const Cells cells = nodes_[static_cast<std::size_t>(index)].cells;
-    const int cost = nodes_[static_cast<std::size_t>(index)].cost;
-    fill_occupancy(cells);
+    const Cells cells(cells_of(index), cells_of(index) + stride_);
+    const int cost = costs_[static_cast<std::size_t>(index)];
+    fill_occupancy(cells.data());
     flood(cells[0]);
-    const std::vector<Cell> reachable = region_;
+    reachable_ = region_;
     const auto body_at = [&](Cell c) {
       for (std::size_t i = 1; i < cells.size(); ++i)
         if (cells[i] == c) return static_cast<int>(i);
       return -1;
     };
-    for (const Cell r : reachable) {
+    for (const Cell r : reachable_) {
       for (int d = 0; d < 4; ++d) {
         const Cell n = neighbour(r, d);
         if (n == kNoCell || occ_[static_cast<std::size_t>(n)] == kWall) continue;
@@ -160,17 +298,17 @@ class Search {
           if (behind == kNoCell || occ_[static_cast<std::size_t>(behind)] != kBody) continue;
           moved = body_at(behind), from = behind, to = r;
         }
-        Cells next = cells;
-        next[static_cast<std::size_t>(moved)] = to;
-        next[0] = n;
+        const std::size_t at = pool_.size();
+        pool_.insert(pool_.end(), cells.begin(), cells.end());
+        pool_[at + static_cast<std::size_t>(moved)] = to;
+        pool_[at] = n;
         occ_[static_cast<std::size_t>(from)] = kFree;
         occ_[static_cast<std::size_t>(to)] = kBody;
-        const std::size_t before = nodes_.size();
-        add(std::move(next), index, cost + 1);
+        const bool added = add(index, cost + 1);
         occ_[static_cast<std::size_t>(to)] = kFree;
         occ_[static_cast<std::size_t>(from)] = kBody;
-        if (nodes_.size() > before && at_goals(nodes_.back().cells))
-          return static_cast<int>(nodes_.size()) - 1;
+        if (added && at_goals(cells_of(static_cast<int>(parents_.size()) - 1)))
+          return static_cast<int>(parents_.size()) - 1;
       }
     }
     return -1;
@@ -180,15 +318,15 @@ class Search {
   void finish(int last, CellSolution& solution) const {
     solution.status = CellSolution::Status::Solved;
     std::vector<int> chain;
-    for (int i = last; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) chain.push_back(i);
+    for (int i = last; i >= 0; i = parents_[static_cast<std::size_t>(i)]) chain.push_back(i);
     std::reverse(chain.begin(), chain.end());
-    solution.visited.assign(static_cast<std::size_t>(map_.cell_count()), 0);
+    solution.visited.assign(cells_, 0);
     solution.manipulations = static_cast<int>(chain.size()) - 1;
-    solution.object_route.push_back(nodes_[static_cast<std::size_t>(chain[0])].cells[1]);
+    solution.object_route.push_back(cells_of(chain[0])[1]);
     std::vector<int> last_arrival(objects_, 0);  // the step after which object i stays on its goal
     for (std::size_t s = 1; s < chain.size(); ++s) {
-      const Cells& before = nodes_[static_cast<std::size_t>(chain[s - 1])].cells;
-      const Cells& after = nodes_[static_cast<std::size_t>(chain[s])].cells;
+      const Cells before(cells_of(chain[s - 1]), cells_of(chain[s - 1]) + stride_);
+      const Cells after(cells_of(chain[s]), cells_of(chain[s]) + stride_);
       // The agent walks from its cell to where the push or pull starts, then makes it.
       mark_walk(before, after, solution.visited);
       if (after[1] != before[1]) solution.object_route.push_back(after[1]);
@@ -239,14 +377,25 @@ class Search {
   const CellMap& map_;
   std::vector<Cell> goals_;                  ///< goal object i's goal
   std::size_t objects_;                      ///< goal objects, state cells 1 .. objects_
-  std::vector<std::vector<int>> heuristics_; ///< per goal object: wall-only distances to its goal
+  Bound bound_;
+  std::size_t cells_;                        ///< the lattice's cells
+  /// Per goal object: wall-only distances to its goal by cell (WallDistance), or its fewest moves
+  /// alone by [4 * cell + agent side] (PushDistance).
+  std::vector<std::vector<int>> heuristics_;
+  std::vector<std::int8_t> side_;            ///< PushDistance: see sides()
   std::vector<std::uint8_t> walls_, occ_;    ///< the lattice's walls; a state's occupancy
   std::vector<int> mark_;                    ///< flood-fill marks, == stamp_ when visited
   int stamp_ = 0;
-  std::vector<Cell> region_;                 ///< the last flood's cells
+  std::vector<Cell> region_, reachable_;     ///< the last flood's cells; the expanded state's region
   std::vector<Cell> neighbours_;             ///< 4 per cell, kNoCell outside
-  std::vector<Node> nodes_;
-  std::unordered_set<std::string> seen_;
+  // The states found: node i's cells at pool_[i * stride_ ...], its parent, pushes and pulls
+  // from the start, and its key's region name; table_ is an open-addressing set of node indices
+  // by key (region name, bodies' cells).
+  std::size_t stride_ = 0;
+  std::vector<Cell> pool_;
+  std::vector<int> parents_, costs_;
+  std::vector<Cell> names_;
+  std::vector<int> table_;
   using Entry = std::tuple<int, int, int>;   ///< f, -cost, node index
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
 };
@@ -289,7 +438,7 @@ CellSolution solve_cell_puzzle(const CellPuzzle& puzzle, BoxRule rule, int max_e
     if (rule == BoxRule::AsWalls) map.set_wall(b, true);
     if (rule == BoxRule::Movable) start.push_back(b);
   }
-  return Search(map, {puzzle.goal}).run(std::move(start), max_expansions);
+  return Search(map, {puzzle.goal}, Bound::WallDistance).run(std::move(start), max_expansions);
 }
 
 CellSolution solve_whole_puzzle(const CellPuzzle& puzzle, BoxRule rule, int max_expansions) {
@@ -304,7 +453,7 @@ CellSolution solve_whole_puzzle(const CellPuzzle& puzzle, BoxRule rule, int max_
     if (rule == BoxRule::AsWalls) map.set_wall(b, true);
     if (rule == BoxRule::Movable) start.push_back(b);
   }
-  return Search(map, std::move(goals)).run(std::move(start), max_expansions);
+  return Search(map, std::move(goals), Bound::PushDistance).run(std::move(start), max_expansions);
 }
 
 }  // namespace segman::generator

@@ -41,7 +41,7 @@ enum class BoxRule { Removed, AsWalls, Movable };
 struct CellSolution {
   enum class Status { Solved, Unsolvable, BudgetExhausted };
   Status status = Status::Unsolvable;
-  int manipulations = 0;  ///< pushes and pulls of the solution found (fewest, by A*)
+  int manipulations = 0;  ///< pushes and pulls of the solution found (see the solvers)
   int object_moves = 0;   ///< of them, moves of a goal object
   int box_moves = 0;      ///< of them, moves of a box
   int expanded = 0;       ///< states expanded
@@ -59,13 +59,24 @@ struct CellSolution {
 /// A, O or G.
 CellPuzzle cell_puzzle_from_rows(const std::vector<std::string>& rows);
 
-/// Solves `puzzle` with its boxes as `rule` says, expanding at most `max_expansions` states.
-/// The further goal objects (more_goals) are not in it: it moves the first one only.
+/// Solves `puzzle` with its boxes as `rule` says, expanding at most `max_expansions` states, by
+/// A* with the object's wall-only distance to the goal as the bound. The further goal objects
+/// (more_goals) are not in it: it moves the first one only.
 CellSolution solve_cell_puzzle(const CellPuzzle& puzzle, BoxRule rule, int max_expansions);
 
 /// Solves the whole puzzle: every goal object (the first and more_goals) a movable body that must
-/// end on its own goal, together; the boxes as `rule` says. With no more_goals it is exactly
-/// solve_cell_puzzle. The heuristic is the sum of the objects' wall-only distances to their goals.
+/// end on its own goal, together; the boxes as `rule` says. With no more_goals it has
+/// solve_cell_puzzle's status and count (within the budget).
+///
+/// Its bound is tighter than solve_cell_puzzle's: the sum over the goal objects of each one's
+/// fewest moves *alone* (walls only, every other body removed) from its cell and the side of it
+/// the agent is on, a table per goal made once per solve by a breadth-first search over (cell,
+/// agent side). It counts the regrasps a corner or a one-cell corridor forces, and a state where
+/// some object alone can no longer reach its goal is dropped. It is admissible (removing bodies
+/// only frees cells) and consistent (a move changes one object's term by at most one), and a
+/// state reached again more cheaply is opened again, so the count is the fewest pushes and pulls.
+/// solve_cell_puzzle keeps the first way found to a state, as the committed suites of the grid,
+/// rooms and large families were certified; its count is at least the fewest.
 CellSolution solve_whole_puzzle(const CellPuzzle& puzzle, BoxRule rule, int max_expansions);
 
 }  // namespace segman::generator
