@@ -42,7 +42,7 @@ struct GenerateOptions {
   std::string family = "grid", out, movables, wall_density, rooms, clutter, prefix, goals;
   int count = 10;
   std::uint64_t seed = 1;
-  int cells = 0, goal_distance = 0, attempts = 0, solver_budget = 0, min_manipulations = -1;
+  int jobs = 1, cells = 0, goal_distance = 0, attempts = 0, solver_budget = 0, min_manipulations = -1;
   double cell_size = 0.0, agent_radius = 0.0, object_side = 0.0, box_side = 0.0;
 };
 
@@ -94,7 +94,7 @@ int run_generate(const GenerateOptions& o) {
       generator::write_suite(o.out, p, [&](int i, const std::string& task) {
         if (interactive)
           std::cerr << fmt::format("\rsegman_bench: generate: {}/{} {}", i + 1, p.count, task) << std::flush;
-      });
+      }, o.jobs);
   if (interactive) std::cerr << "\n";
   if (!outcome.complete()) {
     std::cerr << fmt::format(
@@ -130,6 +130,10 @@ void add_generate_command(CLI::App& app, Action& action) {
   sub->add_option("--seed", o->seed, "suite seed: the same seed and knobs make the same scenes")
       ->capture_default_str();
   sub->add_option("--out", o->out, "the suite folder (created; index.json is extended)")->required();
+  sub->add_option("--jobs", o->jobs,
+                  "scenes made at once (threads); the suite is the same whatever this is")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   sub->add_option("--prefix", o->prefix, "scene names <prefix>-<index> (default: the family)");
   sub->add_option("--movables", o->movables,
                   "boxes that must be moved, N or MIN-MAX spread evenly over the scenes "

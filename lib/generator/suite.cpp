@@ -8,13 +8,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 namespace segman::generator {
 
 namespace fs = std::filesystem;
 
 SuiteOutcome write_suite(const fs::path& dir, const GenerationParameters& p,
-                         const std::function<void(int, const std::string&)>& progress) {
+                         const std::function<void(int, const std::string&)>& progress, int jobs_wanted) {
   const fs::path index_file = dir / "index.json";
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -33,20 +37,58 @@ SuiteOutcome write_suite(const fs::path& dir, const GenerationParameters& p,
                        "a scene of that name is already there (choose another --prefix or --out)");
   }
   SuiteOutcome outcome;
+  // Scene i is a function of p and i alone, so `jobs` workers make scenes in any order and they
+  // are written in index order; after a scene that cannot be certified no further one is taken.
+  const int jobs = std::max(1, std::min(jobs_wanted, p.count));
+  std::vector<std::optional<GeneratedScene>> made(static_cast<std::size_t>(p.count));
+  std::vector<std::string> whys(made.size());
+  std::vector<char> done(made.size(), 0);
+  std::mutex mutex;
+  std::condition_variable finished;
+  int next = 0;
+  bool stop = false;
+  const auto work = [&] {
+    for (;;) {
+      int i = 0;
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (stop || next >= p.count) return;
+        i = next++;
+      }
+      std::string why;
+      std::optional<GeneratedScene> scene = generate_scene(p, i, &why);
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!scene) stop = true;
+      made[static_cast<std::size_t>(i)] = std::move(scene);
+      whys[static_cast<std::size_t>(i)] = std::move(why);
+      done[static_cast<std::size_t>(i)] = 1;
+      finished.notify_all();
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int w = 1; w < jobs; ++w) workers.emplace_back(work);
+  if (jobs == 1) work();
   for (int i = 0; i < p.count; ++i) {
-    std::string why;
-    const std::optional<GeneratedScene> made = generate_scene(p, i, &why);
-    if (!made) {
+    std::unique_lock<std::mutex> lock(mutex);
+    finished.wait(lock, [&] { return done[static_cast<std::size_t>(i)] != 0; });
+    std::optional<GeneratedScene> scene = std::move(made[static_cast<std::size_t>(i)]);
+    lock.unlock();
+    if (!scene) {
       outcome.failed_index = i;
-      outcome.why = why;
+      outcome.why = whys[static_cast<std::size_t>(i)];
       break;
     }
-    save_scene(made->scene, dir / (made->scene.task + ".json"));
-    index.tasks.push_back(made->scene.task);
+    save_scene(scene->scene, dir / (scene->scene.task + ".json"));
+    index.tasks.push_back(scene->scene.task);
     save_task_index(index, index_file);
-    outcome.written.push_back(made->scene.task);
-    if (progress) progress(i, made->scene.task);
+    outcome.written.push_back(scene->scene.task);
+    if (progress) progress(i, scene->scene.task);
   }
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    stop = true;
+  }
+  for (std::thread& worker : workers) worker.join();
   return outcome;
 }
 

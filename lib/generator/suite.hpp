@@ -24,8 +24,9 @@ struct SuiteOutcome {
 /// written: InputError when a scene name would clash with one in the index or a file in `dir`.
 /// The index is rewritten after each scene, so a stopped run keeps what it made. A scene that
 /// cannot be certified within its attempts stops the suite there (nothing weaker is written).
-/// `progress(index, task)` is called after each scene.
+/// `progress(index, task)` is called after each scene. `jobs` scenes are made at once (threads);
+/// the files and the index are the same whatever `jobs` is.
 SuiteOutcome write_suite(const std::filesystem::path& dir, const GenerationParameters& p,
-                         const std::function<void(int, const std::string&)>& progress = {});
+                         const std::function<void(int, const std::string&)>& progress = {}, int jobs = 1);
 
 }  // namespace segman::generator

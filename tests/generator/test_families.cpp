@@ -10,6 +10,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <iterator>
+
 #include <unistd.h>
 
 using namespace segman;
@@ -189,4 +192,21 @@ TEST_CASE("a suite folder is scenes and an index; a second family is appended", 
   // The same family again would overwrite: refused before anything is written.
   CHECK_THROWS_AS(write_suite(dir.path, small(Family::Grid, 1)), InputError);
   CHECK(load_task_index(dir.path / "index.json").tasks.size() == 4);
+}
+
+TEST_CASE("a suite made by several jobs is the suite made by one, file for file", "[generator]") {
+  Scratch one, three;
+  std::filesystem::path three_path = three.path.string() + "-jobs";
+  std::filesystem::remove_all(three_path);
+  const GenerationParameters p = small(Family::Grid, 5);
+  REQUIRE(write_suite(one.path, p).complete());
+  REQUIRE(write_suite(three_path, p, {}, 3).complete());
+  const auto text = [](const std::filesystem::path& file) {
+    std::ifstream in(file);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  CHECK(load_task_index(three_path / "index.json").tasks.size() == 5);
+  for (const std::string name : {"index.json", "grid-000.json", "grid-002.json", "grid-004.json"})
+    CHECK(text(one.path / name) == text(three_path / name));
+  std::filesystem::remove_all(three_path);
 }
