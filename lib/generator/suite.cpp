@@ -65,9 +65,10 @@ SuiteOutcome write_suite(const fs::path& dir, const GenerationParameters& p,
       finished.notify_all();
     }
   };
+  // `jobs` workers make the scenes; this thread writes each as soon as it and those before it
+  // are made (so a stopped run keeps what it made).
   std::vector<std::thread> workers;
-  for (int w = 1; w < jobs; ++w) workers.emplace_back(work);
-  if (jobs == 1) work();
+  for (int w = 0; w < jobs; ++w) workers.emplace_back(work);
   for (int i = 0; i < p.count; ++i) {
     std::unique_lock<std::mutex> lock(mutex);
     finished.wait(lock, [&] { return done[static_cast<std::size_t>(i)] != 0; });
