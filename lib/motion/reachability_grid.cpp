@@ -77,6 +77,115 @@ ReachabilityGrid::ReachabilityGrid(const World& world, BodyMask passable,
   label(free);
 }
 
+ReachabilityGrid::ReachabilityGrid(const Vec2& origin, double cell, int nx, int ny,
+                                   const std::vector<char>& free)
+    : origin_(origin), cell_(cell), nx_(nx), ny_(ny) {
+  if (free.size() != static_cast<std::size_t>(nx) * ny)
+    throw std::invalid_argument("ReachabilityGrid: the raster has not nx * ny cells");
+  label(free);
+}
+
+BodyPlaceReachability::BodyPlaceReachability(const World& world, int body, double cell,
+                                             BodyMask passable)
+    : origin_(world.scene().arena_min),
+      cell_(cell),
+      body_start_(world.body_position(body)),
+      free_(free_cells_of(world, cell, body_bit(body) | passable, nx_, ny_)) {
+  // The stencil: every cell within the body's bounding box grown by the agent radius whose disc
+  // penetrates the body where it is now (the body's own cell is offset (0, 0)).
+  const double radius = world.scene().agent.radius;
+  const Vec2 g0 = (body_start_ - origin_) / cell_;
+  const int bi = static_cast<int>(std::floor(g0.x())), bj = static_cast<int>(std::floor(g0.y()));
+  for (const NamedBox& part : world.scene().bodies[body].parts) {
+    const RoundedBox box = axis_aligned_cover(part_at(part, body_start_));
+    const Vec2 reach = box.size / 2.0 + Vec2::Constant(radius + cell_);
+    const Vec2 lo = (box.center - reach - origin_) / cell_;
+    const Vec2 hi = (box.center + reach - origin_) / cell_;
+    for (int j = static_cast<int>(std::floor(lo.y())); j <= static_cast<int>(std::ceil(hi.y())); ++j)
+      for (int i = static_cast<int>(std::floor(lo.x())); i <= static_cast<int>(std::ceil(hi.x())); ++i) {
+        const Vec2 centre = origin_ + cell_ * Vec2(i + 0.5, j + 0.5);
+        if (world.disc_body_distance(centre, radius, body).distance < 0.0 &&
+            std::find(stencil_.begin(), stencil_.end(), std::make_pair(i - bi, j - bj)) ==
+                stencil_.end())
+          stencil_.emplace_back(i - bi, j - bj);
+      }
+  }
+  reach_ = static_cast<int>(std::ceil(4.0 * radius / cell_)) + 1;
+  without_body_.emplace(origin_, cell_, nx_, ny_, free_);
+}
+
+std::vector<std::uint32_t> BodyPlaceReachability::links_with_body_at(
+    const Vec2& place, const std::vector<Vec2>& points) const {
+  const int n = static_cast<int>(points.size());
+  if (n > 32) throw std::invalid_argument("BodyPlaceReachability: more than 32 points");
+  const Vec2 shift = (place - body_start_) / cell_;
+  const int si = static_cast<int>(std::lround(shift.x())), sj = static_cast<int>(std::lround(shift.y()));
+  const Vec2 g0 = (body_start_ - origin_) / cell_;
+  const int bi = static_cast<int>(std::floor(g0.x())) + si;
+  const int bj = static_cast<int>(std::floor(g0.y())) + sj;
+  // The window: the stencil's cells and reach_ more on every side, clipped to the arena.
+  int lo_i = bi, hi_i = bi, lo_j = bj, hi_j = bj;
+  for (const auto& [di, dj] : stencil_) {
+    lo_i = std::min(lo_i, bi + di), hi_i = std::max(hi_i, bi + di);
+    lo_j = std::min(lo_j, bj + dj), hi_j = std::max(hi_j, bj + dj);
+  }
+  lo_i = std::max(0, lo_i - reach_), hi_i = std::min(nx_ - 1, hi_i + reach_);
+  lo_j = std::max(0, lo_j - reach_), hi_j = std::min(ny_ - 1, hi_j + reach_);
+  const int wx = hi_i - lo_i + 1, wy = hi_j - lo_j + 1;
+  std::vector<char> free(static_cast<std::size_t>(std::max(0, wx * wy)), 0);
+  for (int j = 0; j < wy; ++j)
+    for (int i = 0; i < wx; ++i) free[j * wx + i] = free_[(lo_j + j) * nx_ + lo_i + i];
+  for (const auto& [di, dj] : stencil_) {
+    const int i = bi + di - lo_i, j = bj + dj - lo_j;
+    if (i >= 0 && i < wx && j >= 0 && j < wy) free[j * wx + i] = 0;
+  }
+  const Vec2 window_origin = origin_ + cell_ * Vec2(lo_i, lo_j);
+  const ReachabilityGrid window(window_origin, cell_, wx, wy, free);
+  std::vector<std::vector<int>> in_window(n), in_arena(n);
+  for (int k = 0; k < n; ++k) {
+    in_window[k] = window.labels_near(points[k]);
+    in_arena[k] = without_body_->labels_near(points[k]);
+  }
+  const auto share = [](const std::vector<int>& a, const std::vector<int>& b) {
+    return std::any_of(a.begin(), a.end(),
+                       [&](int l) { return std::find(b.begin(), b.end(), l) != b.end(); });
+  };
+  std::optional<ReachabilityGrid> whole;
+  std::vector<std::uint32_t> links(n, 0);
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      bool joined;
+      if (share(in_window[a], in_window[b])) {
+        joined = true;
+      } else if (!in_arena[a].empty() && !in_arena[b].empty() &&
+                 !share(in_arena[a], in_arena[b])) {
+        joined = false;
+      } else {
+        if (!whole) whole.emplace(with_body_at(place));
+        joined = whole->may_connect(points[a], points[b]);
+      }
+      if (joined) {
+        links[a] |= 1u << b;
+        links[b] |= 1u << a;
+      }
+    }
+  return links;
+}
+
+ReachabilityGrid BodyPlaceReachability::with_body_at(const Vec2& place) const {
+  const Vec2 shift = (place - body_start_) / cell_;
+  const int si = static_cast<int>(std::lround(shift.x())), sj = static_cast<int>(std::lround(shift.y()));
+  const Vec2 g0 = (body_start_ - origin_) / cell_;
+  const int bi = static_cast<int>(std::floor(g0.x())) + si;
+  const int bj = static_cast<int>(std::floor(g0.y())) + sj;
+  std::vector<char> free = free_;
+  for (const auto& [di, dj] : stencil_) {
+    const int i = bi + di, j = bj + dj;
+    if (i >= 0 && i < nx_ && j >= 0 && j < ny_) free[j * nx_ + i] = 0;
+  }
+  return ReachabilityGrid(origin_, cell_, nx_, ny_, free);
+}
+
 void ReachabilityGrid::label(const std::vector<char>& free) {
   label_.assign(free.size(), -1);
   // Flood fill, 4-connected (an 8-connected diagonal step could cut a wall's corner).

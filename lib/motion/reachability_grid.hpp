@@ -37,6 +37,9 @@ class ReachabilityGrid {
   /// The same grid, with the walls' part taken from `walls` (made for this World): only the cells
   /// the disc could reach a non-passable body from are checked again.
   ReachabilityGrid(const World& world, BodyMask passable, const AgentWallRaster& walls);
+  /// The components of a raster made elsewhere: `free` holds nx x ny cells of side `cell`, row
+  /// by row from `origin` (the arena's lower corner).
+  ReachabilityGrid(const Vec2& origin, double cell, int nx, int ny, const std::vector<char>& free);
 
   /// False when every free cell around `a` (its own and the 8 neighbouring ones) is in another
   /// component than every free cell around `b`; true otherwise, including when either point has
@@ -51,6 +54,7 @@ class ReachabilityGrid {
  private:
   /// Labels the 4-connected components of the `free` cells.
   void label(const std::vector<char>& free);
+  friend class BodyPlaceReachability;
   std::vector<int> labels_near(const Vec2& p) const;
 
   Vec2 origin_;
@@ -58,6 +62,39 @@ class ReachabilityGrid {
   int nx_ = 0, ny_ = 0;
   std::vector<std::int32_t> label_;  ///< per cell: -1 blocked, else its component
   int components_ = 0;
+};
+
+/// Where the agent can go with one body put anywhere, the others where the World has them: the
+/// agent's free cells without that body, made once, and the body's footprint (the cells where the
+/// agent disc would penetrate it) as a stencil of cells, shifted to each place. A search over the
+/// body's places (a regrasp-aware object route) asks it at every place it considers a regrasp at;
+/// a place costs one flood fill, not a new raster. The stencil is shifted by whole cells: a place
+/// is rounded to the nearest cell offset from the body's current position, so places on a lattice
+/// of the cell's pitch from there are exact.
+class BodyPlaceReachability {
+ public:
+  /// The bodies of `passable` are left out as the ReachabilityGrid's are.
+  BodyPlaceReachability(const World& world, int body, double cell, BodyMask passable = 0);
+  /// The agent's components with the body at `place`.
+  ReachabilityGrid with_body_at(const Vec2& place) const;
+  /// Which of `points` (at most 32) the agent can get between with the body at `place`, as
+  /// ReachabilityGrid::may_connect of with_body_at(place) says: per point, a bit mask of the
+  /// others. Mostly without the whole flood: points joined within a window around the body are
+  /// joined, points in different components without the body are not; only the rest (a body
+  /// that may cut a corridor) pays for the flood of the whole arena.
+  std::vector<std::uint32_t> links_with_body_at(const Vec2& place,
+                                                const std::vector<Vec2>& points) const;
+  double cell() const { return cell_; }
+
+ private:
+  Vec2 origin_;
+  double cell_;
+  int nx_ = 0, ny_ = 0;
+  Vec2 body_start_;
+  std::vector<char> free_;  ///< the agent disc at the cell's centre penetrates nothing but the body
+  std::vector<std::pair<int, int>> stencil_;  ///< cell offsets (from the body's cell) it blocks
+  int reach_ = 0;  ///< the window's margin beyond the stencil, cells (two agent diameters)
+  std::optional<ReachabilityGrid> without_body_;  ///< the components of free_
 };
 
 /// The ReachabilityGrid of the World's current body positions, kept while no body moves and

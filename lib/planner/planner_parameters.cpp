@@ -42,6 +42,20 @@ void visit_parameters(SegmanParameters& p, ParameterVisitor& v) {
   group_field(v, "pick_path", "the Bi-RRT of pick paths (paper ref. [26])", p.pick_path);
   group_field(v, "komo", "the k-order trajectory optimization (paper eq. 1)", p.komo);
   group_field(v, "phase2", "Phase II, the guided forward search for obstacle removal (paper IV-B)", p.phase2);
+  group_field(v, "regrasp_route", "the regrasp-aware object route over (object place, agent side) where Phase I got stuck", p.regrasp_route);
+}
+
+void visit_parameters(RegraspRouteParameters& p, ParameterVisitor& v) {
+  using S = ParameterSource;
+  v.field("enabled", p.enabled, {"bool", S::Project, any_value(), "search a regrasp-aware route where Phase I got stuck at the finest level"});
+  v.field("phase2_termination", p.phase2_termination, {"bool", S::Project, any_value(), "Phase II's termination also asks for a regrasp-aware route, the obstacles a node did not move left out"});
+  v.field("lattice_step", p.lattice_step, {"m", S::Project, greater_than(0.0), "pitch of the object places, and cell of the agent's reachability around the object: at most the agent's slack in the narrowest passage"});
+  v.field("regrasp_cost", p.regrasp_cost, {"m", S::Project, at_least(0.0), "carry length one regrasp is worth in the route's cost"});
+  v.field("max_expansions", p.max_expansions, {"count", S::Project, at_least(1), "(place, side) states expanded before the route search gives up"});
+  v.field("relocation_routes", p.relocation_routes, {"count", S::Project, at_least(0), "Phase II children per relocated obstacle carried along a route to a place that leaves the goal object a route"});
+  v.field("relocation_max_cost", p.relocation_max_cost, {"m", S::Project, greater_than(0.0), "... places at most this far along the obstacle's route"});
+  v.field("relocation_tests", p.relocation_tests, {"count", S::Project, at_least(1), "... goal-object route searches per child at most"});
+  v.field("relocation_test_spacing", p.relocation_test_spacing, {"m", S::Project, at_least(0.0), "... places tested at least this far apart"});
 }
 
 void visit_parameters(HmapParameters& p, ParameterVisitor& v) {

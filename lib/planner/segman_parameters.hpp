@@ -6,6 +6,7 @@
 #include "motion/rrt_parameters.hpp"
 #include "optimization/komo_parameters.hpp"
 #include "planner/phase1/adaptive_subgoal_selection.hpp"
+#include "planner/regrasp_route.hpp"
 #include "planner/phase2/phase2_parameters.hpp"
 
 #include <array>
@@ -118,6 +119,8 @@ struct SegmanParameters {
   RrtParameters pick_path = RrtParameters::pick_path();
   KomoParameters komo;
   Phase2Parameters phase2;
+  /// The regrasp-aware object route Phase I falls back on where it got stuck (regrasp_route.hpp).
+  RegraspRouteParameters regrasp_route;
 };
 
 /// The field table (parameter_table/parameter_table.hpp).

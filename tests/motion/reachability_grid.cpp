@@ -86,3 +86,30 @@ TEST_CASE("one wall raster serves the grids of every configuration of the bodies
   CHECK(passable.may_connect(left, right));
   CHECK(passable.free_cells() < free_cells_by_hand(body_bit(0) | body_bit(1)));
 }
+
+TEST_CASE("a body placed anywhere: the windowed links agree with the whole flood",
+          "[reachability][regrasp_route]") {
+  // A door body moved along a corridor 0.5 m wide: where it plugs the corridor, the agent's two
+  // sides of it are apart; elsewhere they are joined (within the window or round the walls).
+  Scene scene = test::empty_arena();  // agent r = 0.2
+  scene.walls.push_back(test::wall_box("below", 0.0, -0.55, 4.1, 0.6));
+  scene.walls.push_back(test::wall_box("above", -0.275, 0.55, 3.55, 0.6));  // open at x > 1.5
+  scene.bodies.push_back(test::box_body("door", -1.0, 0.0, 0.2, 0.4));
+  const World world(scene);
+  const int door = scene.body_index("door");
+  const BodyPlaceReachability reach(world, door, 0.025);
+  const std::vector<Vec2> offsets{Vec2(-0.3, 0.0), Vec2(0.3, 0.0)};
+  for (double x = -1.5; x <= 1.8; x += 0.1) {
+    const Vec2 place(x, 0.0);
+    std::vector<Vec2> points;
+    for (const Vec2& o : offsets) points.push_back(place + o);
+    const std::vector<std::uint32_t> links = reach.links_with_body_at(place, points);
+    const ReachabilityGrid whole = reach.with_body_at(place);
+    INFO("door at x = " << x);
+    CHECK(((links[0] & 2u) != 0) == whole.may_connect(points[0], points[1]));
+  }
+  // Plugging the corridor far from its open end: the two sides are apart.
+  const Vec2 plug(-1.0, 0.0);
+  CHECK_FALSE(reach.with_body_at(plug).may_connect(plug + offsets[0], plug + offsets[1]));
+  CHECK((reach.links_with_body_at(plug, {plug + offsets[0], plug + offsets[1]})[0] & 2u) == 0);
+}

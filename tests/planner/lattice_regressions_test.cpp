@@ -103,3 +103,28 @@ TEST_CASE("stuck at the exit of the only doorway, a box above: Phase II makes ro
     CHECK(test::obstacle_transfers(test::solved_plan(planner, scene, seed), scene) >= 1);
   }
 }
+
+TEST_CASE("a box in the goal's dead-end corridor of a maze: moved where the agent can still get round",
+          "[planner][segman][lattice][regrasp_route]") {
+  // The generated maze-001 (scenes/tight), drawn: the box B stands between the goal G and the
+  // corridor's only junction. The goal object must come up the junction's column and turn west,
+  // which the agent can only do from the east, walking round through the maze. Every relocation
+  // of the LOG's candidates left the box in that corridor or in the agent's way round: Phase II
+  // cleared the object's path, Phase I could never follow it (the parent build gave up or ran
+  // into the deadline at every seed tried). Now Phase II's termination asks for a regrasp-aware
+  // route, and relocations along the box's own route carry it out of the way.
+  const std::vector<std::string> rows{".....#.......",
+                                      ".#########.#.",
+                                      ".#GB.......#.",
+                                      ".###.#####A#.",
+                                      ".....#.....#.",
+                                      "...###.#.###.",
+                                      ".O.#...#.....",
+                                      ".###.#######.",
+                                      ".....#.......",
+                                      ".#.###.#####.",
+                                      ".#.........#.",
+                                      ".#####.#.#.#.",
+                                      ".......#.#..."};
+  require_solved_moving_a_box("maze-dead-end-corridor", rows, {1});
+}

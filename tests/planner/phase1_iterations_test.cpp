@@ -88,9 +88,10 @@ TEST_CASE("Phase I: a goal object that plugs the mouth of a corridor is carried 
                                                              "....#...#",
                                                              "..G##...#",
                                                              ".....O.A."});
-  const auto outcome = [&](double room_max_diameters, std::uint64_t seed) {
+  const auto outcome = [&](double room_max_diameters, std::uint64_t seed, bool route = true) {
     SegmanParameters params;
     params.room_max_diameters = room_max_diameters;
+    params.regrasp_route.enabled = route;
     World world(scene);
     std::mt19937_64 rng(seed);
     const Deadline deadline(120.0);
@@ -102,11 +103,16 @@ TEST_CASE("Phase I: a goal object that plugs the mouth of a corridor is carried 
       CHECK(validate_plan(scene, state.plan).valid);
     return result.kind;
   };
-  // Seeds 1-8 all reach the goal; without making room 6 of them fail (1, 3 and 5 among them),
-  // the other two by a lucky object path.
+  // Seeds 1-8 all reach the goal; without making room (and without the regrasp-aware route,
+  // which turns the object there too) 6 of them fail (1, 3 and 5 among them), the other two by a
+  // lucky object path.
   for (const std::uint64_t seed : {1, 2, 3, 4, 5})
     CHECK(outcome(SegmanParameters{}.room_max_diameters, seed) == PhaseOneOutcome::Kind::Reached);
-  for (const std::uint64_t seed : {1, 3, 5}) CHECK(outcome(0.0, seed) == PhaseOneOutcome::Kind::Failed);
+  for (const std::uint64_t seed : {1, 3, 5})
+    CHECK(outcome(0.0, seed, /*route=*/false) == PhaseOneOutcome::Kind::Failed);
+  // The regrasp-aware route alone: carried out of the mouth, regrasped from the room's side.
+  for (const std::uint64_t seed : {1, 3, 5})
+    CHECK(outcome(0.0, seed) == PhaseOneOutcome::Kind::Reached);
 }
 
 TEST_CASE("Phase I: after an uncleared blockage, stuck carries are handed over again elsewhere",

@@ -9,6 +9,7 @@
 #include "planner/phase1/adaptive_subgoal_selection.hpp"
 #include "planner/phase1/object_path.hpp"
 #include "planner/phase1/pick_plan.hpp"
+#include "planner/regrasp_route.hpp"
 #include "planner/regrasp_placement.hpp"
 
 #include <spdlog/spdlog.h>
@@ -106,7 +107,10 @@ PhaseOneOutcome HybridManipulation::run(ManipulationState& state) {
           attempt = levels;  // the blocker closed every route: back to a new pick plan
           break;
         case Following::Stuck:
-          // Stuck at the finest level: if only movable obstacles keep the agent from the side
+          // Stuck at the finest level: a route over (place, side) may go where the object path
+          // could not be followed (a turn the agent cannot get round to make).
+          if (level == levels - 1 && follow_regrasp_route(state)) return {Kind::Reached, ""};
+          // If only movable obstacles keep the agent from the side
           // the carry must be made from, that is a blockage for the obstacle removal.
           if (level == levels - 1 && !stuck_carries_kept_at_) {
             std::vector<Vec2> sides = sides_only_obstacles_keep_from(state);
@@ -242,14 +246,36 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
                              max_regrasps);
 }
 
+bool HybridManipulation::follow_regrasp_route(ManipulationState& state) {
+  if (!params_.regrasp_route.enabled || deadline_.expired()) return false;
+  const Vec2 object = world_.body_position(goal_object_);
+  if (route_failed_at_ && (object - *route_failed_at_).norm() < 1e-9) return false;
+  route_failed_at_ = object;  // cleared below if the route takes the object to the goal
+  const RegraspRoute route =
+      plan_regrasp_route(world_, goal_object_, state.configuration.agent, scene_.goal.center,
+                         params_.regrasp_route, [this] { return deadline_.expired(); });
+  if (!route.found) {
+    spdlog::debug("phase I: no regrasp-aware route ({}; {} states, {} places flooded)",
+                  route.failure, route.expansions, route.places_flooded);
+    return false;
+  }
+  spdlog::debug("phase I: regrasp-aware route of {} leg(s) ({} states, {} places flooded)",
+                route.legs.size(), route.expansions, route.places_flooded);
+  const TransitScreen screen = [this](const Vec2& a, const Vec2& b) {
+    return reachability().may_connect(a, b);
+  };
+  const RouteFollowing following = segman::follow_regrasp_route(world_, scene_, state, goal_object_, route,
+                                                                params_, rng_, deadline_, screen);
+  counts_.tried += following.tried;
+  counts_.reached += following.reached_subgoals;
+  if (!following.reached) return false;
+  spdlog::debug("phase I: the regrasp-aware route took the goal object to the goal");
+  route_failed_at_.reset();
+  return true;
+}
+
 int HybridManipulation::slices_for(int level, const Vec2& agent, double carry_length) const {
-  // The reach is at least the gap between the agent and the object's bounding circle.
-  const BodyBounds bounds = body_bounds(world_, goal_object_);
-  const double reach = std::max(0.0, (agent - bounds.center).norm() - bounds.half_size.norm() -
-                                         scene_.agent.radius);
-  const int needed =
-      static_cast<int>(std::ceil(std::max(reach, carry_length) / params_.slice_step));
-  return std::clamp(needed, params_.min_slices, params_.slices[level]);
+  return pick_and_place_slices(world_, goal_object_, agent, carry_length, level, params_);
 }
 
 bool HybridManipulation::place_around_corner(ManipulationState& state, const Vec2& subgoal,

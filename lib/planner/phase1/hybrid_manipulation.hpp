@@ -98,6 +98,12 @@ class HybridManipulation {
   bool place_goal_object(ManipulationState& state, const Vec2& subgoal,
                          const std::vector<Vec2>& carry_guess, int level, const Vec2& onward,
                          int max_regrasps = -1);
+  /// Where the object path got stuck at the finest level: the regrasp-aware route
+  /// (regrasp_route.hpp) from where the object is, followed leg by leg with Algorithm 1 at the
+  /// finest level, each carry started from the leg's grasp. All or nothing: `state` is extended
+  /// only when the goal object reached the goal. Not searched again while the object stays
+  /// where the last search found no route or its route could not be followed.
+  bool follow_regrasp_route(ManipulationState& state);
   /// The agent's free-space components in the World's current configuration (cached while no
   /// body moves): regrasp transits and the way back are not searched for across them.
   const ReachabilityGrid& reachability() { return reachability_.grid(world_); }
@@ -140,6 +146,8 @@ class HybridManipulation {
   /// The grasps from which the goal object, where it is now, is pushed along `onward`'s main axis
   /// (every wall of a corridor is axis-aligned): free candidates beyond the side facing away.
   std::vector<Vec2> push_grasps(const Vec2& agent, const Vec2& onward) const;
+
+  std::optional<Vec2> route_failed_at_;  ///< the object's place when follow_regrasp_route failed
 
   const Scene& scene_;
   World& world_;

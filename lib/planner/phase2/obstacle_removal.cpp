@@ -5,9 +5,11 @@
 #include "optimization/pick_and_place.hpp"
 #include "manipulation_plan/validator.hpp"
 #include "planner/phase1/pick_plan.hpp"
+#include "planner/regrasp_route.hpp"
 #include "planner/phase2/local_occupancy_grid.hpp"
 #include "planner/phase2/node_score.hpp"
 #include "planner/phase2/object_set_selection.hpp"
+#include "planner/regrasp_placement.hpp"
 #include "planner/relocation.hpp"
 #include "time_breakdown/time_breakdown.hpp"
 
@@ -60,6 +62,9 @@ struct SearchNode {
   bool open = true;      ///< still selectable (not dropped)
   bool checked = false;  ///< termination already tested in this configuration
   PathClearance clearance = PathClearance::Blocked;  ///< the test's answer
+  /// Whether its relocations leave the goal object a regrasp-aware route (leaves_a_route), once
+  /// asked.
+  std::optional<bool> leaves_a_route;
   std::string status = "open";
   double score = 0.0;          ///< at the last selection
   double subset_weight = 0.0;  ///< S_o at the last selection
@@ -105,7 +110,9 @@ class ForwardSearch {
         relocation_komo_(params.komo),
         record_(record),
         max_expansions_(blocked.phase_one_could_go_on ? params.phase2.stuck_carry_expansions
-                                                      : params.phase2.max_expansions) {
+                                                      : params.phase2.max_expansions),
+        params_(params),
+        object_way_blocked_(blocked.path != BlockedPath::AgentToGoalObject) {
     relocation_komo_.pick_and_place_retries = p2_.relocation_retries;
   }
 
@@ -140,8 +147,27 @@ class ForwardSearch {
   /// children's count (0 also when the goal object is not what is in the way).
   int set_goal_object_aside(SearchNode& node, int expansion);
   /// The termination test (IV-B.1) of a node not tested before: does its configuration have the
-  /// blocked path? Roots are the configuration Phase I found blocked and are never clear.
+  /// blocked path? Roots are the configuration Phase I found blocked and are never clear. When
+  /// true, clearing_ is the node that does: this one, or a sibling made by route_children.
   bool clears_path(SearchNode& node);
+  /// The children of `node`'s parent made by relocating node's moved obstacle along routes
+  /// (route_relocations), once per parent and obstacle; returns their ids.
+  std::vector<int> route_children(const SearchNode& node);
+  int clearing_ = -1;
+  /// Whether the node's relocations leave the goal object a regrasp-aware route, the movable
+  /// obstacles the node did not move left out (RegraspRouteParameters::phase2_termination);
+  /// true where the lattice cannot tell (no route even with every movable obstacle left out).
+  /// Puts the World in the node's configuration; the answer is kept in the node.
+  bool leaves_a_route(SearchNode& node);
+  /// Whether the termination test asks for a route (computed on first use, the World left in
+  /// `base`'s configuration).
+  bool routes_tell(const ManipulationState& base);
+  /// The movable obstacles `config` has where the search started: left out of route searches.
+  BodyMask unmoved_obstacles(const Configuration& config) const;
+  /// Relocations of `body` from `base` along routes of its own (regrasp_route.hpp) to the
+  /// nearest places that leave the goal object a route (RegraspRouteParameters::
+  /// relocation_routes): the states reached, several pick-and-places each.
+  std::vector<ManipulationState> route_relocations(const ManipulationState& base, int body);
   /// One pick-and-place of `body` from `base` towards `subgoal`, soft positionDiff, committed
   /// through the validator on a copy of `base`; the attempt is recorded in `record`.
   std::optional<ManipulationState> try_relocation(const ManipulationState& base, int body,
@@ -169,6 +195,11 @@ class ForwardSearch {
   std::vector<SearchTree> trees_;
   std::deque<SearchNode> nodes_;  ///< by id; a deque so that references survive new nodes
   int max_expansions_;
+  const SegmanParameters& params_;
+  std::optional<bool> route_tells_;  ///< the lattice has a route with every obstacle left out
+  bool object_way_blocked_;  ///< type 1, or a stuck carry
+  /// (parent node, body) pairs whose relocations along routes were made (route_children).
+  std::vector<std::pair<int, int>> routed_;
 };
 
 ObstacleRemovalOutcome ForwardSearch::run() {
@@ -203,7 +234,7 @@ ObstacleRemovalOutcome ForwardSearch::run() {
         s.reachable_objects + 1, s.subset_weight, node.score);
 
     // Termination (IV-B.1). A root's configuration is the one Phase I just found blocked.
-    if (clears_path(node)) return finish(Status::Cleared, "", &node);
+    if (clears_path(node)) return finish(Status::Cleared, "", &nodes_[clearing_]);
     if (deadline_.expired()) return finish(Status::Timeout, "deadline expired in Phase II", nullptr);
     const std::size_t first_child = nodes_.size();
     world_.set_configuration(node.state.configuration);
@@ -224,7 +255,7 @@ ObstacleRemovalOutcome ForwardSearch::run() {
       });
       for (std::size_t id : children) {
         if (deadline_.expired()) break;
-        if (clears_path(nodes_[id])) return finish(Status::Cleared, "", &nodes_[id]);
+        if (clears_path(nodes_[id])) return finish(Status::Cleared, "", &nodes_[clearing_]);
       }
     }
   }
@@ -236,6 +267,7 @@ bool ForwardSearch::clears_path(SearchNode& node) {
   if (node.checked) return false;
   node.checked = true;
   if (node.depth == 0) return false;
+  clearing_ = node.id;
   world_.set_configuration(node.state.configuration);
   {
     ScopedTimer timer(record_.effort.termination_s);
@@ -243,12 +275,151 @@ bool ForwardSearch::clears_path(SearchNode& node) {
     node.clearance = query_.clearance(node.state.configuration.agent, rng_, deadline_);
   }
   if (node.clearance == PathClearance::Blocked) return false;
+  if (!leaves_a_route(node)) {
+    node.clearance = PathClearance::Blocked;
+    // The relocation cleared the object's path but left it no route: its siblings carried along
+    // routes of the moved obstacle's own, to places that leave the goal object one.
+    for (const int id : route_children(node))
+      if (clears_path(nodes_[id])) {
+        clearing_ = id;
+        return true;
+      }
+    return false;
+  }
+  clearing_ = node.id;
   spdlog::debug("phase II: node {} clears the path{} ({} PnP)", node.id,
                 node.clearance == PathClearance::RoomAtStuckPlaces
                     ? " through the stuck places, no obstacle crowding them"
                     : "",
                 node.state.plan.pnp_count() - start_.plan.pnp_count());
   return true;
+}
+
+bool ForwardSearch::routes_tell(const ManipulationState& base) {
+  const RegraspRouteParameters& route_params = params_.regrasp_route;
+  if (!route_params.enabled || !route_params.phase2_termination) return false;
+  // Only where the object's way is what is blocked (type 1, or a stuck carry): where the agent
+  // cannot reach the goal object (type 0), the paper's termination test stands; the rounds that
+  // follow judge the object's way.
+  if (!object_way_blocked_) return false;
+  if (!route_tells_) {
+    BodyMask obstacles = 0;
+    for (const int b : scene_.movable_obstacle_indices()) obstacles |= body_bit(b);
+    world_.set_configuration(start_.configuration);
+    route_tells_ = plan_regrasp_route(world_, scene_.goal_object_index(),
+                                      start_.configuration.agent, scene_.goal.center,
+                                      route_params, [this] { return deadline_.expired(); },
+                                      obstacles)
+                       .found;
+    world_.set_configuration(base.configuration);
+    if (!*route_tells_)
+      spdlog::debug("phase II: no regrasp-aware route even with every obstacle left out; "
+                    "termination does not ask for one");
+  }
+  return *route_tells_;
+}
+
+BodyMask ForwardSearch::unmoved_obstacles(const Configuration& config) const {
+  BodyMask unmoved = 0;
+  for (const int b : scene_.movable_obstacle_indices())
+    if ((config.bodies[b] - start_.configuration.bodies[b]).norm() < 1e-9) unmoved |= body_bit(b);
+  return unmoved;
+}
+
+bool ForwardSearch::leaves_a_route(SearchNode& node) {
+  if (node.leaves_a_route) return *node.leaves_a_route;
+  ScopedTimer timer(record_.effort.termination_s);
+  if (!routes_tell(node.state)) return true;
+  world_.set_configuration(node.state.configuration);
+  const RegraspRoute route = plan_regrasp_route(
+      world_, scene_.goal_object_index(), node.state.configuration.agent, scene_.goal.center,
+      params_.regrasp_route, [this] { return deadline_.expired(); },
+      unmoved_obstacles(node.state.configuration));
+  if (!route.found)
+    spdlog::debug("phase II: node {}'s relocations leave the goal object no regrasp-aware route "
+                  "({})",
+                  node.id, route.failure);
+  node.leaves_a_route = route.found;
+  return route.found;
+}
+
+std::vector<ManipulationState> ForwardSearch::route_relocations(const ManipulationState& base,
+                                                                int body) {
+  const RegraspRouteParameters& rp = params_.regrasp_route;
+  std::vector<ManipulationState> moved;
+  if (rp.relocation_routes <= 0 || !routes_tell(base)) return moved;
+  ScopedTimer timer(record_.effort.relocation_s);
+  const int object = scene_.goal_object_index();
+  const Vec2 from = base.configuration.bodies[body];
+  // The goal object's routes leave out the obstacles not moved yet, but for this one.
+  const BodyMask unmoved = unmoved_obstacles(base.configuration) & ~body_bit(body);
+  const auto stop = [this] { return deadline_.expired(); };
+  CachedReachability reachability(params_.reachability_cell);
+  std::vector<Vec2> found;  // the places of earlier routes: the next one must end elsewhere
+  for (int r = 0; r < rp.relocation_routes && !deadline_.expired(); ++r) {
+    std::vector<Vec2> tested;
+    const PlaceTest leaves_object_a_route = [&](const Vec2& place, const Vec2& agent) {
+      if ((place - from).norm() < 2.0 * scene_.agent.radius) return false;
+      for (const Vec2& p : found)
+        if ((place - p).norm() < rp.relocation_test_spacing) return false;
+      for (const Vec2& p : tested)
+        if ((place - p).norm() < rp.relocation_test_spacing) return false;
+      tested.push_back(place);
+      world_.set_body_position(body, place);
+      const bool routed = plan_regrasp_route(world_, object, agent, scene_.goal.center, rp, stop,
+                                             unmoved)
+                              .found;
+      world_.set_body_position(body, from);
+      return routed;
+    };
+    world_.set_configuration(base.configuration);
+    // Every test used: the search ends there (it would otherwise expand every state).
+    const auto stop_or_tested = [&] {
+      return deadline_.expired() || static_cast<int>(tested.size()) >= rp.relocation_tests;
+    };
+    const RegraspRoute route = route_to_a_place(world_, body, base.configuration.agent,
+                                                leaves_object_a_route, rp, stop_or_tested,
+                                                unmoved);
+    if (!route.found) {
+      spdlog::debug("phase II: no route of '{}' to a place that leaves the goal object a route "
+                    "({}; {} places tested)",
+                    scene_.bodies[body].name, route.failure, tested.size());
+      break;
+    }
+    const Vec2 place = route.legs.back().object_path.back();
+    found.push_back(place);
+    ManipulationState state = base;
+    const TransitScreen screen = [&](const Vec2& a, const Vec2& b) {
+      return reachability.grid(world_).may_connect(a, b);
+    };
+    ++record_.effort.relocations;
+    if (follow_regrasp_route(world_, scene_, state, body, route, params_, rng_, deadline_, screen)
+            .reached) {
+      spdlog::debug("phase II: '{}' carried along a route of {} leg(s) to ({:.3f}, {:.3f})",
+                    scene_.bodies[body].name, route.legs.size(), place.x(), place.y());
+      moved.push_back(std::move(state));
+    }
+    world_.set_configuration(base.configuration);
+  }
+  return moved;
+}
+
+std::vector<int> ForwardSearch::route_children(const SearchNode& node) {
+  std::vector<int> ids;
+  if (node.parent < 0 || node.moved_object < 0 || deadline_.expired()) return ids;
+  const std::pair<int, int> key{node.parent, node.moved_object};
+  if (std::find(routed_.begin(), routed_.end(), key) != routed_.end()) return ids;
+  routed_.push_back(key);
+  std::vector<ManipulationState> moved =
+      route_relocations(nodes_[node.parent].state, node.moved_object);
+  for (ManipulationState& state : moved) {
+    SearchNode child = make_child(nodes_[node.parent], node.moved_object, std::move(state));
+    child.id = static_cast<int>(nodes_.size());
+    ++trees_[child.tree].open_nodes;
+    ids.push_back(child.id);
+    nodes_.push_back(std::move(child));
+  }
+  return ids;
 }
 
 ObstacleRemovalOutcome ForwardSearch::finish(Status status, std::string reason,
@@ -616,7 +787,7 @@ int ForwardSearch::relocate(SearchNode& node, int body, const std::vector<Vec2>&
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return children[a].score > children[b].score; });
-  const int kept = std::min<int>(p2_.children_kept, static_cast<int>(children.size()));
+  int kept = std::min<int>(p2_.children_kept, static_cast<int>(children.size()));
   for (int i = 0; i < kept; ++i) {
     SearchNode& child = children[order[i]];
     child.id = static_cast<int>(nodes_.size());
@@ -624,6 +795,7 @@ int ForwardSearch::relocate(SearchNode& node, int body, const std::vector<Vec2>&
     ++tree.open_nodes;
     nodes_.push_back(std::move(child));
   }
+  world_.set_configuration(base.configuration);
   spdlog::debug("phase II: node {} relocating '{}': {} candidates tried, {} feasible, {} kept",
                 node.id, record.object, record.candidates.size(), children.size(), kept);
   return kept;

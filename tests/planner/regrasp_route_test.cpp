@@ -1,0 +1,61 @@
+// The regrasp-aware object route (planner/regrasp_route.hpp) on hand-drawn lattices of
+// 0.3 m cells (a 0.27 m agent, 0.18 m boxes: a one-cell corridor leaves the agent 1.5 cm a side).
+#include "planner/regrasp_route.hpp"
+#include "planner_test_support.hpp"
+#include "world/world.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace segman;
+
+namespace {
+
+RegraspRoute route_of(const std::vector<std::string>& rows) {
+  const Scene scene = test::lattice_scene("route", rows);
+  World world(scene);
+  return plan_regrasp_route(world, scene.goal_object_index(), scene.agent.position,
+                            scene.goal.center, RegraspRouteParameters{}, {});
+}
+
+}  // namespace
+
+TEST_CASE("regrasp-aware route: a straight corridor is one push", "[planner][regrasp_route]") {
+  const RegraspRoute route = route_of({"A.O..G"});
+  INFO(route.failure);
+  REQUIRE(route.found);
+  REQUIRE(route.legs.size() == 1);
+  // The agent behind the object (west of it), the object carried 0.9 m east.
+  CHECK(route.legs[0].grasp_offset.x() < 0.0);
+  CHECK(route.legs[0].object_path.size() == 2);
+  CHECK((route.legs[0].object_path.back() - route.legs[0].object_path.front()).norm() ==
+        Approx(0.9).margin(1e-9));
+}
+
+TEST_CASE("regrasp-aware route: a corner of a one-cell corridor is turned from the other side",
+          "[planner][regrasp_route]") {
+  // Pushed east into the corner, the object can go north only if pulled from the north: the
+  // agent goes round by the loop (west column, top row) to the arm above it.
+  const RegraspRoute route = route_of({".......",
+                                       ".####G#",
+                                       ".####.#",
+                                       "A.O...#"});
+  INFO(route.failure);
+  REQUIRE(route.found);
+  REQUIRE(route.legs.size() == 2);
+  const RouteLeg& east = route.legs[0];
+  const RouteLeg& north = route.legs[1];
+  CHECK(east.grasp_offset.x() < 0.0);     // pushed from the west
+  CHECK(north.grasp_offset.y() > 0.0);    // pulled from the north
+  CHECK((east.object_path.back() - east.object_path.front()).norm() == Approx(0.9).margin(1e-9));
+  CHECK((north.object_path.back() - north.object_path.front()).norm() == Approx(0.6).margin(1e-9));
+}
+
+TEST_CASE("regrasp-aware route: no route when the agent cannot get round",
+          "[planner][regrasp_route]") {
+  // The same corner without the loop: in the corner the agent is west of the object, and no
+  // side but the west one is reachable; pushing west only undoes the carry.
+  const RegraspRoute route = route_of({"######G#",
+                                       "######.#",
+                                       "A.O....#"});
+  CHECK_FALSE(route.found);
+}
