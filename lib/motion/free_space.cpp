@@ -17,6 +17,40 @@ bool AgentFreeSpace::is_free(const Vec2& q, double margin, double tolerance) con
   return !world_.disc_collides(q, radius_ + margin, passable_, tolerance);
 }
 
+namespace {
+
+/// Whether the axis-aligned rounded box of half sizes `half` and corner radius `radius` centred at
+/// the origin holds the disc of radius `skin` at `p`.
+bool holds(const Vec2& half, double radius, const Vec2& p, double skin) {
+  const Vec2 q = p.cwiseAbs() - (half - Vec2::Constant(radius));
+  const double outside = q.cwiseMax(0.0).norm() + std::min(std::max(q.x(), q.y()), 0.0) - radius;
+  return outside <= -skin + 1e-12;
+}
+
+/// A footprint of `size` (in the frame of `points`, centred at the origin) with the largest corner
+/// radius, from `radius` up to half its smaller side, that still holds every point grown by its
+/// skin: raised to a side, a turned or polygonal object's footprint keeps the object's width in
+/// every direction, not a square's diagonal (a square of the raised side turned 45° to a gate is
+/// 41 % wider than the object that fits through it).
+double roundest_corner(const Vec2& size, double radius,
+                       const std::vector<std::pair<Vec2, double>>& points) {
+  const Vec2 half = size / 2.0;
+  const auto holds_all = [&](double r) {
+    return std::all_of(points.begin(), points.end(),
+                       [&](const auto& p) { return holds(half, r, p.first, p.second); });
+  };
+  double lo = radius, hi = 0.5 * size.minCoeff();
+  if (!holds_all(lo)) return radius;
+  if (holds_all(hi)) return hi;
+  for (int i = 0; i < 40; ++i) {  // holding shrinks as the corners round: bisection
+    const double mid = 0.5 * (lo + hi);
+    (holds_all(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace
+
 RoundedBox object_as_agent_footprint(const Scene& scene, int body,
                                      double min_side_in_agent_diameters) {
   if (body < 0 || body >= static_cast<int>(scene.bodies.size()) || scene.bodies[body].parts.empty())
@@ -31,6 +65,12 @@ RoundedBox object_as_agent_footprint(const Scene& scene, int body,
     // a turned scene gets the turned footprint of the unturned one.
     RoundedBox turned = parts[0].box;
     turned.size = turned.size.cwiseMax(Vec2::Constant(min_side));
+    const Vec2 core = parts[0].box.size / 2.0 - Vec2::Constant(parts[0].box.corner_radius);
+    std::vector<std::pair<Vec2, double>> corners;
+    for (const double sx : {-1.0, 1.0})
+      for (const double sy : {-1.0, 1.0})
+        corners.emplace_back(Vec2(sx * core.x(), sy * core.y()), parts[0].box.corner_radius);
+    turned.corner_radius = roundest_corner(turned.size, turned.corner_radius, corners);
     return turned;
   }
   // Other turned or polygonal parts by their bounding boxes (axis_aligned_cover).
@@ -40,8 +80,19 @@ RoundedBox object_as_agent_footprint(const Scene& scene, int body,
     high = high.cwiseMax(box.center + box.size / 2);
     corner_radius = std::min(corner_radius, box.corner_radius);
   }
-  return RoundedBox{(low + high) / 2, (high - low).cwiseMax(Vec2::Constant(min_side)),
-                    corner_radius};
+  RoundedBox footprint{(low + high) / 2, (high - low).cwiseMax(Vec2::Constant(min_side)),
+                       corner_radius};
+  // Turned or polygonal parts: the corners rounded as far as the parts allow (roundest_corner);
+  // axis-aligned boxes and discs keep the footprint they always had.
+  if (std::any_of(parts.begin(), parts.end(),
+                  [](const NamedBox& part) { return !is_axis_aligned(part.box); })) {
+    std::vector<std::pair<Vec2, double>> points;
+    for (const NamedBox& part : parts)
+      for (const Vec2& v : core_vertices(part.box))
+        points.emplace_back(v - footprint.center, part.box.corner_radius);
+    footprint.corner_radius = roundest_corner(footprint.size, footprint.corner_radius, points);
+  }
+  return footprint;
 }
 
 namespace {

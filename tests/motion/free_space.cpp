@@ -1,6 +1,7 @@
 // The configuration spaces of Bi-RRT, the object-as-agent footprint rule and the polyline helpers,
 // against hand-worked numbers.
 #include "motion/free_space.hpp"
+#include "manipulation_plan/clearance.hpp"
 #include "manipulation_plan/polyline.hpp"
 #include "motion_scenes.hpp"
 
@@ -33,6 +34,39 @@ TEST_CASE("object-as-agent footprint raises each side to the agent diameter") {
   CHECK(maze.size.y() == Approx(0.36));
   // Factor 0 keeps the object's own footprint.
   CHECK(object_as_agent_footprint(scene, 0, 0.0).size.y() == Approx(0.3));
+}
+
+TEST_CASE("a turned or polygonal object's footprint keeps its width in every direction",
+          "[free_space][planar]") {
+  // A 0.18 m box (corner radius 0.02) and a 0.27 m agent, raised to 0.9 agent diameters (0.243 m):
+  // turned by 30 degrees, the raised square's diagonal (0.344 m) across a gate at another angle
+  // was wider than the object that fits through it. The object's core corners lie 0.099 m from its
+  // centre, 0.119 m with the skin, inside a disc of radius 0.1215: the footprint is that disc.
+  Scene scene = test::empty_arena();
+  scene.agent.radius = 0.135;
+  scene.bodies[0].parts[0].box = RoundedBox{Vec2::Zero(), Vec2(0.18, 0.18), 0.02, 0.5236};
+  const RoundedBox turned = object_as_agent_footprint(scene, 0, 0.9);
+  CHECK(turned.size.x() == Approx(0.243));
+  CHECK(turned.corner_radius == Approx(0.1215));
+  // A long bar (0.5 x 0.1, turned): only the short side is raised; the corners round no further
+  // than its core corner (0.23, 0.03) and skin 0.02 allow: the corner arc's centre
+  // (0.25 - r, 0.1215 - r) lies r - 0.02 from it, r = 0.0915 (both ends of the bar touch).
+  scene.bodies[0].parts[0].box = RoundedBox{Vec2::Zero(), Vec2(0.5, 0.1), 0.02, 0.3};
+  const RoundedBox bar = object_as_agent_footprint(scene, 0, 0.9);
+  CHECK(bar.size.x() == Approx(0.5));
+  CHECK(bar.size.y() == Approx(0.243));
+  CHECK(bar.corner_radius == Approx(0.0915).margin(1e-6));
+  // A triangle: every core vertex, grown by the skin, lies inside its footprint.
+  scene.bodies[0].parts[0].box =
+      RoundedBox{Vec2::Zero(), Vec2::Zero(), 0.01, 0.0, ShapeKind::Polygon,
+                 {Vec2(-0.09, -0.06), Vec2(0.09, -0.06), Vec2(0.0, 0.1)}};
+  const RoundedBox triangle = object_as_agent_footprint(scene, 0, 0.9);
+  for (const Vec2& v : core_vertices(scene.bodies[0].parts[0].box))
+    CHECK(signed_distance(v, triangle) <= -0.01 + 1e-9);
+  CHECK(triangle.corner_radius > 0.01);
+  // Axis-aligned boxes keep the footprint they always had.
+  scene.bodies[0].parts[0].box = RoundedBox{Vec2::Zero(), Vec2(0.18, 0.18), 0.02};
+  CHECK(object_as_agent_footprint(scene, 0, 0.9).corner_radius == Approx(0.02));
 }
 
 TEST_CASE("the footprint of a compound body bounds all its parts") {
