@@ -94,8 +94,7 @@ BodyPlaceReachability::BodyPlaceReachability(const World& world, int body, doubl
   // The stencil: every cell within the body's bounding box grown by the agent radius whose disc
   // penetrates the body where it is now (the body's own cell is offset (0, 0)).
   const double radius = world.scene().agent.radius;
-  const Vec2 g0 = (body_start_ - origin_) / cell_;
-  const int bi = static_cast<int>(std::floor(g0.x())), bj = static_cast<int>(std::floor(g0.y()));
+  const auto [bi, bj] = body_cell(body_start_);
   for (const NamedBox& part : world.scene().bodies[body].parts) {
     const RoundedBox box = axis_aligned_cover(part_at(part, body_start_));
     const Vec2 reach = box.size / 2.0 + Vec2::Constant(radius + cell_);
@@ -114,15 +113,18 @@ BodyPlaceReachability::BodyPlaceReachability(const World& world, int body, doubl
   without_body_.emplace(origin_, cell_, nx_, ny_, free_);
 }
 
+std::pair<int, int> BodyPlaceReachability::body_cell(const Vec2& place) const {
+  const Vec2 shift = (place - body_start_) / cell_;
+  const Vec2 g0 = (body_start_ - origin_) / cell_;
+  return {static_cast<int>(std::floor(g0.x())) + static_cast<int>(std::lround(shift.x())),
+          static_cast<int>(std::floor(g0.y())) + static_cast<int>(std::lround(shift.y()))};
+}
+
 std::vector<std::uint32_t> BodyPlaceReachability::links_with_body_at(
     const Vec2& place, const std::vector<Vec2>& points) const {
   const int n = static_cast<int>(points.size());
   if (n > 32) throw std::invalid_argument("BodyPlaceReachability: more than 32 points");
-  const Vec2 shift = (place - body_start_) / cell_;
-  const int si = static_cast<int>(std::lround(shift.x())), sj = static_cast<int>(std::lround(shift.y()));
-  const Vec2 g0 = (body_start_ - origin_) / cell_;
-  const int bi = static_cast<int>(std::floor(g0.x())) + si;
-  const int bj = static_cast<int>(std::floor(g0.y())) + sj;
+  const auto [bi, bj] = body_cell(place);
   // The window: the stencil's cells and reach_ more on every side, clipped to the arena.
   int lo_i = bi, hi_i = bi, lo_j = bj, hi_j = bj;
   for (const auto& [di, dj] : stencil_) {
@@ -173,11 +175,7 @@ std::vector<std::uint32_t> BodyPlaceReachability::links_with_body_at(
 }
 
 ReachabilityGrid BodyPlaceReachability::with_body_at(const Vec2& place) const {
-  const Vec2 shift = (place - body_start_) / cell_;
-  const int si = static_cast<int>(std::lround(shift.x())), sj = static_cast<int>(std::lround(shift.y()));
-  const Vec2 g0 = (body_start_ - origin_) / cell_;
-  const int bi = static_cast<int>(std::floor(g0.x())) + si;
-  const int bj = static_cast<int>(std::floor(g0.y())) + sj;
+  const auto [bi, bj] = body_cell(place);
   std::vector<char> free = free_;
   for (const auto& [di, dj] : stencil_) {
     const int i = bi + di, j = bj + dj;

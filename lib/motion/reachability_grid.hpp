@@ -87,6 +87,9 @@ class BodyPlaceReachability {
   double cell() const { return cell_; }
 
  private:
+  /// The cell of the body's origin when the body is put at `place` (the shift rounded to cells).
+  std::pair<int, int> body_cell(const Vec2& place) const;
+
   Vec2 origin_;
   double cell_;
   int nx_ = 0, ny_ = 0;

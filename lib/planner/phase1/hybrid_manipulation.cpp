@@ -232,9 +232,7 @@ bool HybridManipulation::place_goal_object(ManipulationState& state, const Vec2&
   problem.placement = Placement::Hard;
   problem.object_path_guess = carry_guess;
   // The grid is asked afresh each time: can_carry_on rebuilds it for the configurations it tries.
-  const TransitScreen screen = [this](const Vec2& a, const Vec2& b) {
-    return reachability().may_connect(a, b);
-  };
+  const TransitScreen screen = reachability_screen();
   return place_with_regrasps(world_, scene_, state, problem, params_, rng_, deadline_, screen,
                              [&](const ManipulationState& placed) {
                                if (can_carry_on(placed, onward)) return true;
@@ -261,9 +259,7 @@ bool HybridManipulation::follow_regrasp_route(ManipulationState& state) {
   }
   spdlog::debug("phase I: regrasp-aware route of {} leg(s) ({} states, {} places flooded)",
                 route.legs.size(), route.expansions, route.places_flooded);
-  const TransitScreen screen = [this](const Vec2& a, const Vec2& b) {
-    return reachability().may_connect(a, b);
-  };
+  const TransitScreen screen = reachability_screen();
   const RouteFollowing following = segman::follow_regrasp_route(world_, scene_, state, goal_object_, route,
                                                                 params_, rng_, deadline_, screen);
   counts_.tried += following.tried;

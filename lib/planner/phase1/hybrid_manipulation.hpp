@@ -107,6 +107,10 @@ class HybridManipulation {
   /// The agent's free-space components in the World's current configuration (cached while no
   /// body moves): regrasp transits and the way back are not searched for across them.
   const ReachabilityGrid& reachability() { return reachability_.grid(world_); }
+  /// That grid as a screen of transits (place_with_regrasps, follow_regrasp_route).
+  TransitScreen reachability_screen() {
+    return [this](const Vec2& a, const Vec2& b) { return reachability().may_connect(a, b); };
+  }
   /// Steps per phase of a pick-and-place: SegmanParameters::slices[level] at most, but no more
   /// than the longer of the reach and the carry needs at slice_step per step (min_slices at
   /// least). A few-centimetre step at the finest level then costs a small program, not a

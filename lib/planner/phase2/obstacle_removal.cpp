@@ -303,8 +303,7 @@ bool ForwardSearch::routes_tell(const ManipulationState& base) {
   // follow judge the object's way.
   if (!object_way_blocked_) return false;
   if (!route_tells_) {
-    BodyMask obstacles = 0;
-    for (const int b : scene_.movable_obstacle_indices()) obstacles |= body_bit(b);
+    const BodyMask obstacles = body_mask(scene_.movable_obstacle_indices());
     world_.set_configuration(start_.configuration);
     route_tells_ = plan_regrasp_route(world_, scene_.goal_object_index(),
                                       start_.configuration.agent, scene_.goal.center,
@@ -787,7 +786,7 @@ int ForwardSearch::relocate(SearchNode& node, int body, const std::vector<Vec2>&
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return children[a].score > children[b].score; });
-  int kept = std::min<int>(p2_.children_kept, static_cast<int>(children.size()));
+  const int kept = std::min<int>(p2_.children_kept, static_cast<int>(children.size()));
   for (int i = 0; i < kept; ++i) {
     SearchNode& child = children[order[i]];
     child.id = static_cast<int>(nodes_.size());
@@ -795,7 +794,6 @@ int ForwardSearch::relocate(SearchNode& node, int body, const std::vector<Vec2>&
     ++tree.open_nodes;
     nodes_.push_back(std::move(child));
   }
-  world_.set_configuration(base.configuration);
   spdlog::debug("phase II: node {} relocating '{}': {} candidates tried, {} feasible, {} kept",
                 node.id, record.object, record.candidates.size(), children.size(), kept);
   return kept;
