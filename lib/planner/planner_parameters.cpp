@@ -52,6 +52,7 @@ void visit_parameters(RegraspRouteParameters& p, ParameterVisitor& v) {
   v.field("lattice_step", p.lattice_step, {"m", S::Project, greater_than(0.0), "pitch of the object places, and cell of the agent's reachability around the object: at most the agent's slack in the narrowest passage"});
   v.field("regrasp_cost", p.regrasp_cost, {"m", S::Project, at_least(0.0), "carry length one regrasp is worth in the route's cost"});
   v.field("max_expansions", p.max_expansions, {"count", S::Project, at_least(1), "(place, side) states expanded before the route search gives up"});
+  v.field("existence_heuristic_weight", p.existence_heuristic_weight, {"1", S::Project, at_least(1.0), "heuristic weight of Phase II's route tests, which ask only whether a route exists (weighted A*: a route within this factor of the cheapest, found with far fewer expansions)"});
   v.field("relocation_routes", p.relocation_routes, {"count", S::Project, at_least(0), "Phase II children per relocated obstacle carried along a route to a place that leaves the goal object a route"});
   v.field("relocation_max_cost", p.relocation_max_cost, {"m", S::Project, greater_than(0.0), "... places at most this far along the obstacle's route"});
   v.field("relocation_tests", p.relocation_tests, {"count", S::Project, at_least(1), "... goal-object route searches per child at most"});

@@ -115,11 +115,12 @@ std::vector<Vec2> grasp_offsets(const World& world, int object, const Vec2& agen
 
 
 /// The search of plan_regrasp_route (towards `goal`, with its heuristic) or of route_to_a_place
-/// (no goal: Dijkstra, ended by the first state `accept` takes).
+/// (no goal: Dijkstra, ended by the first state `accept` takes); `weight` multiplies the heuristic.
 RegraspRoute search_route(const World& world, int object, const Vec2& agent,
                           const std::optional<Vec2>& goal, const PlaceTest& accept,
                           const RegraspRouteParameters& params,
-                          const std::function<bool()>& should_stop, BodyMask passable) {
+                          const std::function<bool()>& should_stop, BodyMask passable,
+                          float weight) {
   RegraspRoute route;
   const double step = params.lattice_step;
   const double radius = world.scene().agent.radius;
@@ -201,7 +202,7 @@ RegraspRoute search_route(const World& world, int object, const Vec2& agent,
       if (!agent_ok(start, s) || !grid.may_connect(agent, p + sides[s])) continue;
       const std::int32_t state = static_cast<std::int32_t>(start * n_sides + s);
       cost[state] = 0.0f;
-      open.push({to_goal[start], 0.0f, state});
+      open.push({weight * to_goal[start], 0.0f, state});
     }
   }
   std::int32_t reached = -1;
@@ -225,7 +226,7 @@ RegraspRoute search_route(const World& world, int object, const Vec2& agent,
       if (next_cost + 1e-6f >= cost[next]) return;
       cost[next] = next_cost;
       parent[next] = state;
-      open.push({next_cost + to_goal[next_id], next_cost, next});
+      open.push({next_cost + weight * to_goal[next_id], next_cost, next});
     };
     if (regrasp) {
       const std::uint32_t links = side_links(id)[side];
@@ -258,7 +259,7 @@ RegraspRoute search_route(const World& world, int object, const Vec2& agent,
             g + static_cast<float>(step * std::hypot(s[0], s[1])), n);
     }
     const float regrasp_g = g + static_cast<float>(params.regrasp_cost);
-    open.push({regrasp_g + to_goal[id], g, state + n_states});
+    open.push({regrasp_g + weight * to_goal[id], g, state + n_states});
   }
   if (reached < 0) {
     route.failure = "no route the agent can push or pull the object along";
@@ -304,13 +305,21 @@ RegraspRoute search_route(const World& world, int object, const Vec2& agent,
 RegraspRoute plan_regrasp_route(const World& world, int object, const Vec2& agent,
                                 const Vec2& goal, const RegraspRouteParameters& params,
                                 const std::function<bool()>& should_stop, BodyMask passable) {
-  return search_route(world, object, agent, goal, {}, params, should_stop, passable);
+  return search_route(world, object, agent, goal, {}, params, should_stop, passable, 1.0f);
+}
+
+RegraspRoute find_any_regrasp_route(const World& world, int object, const Vec2& agent,
+                                    const Vec2& goal, const RegraspRouteParameters& params,
+                                    const std::function<bool()>& should_stop, BodyMask passable) {
+  return search_route(world, object, agent, goal, {}, params, should_stop, passable,
+                      static_cast<float>(params.existence_heuristic_weight));
 }
 
 RegraspRoute route_to_a_place(const World& world, int object, const Vec2& agent,
                               const PlaceTest& accept, const RegraspRouteParameters& params,
                               const std::function<bool()>& should_stop, BodyMask passable) {
-  return search_route(world, object, agent, std::nullopt, accept, params, should_stop, passable);
+  return search_route(world, object, agent, std::nullopt, accept, params, should_stop, passable,
+                      1.0f);
 }
 
 }  // namespace segman

@@ -36,6 +36,11 @@ struct RegraspRouteParameters {
   /// States (place, side) expanded before the search gives up (project; a 4 m arena has about
   /// 27 000 places of 0.025 m and a box 13 sides).
   long max_expansions = 400000;
+  /// Weight of the heuristic where Phase II only asks whether a route exists (project): weighted
+  /// A* (f = g + w h) finds a route costing at most w times the cheapest, and where the cheapest
+  /// needs a few regrasps the plain A* expands every (place, side) within their cost first (Slot:
+  /// 58 000 states, most of the planning time). 1: the cheapest route, as Phase I's.
+  double existence_heuristic_weight = 4.0;
   /// Phase II relocations along routes: where the termination test asks for a route (above),
   /// each relocated obstacle also gets up to this many children carried along a route of its own
   /// to the nearest places that leave the goal object a route (project; 0: none). A box in a
@@ -74,6 +79,14 @@ struct RegraspRoute {
 RegraspRoute plan_regrasp_route(const World& world, int object, const Vec2& agent,
                                 const Vec2& goal, const RegraspRouteParameters& params,
                                 const std::function<bool()>& should_stop, BodyMask passable = 0);
+
+/// Whether `object` has a route to `goal` (the moves of plan_regrasp_route): weighted A* with
+/// params.existence_heuristic_weight, so the route found, if any, is not the cheapest but costs
+/// at most that many times as much.
+RegraspRoute find_any_regrasp_route(const World& world, int object, const Vec2& agent,
+                                    const Vec2& goal, const RegraspRouteParameters& params,
+                                    const std::function<bool()>& should_stop,
+                                    BodyMask passable = 0);
 
 /// Whether a route may end with the object at `place`, the agent at `agent` (route_to_a_place).
 using PlaceTest = std::function<bool(const Vec2& place, const Vec2& agent)>;

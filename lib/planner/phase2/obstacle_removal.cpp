@@ -305,7 +305,7 @@ bool ForwardSearch::routes_tell(const ManipulationState& base) {
   if (!route_tells_) {
     const BodyMask obstacles = body_mask(scene_.movable_obstacle_indices());
     world_.set_configuration(start_.configuration);
-    route_tells_ = plan_regrasp_route(world_, scene_.goal_object_index(),
+    route_tells_ = find_any_regrasp_route(world_, scene_.goal_object_index(),
                                       start_.configuration.agent, scene_.goal.center,
                                       route_params, [this] { return deadline_.expired(); },
                                       obstacles)
@@ -330,14 +330,14 @@ bool ForwardSearch::leaves_a_route(SearchNode& node) {
   ScopedTimer timer(record_.effort.termination_s);
   if (!routes_tell(node.state)) return true;
   world_.set_configuration(node.state.configuration);
-  const RegraspRoute route = plan_regrasp_route(
+  const RegraspRoute route = find_any_regrasp_route(
       world_, scene_.goal_object_index(), node.state.configuration.agent, scene_.goal.center,
       params_.regrasp_route, [this] { return deadline_.expired(); },
       unmoved_obstacles(node.state.configuration));
-  if (!route.found)
-    spdlog::debug("phase II: node {}'s relocations leave the goal object no regrasp-aware route "
-                  "({})",
-                  node.id, route.failure);
+  spdlog::debug("phase II: node {}'s relocations leave the goal object {} ({}; {} states, {} "
+                "places flooded)",
+                node.id, route.found ? "a regrasp-aware route" : "no regrasp-aware route",
+                route.found ? "found" : route.failure, route.expansions, route.places_flooded);
   node.leaves_a_route = route.found;
   return route.found;
 }
@@ -365,7 +365,7 @@ std::vector<ManipulationState> ForwardSearch::route_relocations(const Manipulati
         if ((place - p).norm() < rp.relocation_test_spacing) return false;
       tested.push_back(place);
       world_.set_body_position(body, place);
-      const bool routed = plan_regrasp_route(world_, object, agent, scene_.goal.center, rp, stop,
+      const bool routed = find_any_regrasp_route(world_, object, agent, scene_.goal.center, rp, stop,
                                              unmoved)
                               .found;
       world_.set_body_position(body, from);
