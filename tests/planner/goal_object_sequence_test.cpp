@@ -154,6 +154,95 @@ TEST_CASE("goal objects: a placement that keeps failing ends the run with its re
   CHECK(outcome.reason == "goal object 'obj2': no plan for obj2");
 }
 
+namespace {
+
+/// A stand-in planner for the search over orders: it places the goal object with one transfer
+/// straight onto its goal (as DisplacingPlanner), but fails when `blocks` says so for the bodies
+/// where the placement scene has them.
+class ConditionalPlanner final : public Planner {
+ public:
+  using Blocks = std::function<bool(const Scene&)>;
+  explicit ConditionalPlanner(Blocks blocks) : blocks_(std::move(blocks)) {}
+  std::string name() const override { return "conditional"; }
+  PlanningOutcome solve(const Scene& scene, std::uint64_t, const Deadline&) override {
+    calls.push_back(scene.goal_object);
+    PlanningOutcome outcome;
+    if (blocks_(scene)) {
+      outcome.status = PlanningOutcome::Status::Failed;
+      outcome.reason = "blocked";
+      return outcome;
+    }
+    const Vec2 from = scene.bodies[scene.goal_object_index()].position;
+    outcome.plan.append({Segment::Kind::Transfer, scene.goal_object, Vec2::Zero(), {from, scene.goal.center}});
+    outcome.status = PlanningOutcome::Status::Solved;
+    return outcome;
+  }
+  std::vector<std::string> calls;
+
+ private:
+  Blocks blocks_;
+};
+
+bool at_its_goal(const Scene& placement, const Scene& scene, const std::string& object) {
+  for (const ObjectGoal& g : scene.object_goals())
+    if (g.object == object)
+      return (placement.bodies[placement.body_index(object)].position - g.goal.center).norm() < 1e-9;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("goal objects: an object that fails from a state is tried after the others",
+          "[planner][multi]") {
+  // The order puts obj2 first, but (as when obj1 is parked on obj2's way) obj2 can be placed
+  // only once obj1 is at its goal: obj2 fails, obj1 is placed, then obj2.
+  const Scene scene = two_goals_corridor();
+  ConditionalPlanner planner([&](const Scene& placement) {
+    return placement.goal_object == "obj2" && !at_its_goal(placement, scene, "obj1");
+  });
+  SequenceReport report;
+  const PlanningOutcome outcome = plan_goal_objects(planner, scene, 1, Deadline(10.0), &report);
+  INFO(outcome.reason);
+  REQUIRE(outcome.status == PlanningOutcome::Status::Solved);
+  CHECK(planner.calls == std::vector<std::string>{"obj2", "obj1", "obj2"});
+  REQUIRE(outcome.plan.segments.size() == 2);
+  CHECK(outcome.plan.segments[0].object == "obj1");
+  CHECK(outcome.plan.segments[1].object == "obj2");
+  // Without the search over orders, the first failure ends the run.
+  ConditionalPlanner again([&](const Scene& placement) {
+    return placement.goal_object == "obj2" && !at_its_goal(placement, scene, "obj1");
+  });
+  MultiObjectParameters no_backtracking;
+  no_backtracking.backtrack = false;
+  const PlanningOutcome kept = plan_goal_objects(again, scene, 1, Deadline(10.0), nullptr, no_backtracking);
+  CHECK(kept.status == PlanningOutcome::Status::Failed);
+  CHECK(kept.reason == "goal object 'obj2': blocked");
+}
+
+TEST_CASE("goal objects: a placement after which every other object fails is undone",
+          "[planner][multi]") {
+  // obj2 (first in the order) can be placed, but with obj2 at its goal obj1 cannot, fixed or
+  // movable: obj2's placement is undone, obj1 goes first, then obj2 again.
+  const Scene scene = two_goals_corridor();
+  ConditionalPlanner planner([&](const Scene& placement) {
+    return placement.goal_object == "obj1" && at_its_goal(placement, scene, "obj2");
+  });
+  SequenceReport report;
+  const PlanningOutcome outcome = plan_goal_objects(planner, scene, 1, Deadline(10.0), &report);
+  INFO(outcome.reason);
+  REQUIRE(outcome.status == PlanningOutcome::Status::Solved);
+  // obj1 is tried with obj2 fixed, then with it movable, before the placement is undone.
+  CHECK(planner.calls == std::vector<std::string>{"obj2", "obj1", "obj1", "obj1", "obj2"});
+  // The undone placement left nothing in the plan.
+  REQUIRE(outcome.plan.segments.size() == 2);
+  CHECK(outcome.plan.segments[0].object == "obj1");
+  CHECK(outcome.plan.segments[1].object == "obj2");
+  CHECK(report.reorders == 1);
+  const Configuration end = configurations_along(scene, outcome.plan).back();
+  for (const ObjectGoal& g : scene.object_goals())
+    CHECK((end.bodies[scene.body_index(g.object)] - g.goal.center).norm() < 1e-12);
+}
+
 TEST_CASE("goal objects: a single-object scene is planned exactly as by the planner",
           "[planner][multi]") {
   const Scene scene = test::task("corner");

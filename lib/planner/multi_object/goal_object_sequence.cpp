@@ -66,74 +66,130 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
   const int n = static_cast<int>(goals.size());
   // A goal object is placed when it lies at its goal within the validator's tolerance.
   const double placed_within = ValidatorTolerances{}.goal;
-  Configuration config = scene.initial_configuration();
   std::vector<int> all(n);
   for (int k = 0; k < n; ++k) all[k] = k;
-  std::vector<int> remaining = order_of(scene, config, all, parameters, report, true);
-  std::vector<int> placed;
-  PlanningOutcome result;
-  result.status = PlanningOutcome::Status::Solved;
-
-  for (int attempt = 0; !remaining.empty(); ++attempt) {
+  // The search over orders: one level per state reached by a placement, the objects still to
+  // place in their order, and those that failed from that state (tried again after the others).
+  struct Level {
+    Configuration config;
+    Plan plan;                  ///< from the scene's initial configuration to `config`
+    std::vector<int> placed;
+    std::vector<int> remaining;
+    std::vector<int> failed;    ///< objects of `remaining` the planner could not place from here
+    int placed_here = -1;       ///< the object whose placement made the next level
+  };
+  std::vector<Level> levels(1);
+  levels[0].config = scene.initial_configuration();
+  levels[0].remaining = order_of(scene, levels[0].config, all, parameters, report, true);
+  PlanningOutcome first_failure;  ///< the first placement that failed: the reason reported
+  bool failed_once = false;
+  for (int attempt = 0;; ++attempt) {
+    Level& level = levels.back();
+    if (level.remaining.empty()) break;
+    const auto untried = std::find_if(level.remaining.begin(), level.remaining.end(), [&](int r) {
+      return std::find(level.failed.begin(), level.failed.end(), r) == level.failed.end();
+    });
+    if (untried == level.remaining.end()) {
+      // Every object failed from this state: undo the placement that made it.
+      if (levels.size() == 1) {
+        first_failure.plan = level.plan;
+        return first_failure;
+      }
+      levels.pop_back();
+      Level& parent = levels.back();
+      spdlog::debug("goal objects: every object still to place failed after {}; that placement "
+                    "undone",
+                    goals[parent.placed_here].object);
+      parent.failed.push_back(parent.placed_here);
+      if (report) ++report->reorders;
+      continue;
+    }
     if (attempt >= parameters.placements_per_object * n) {
+      PlanningOutcome result;
       result.status = PlanningOutcome::Status::Failed;
-      result.reason = "goal objects: " + std::to_string(attempt) +
-                      " placements tried, " + std::to_string(remaining.size()) +
-                      " still to place, first " + quote(goals[remaining.front()].object);
+      result.reason = "goal objects: " + std::to_string(attempt) + " placements tried, " +
+                      std::to_string(level.remaining.size()) + " still to place, first " +
+                      quote(goals[*untried].object);
+      if (failed_once) result.reason += "; " + first_failure.reason;
+      result.plan = level.plan;
       return result;
     }
     if (deadline.expired()) {
+      PlanningOutcome result;
       result.status = PlanningOutcome::Status::Timeout;
-      result.reason = "deadline expired before placing " + quote(goals[remaining.front()].object);
+      result.reason = "deadline expired before placing " + quote(goals[*untried].object);
+      result.plan = level.plan;
       return result;
     }
-    const int k = remaining.front();
+    const int k = *untried;
     // First with the placed objects fixed; then, if that fails, movable too.
     PlanningOutcome outcome;
     bool moved_placed = false;
+    Configuration after = level.config;
     for (const bool placed_movable : {false, true}) {
-      if (placed_movable && placed.empty()) break;
-      std::vector<int> movable = remaining;
-      if (placed_movable) movable.insert(movable.end(), placed.begin(), placed.end());
-      const Scene sub = placement_scene(scene, config, k, movable);
+      if (placed_movable && level.placed.empty()) break;
+      std::vector<int> movable = level.remaining;
+      if (placed_movable) movable.insert(movable.end(), level.placed.begin(), level.placed.end());
+      const Scene sub = placement_scene(scene, level.config, k, movable);
       // Attempt 0 uses the run's seed itself; later ones draw from it.
       const std::uint64_t sub_seed = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(attempt);
       outcome = planner.solve(sub, sub_seed, deadline);
       moved_placed = placed_movable;
       if (outcome.status == PlanningOutcome::Status::Solved) {
-        const std::vector<Configuration> along = configurations_along(sub, outcome.plan);
-        config = along.back();
+        after = configurations_along(sub, outcome.plan).back();
         break;
       }
       if (outcome.status == PlanningOutcome::Status::Timeout) break;
     }
     if (outcome.status != PlanningOutcome::Status::Solved) {
       outcome.reason = "goal object " + quote(goals[k].object) + ": " + outcome.reason;
-      outcome.plan = result.plan;
-      return outcome;
+      if (outcome.status == PlanningOutcome::Status::Timeout) {
+        outcome.plan = level.plan;
+        return outcome;
+      }
+      spdlog::debug("goal objects: {} not placed ({}); the others first", goals[k].object,
+                    outcome.reason);
+      if (!failed_once) first_failure = outcome;
+      failed_once = true;
+      if (!parameters.backtrack) {
+        first_failure.plan = level.plan;
+        return first_failure;
+      }
+      level.failed.push_back(k);
+      continue;
     }
-    const int before = static_cast<int>(result.plan.segments.size());
-    for (Segment& segment : outcome.plan.segments) result.plan.append(std::move(segment));
+    Level next;
+    next.config = after;
+    next.plan = level.plan;
+    const int before = static_cast<int>(next.plan.segments.size());
+    for (Segment& segment : outcome.plan.segments) next.plan.append(std::move(segment));
     if (report)
       report->placements.push_back(
-          {goals[k].object, moved_placed, static_cast<int>(result.plan.segments.size()) - before});
-    remaining.erase(remaining.begin());
-    placed.push_back(k);
+          {goals[k].object, moved_placed, static_cast<int>(next.plan.segments.size()) - before});
+    next.placed = level.placed;
+    next.placed.push_back(k);
+    next.remaining = level.remaining;
+    next.remaining.erase(std::find(next.remaining.begin(), next.remaining.end(), k));
     // A placed object moved off its goal is to be placed again, and the rest ordered anew.
     std::vector<int> displaced;
-    for (const int p : placed)
-      if (!at_goal(config, scene, goals[p], placed_within)) displaced.push_back(p);
+    for (const int p : next.placed)
+      if (!at_goal(next.config, scene, goals[p], placed_within)) displaced.push_back(p);
     if (!displaced.empty()) {
       for (const int d : displaced) {
-        placed.erase(std::find(placed.begin(), placed.end(), d));
-        remaining.push_back(d);
+        next.placed.erase(std::find(next.placed.begin(), next.placed.end(), d));
+        next.remaining.push_back(d);
       }
-      remaining = order_of(scene, config, remaining, parameters, report, false);
+      next.remaining = order_of(scene, next.config, next.remaining, parameters, report, false);
       if (report) ++report->reorders;
     }
-    spdlog::debug("goal objects: placed {} ({} of {}), {} to go", goals[k].object, placed.size(), n,
-                  remaining.size());
+    spdlog::debug("goal objects: placed {} ({} of {}), {} to go", goals[k].object,
+                  next.placed.size(), n, next.remaining.size());
+    level.placed_here = k;
+    levels.push_back(std::move(next));
   }
+  PlanningOutcome result;
+  result.status = PlanningOutcome::Status::Solved;
+  result.plan = std::move(levels.back().plan);
   return result;
 }
 

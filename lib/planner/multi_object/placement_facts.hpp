@@ -24,6 +24,13 @@ struct MultiObjectParameters {
   /// Placements tried in all (re-placements after a placed object was moved included), per goal
   /// object, before the planner gives up.
   int placements_per_object = 3;
+  /// A goal object the planner fails to place from a state is tried again only after the other
+  /// objects still to place; when every one of them fails from that state, the placement that
+  /// led there is undone and the next object tried in its stead (project: a depth-first search
+  /// over orders, bounded by placements_per_object). The placement order is an estimate: a
+  /// placement it puts first may cut off a later object's way, or an object parked on another's
+  /// way must go first. false: the first failure ends the run.
+  bool backtrack = true;
 };
 
 struct PlacementFacts {
