@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace segman {
 
@@ -122,6 +123,18 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
       return result;
     }
     const int k = *untried;
+    // While the search could go elsewhere, this placement gets a share of the time left.
+    const bool alternatives =
+        parameters.backtrack &&
+        (levels.size() > 1 || std::any_of(level.remaining.begin(), level.remaining.end(), [&](int r) {
+           return r != k && std::find(level.failed.begin(), level.failed.end(), r) == level.failed.end();
+         }));
+    // (Deadline(0) has no limit: an unlimited run stays unlimited, a limited one gets > 0 s.)
+    const double left = deadline.remaining_seconds();
+    const Deadline placement_deadline(
+        !std::isfinite(left) ? 0.0
+                             : std::max(1e-6, alternatives ? parameters.placement_time_share * left
+                                                           : left));
     // First with the placed objects fixed; then, if that fails, movable too.
     PlanningOutcome outcome;
     bool moved_placed = false;
@@ -133,7 +146,7 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
       const Scene sub = placement_scene(scene, level.config, k, movable);
       // Attempt 0 uses the run's seed itself; later ones draw from it.
       const std::uint64_t sub_seed = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(attempt);
-      outcome = planner.solve(sub, sub_seed, deadline);
+      outcome = planner.solve(sub, sub_seed, placement_deadline);
       moved_placed = placed_movable;
       if (outcome.status == PlanningOutcome::Status::Solved) {
         after = configurations_along(sub, outcome.plan).back();
@@ -143,10 +156,13 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
     }
     if (outcome.status != PlanningOutcome::Status::Solved) {
       outcome.reason = "goal object " + quote(goals[k].object) + ": " + outcome.reason;
-      if (outcome.status == PlanningOutcome::Status::Timeout) {
+      if (outcome.status == PlanningOutcome::Status::Timeout && deadline.expired()) {
         outcome.plan = level.plan;
         return outcome;
       }
+      if (outcome.status == PlanningOutcome::Status::Timeout)
+        outcome.reason += " (its share of the time)";
+      outcome.status = PlanningOutcome::Status::Failed;
       spdlog::debug("goal objects: {} not placed ({}); the others first", goals[k].object,
                     outcome.reason);
       if (!failed_once) first_failure = outcome;

@@ -31,6 +31,12 @@ struct MultiObjectParameters {
   /// placement it puts first may cut off a later object's way, or an object parked on another's
   /// way must go first. false: the first failure ends the run.
   bool backtrack = true;
+  /// Share of the remaining time a placement gets while the search has somewhere else to go
+  /// (another object untried from the state, or a placement to undo), 1: all of it (project). A
+  /// placement the planner cannot make is given up only at its planner's own limits, which a
+  /// hard puzzle's placements reach after most of a 120 s cutoff; the last alternative gets all
+  /// that is left.
+  double placement_time_share = 1.0 / 3.0;
 };
 
 struct PlacementFacts {
