@@ -117,8 +117,13 @@ std::optional<Proximity> polygon_polygon(const b2PolygonShape& query, const b2Po
   const b2Transform other_xf = translation(offset);
   const b2DistanceOutput gjk = core_distance(query, other, other_xf);
   const Vec2 centre_normal = direction_or(from_b2(query.m_centroid) - offset - from_b2(other.m_centroid), Vec2::UnitX());
-  if (gjk.distance - query.m_radius - other.m_radius > margin) return std::nullopt;
-  if (gjk.distance > core_contact_gap) return from_core_distance(gjk, query.m_radius, other.m_radius, centre_normal);
+  // GJK's core distance is 0 for overlapping cores, so "core distance - skins > margin" says
+  // nothing once they touch: a negative margin (a check with a tolerance) would drop a deep
+  // overlap of two sharp shapes. Only cores apart by more than the gap may end the query here.
+  if (gjk.distance > core_contact_gap) {
+    if (gjk.distance - query.m_radius - other.m_radius > margin) return std::nullopt;
+    return from_core_distance(gjk, query.m_radius, other.m_radius, centre_normal);
+  }
 
   // The cores overlap (or all but touch): the separating-axis depth of the manifold. Box2D's
   // shape A is the world shape so that the manifold normal points towards the query.
@@ -129,7 +134,9 @@ std::optional<Proximity> polygon_polygon(const b2PolygonShape& query, const b2Po
   if (manifold.pointCount == 0) {
     // Only when both skins are 0 and the cores are apart by less than core_contact_gap: GJK's
     // answer is then the exact (tiny, positive) distance.
-    return from_core_distance(gjk, query.m_radius, other.m_radius, centre_normal);
+    Proximity apart = from_core_distance(gjk, query.m_radius, other.m_radius, centre_normal);
+    if (apart.distance > margin) return std::nullopt;
+    return apart;
   }
   b2WorldManifold world_manifold;
   world_manifold.Initialize(&manifold, other_xf, other.m_radius, query_xf, query.m_radius);
@@ -154,10 +161,13 @@ std::optional<Proximity> polygon_disc(const b2PolygonShape& query, const b2Circl
                                       double margin, double core_contact_gap) {
   const b2Transform circle_xf = translation(offset);
   const b2DistanceOutput gjk = core_distance(query, circle, circle_xf);
-  if (gjk.distance - query.m_radius - circle.m_radius > margin) return std::nullopt;
   const Vec2 centre_normal =
       direction_or(from_b2(query.m_centroid) - offset - from_b2(circle.m_p), Vec2::UnitX());
-  if (gjk.distance > core_contact_gap) return from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal);
+  // As in polygon_polygon: only a core apart from the centre may end the query here.
+  if (gjk.distance > core_contact_gap) {
+    if (gjk.distance - query.m_radius - circle.m_radius > margin) return std::nullopt;
+    return from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal);
+  }
 
   // The disc centre is in or at the core: the manifold's separation is its signed distance. Here
   // Box2D's shape A is the query, so the manifold normal points from the query to the disc.
@@ -165,7 +175,11 @@ std::optional<Proximity> polygon_disc(const b2PolygonShape& query, const b2Circl
   query_xf.SetIdentity();
   b2Manifold manifold;
   b2CollidePolygonAndCircle(&manifold, &query, query_xf, &circle, circle_xf);
-  if (manifold.pointCount == 0) return from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal);
+  if (manifold.pointCount == 0) {
+    Proximity apart = from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal);
+    if (apart.distance > margin) return std::nullopt;
+    return apart;
+  }
   b2WorldManifold contact;
   contact.Initialize(&manifold, query_xf, query.m_radius, circle_xf, circle.m_radius);
   const Vec2 n = from_b2(contact.normal);

@@ -186,6 +186,18 @@ TEST_CASE("bodies with disc and polygon parts against turned walls", "[world][pl
     CHECK(world.body_collides(1, Vec2(0.0, 0.2 * kRoot2 - 0.01)));
     CHECK_FALSE(world.body_collides(1, Vec2(0.0, 0.2 * kRoot2 + 0.001)));
   }
+  SECTION("deep in the diamond, sharp against sharp: found with a tolerance too") {
+    // The wedge's centre on the diamond's: both cores overlap, GJK's core distance is 0, and a
+    // check with a tolerance (a negative margin) must still see the overlap (it once dropped it,
+    // as if 0 - the skins, here 0, were a distance).
+    const Vec2 centre(0.0, 0.0);
+    CHECK(world.body_collides(1, centre, 0, 0.0));
+    CHECK(world.body_collides(1, centre, 0, 0.001));
+    std::vector<Proximity> found;
+    world.body_proximities(1, centre, 0, -0.001, found);
+    REQUIRE(found.size() == 1);
+    CHECK(found[0].distance < -0.1);
+  }
   SECTION("the wedge's upper edge parallel to the diamond's lower-left face") {
     // The wedge at (-0.4, -0.4): vertices (-0.5, -0.4), (-0.3, -0.4), (-0.4, -0.3); its edge from
     // (-0.3, -0.4) to (-0.4, -0.3) lies on x + y = -0.7, the face on x + y = -0.2 sqrt 2.
