@@ -84,7 +84,8 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
   levels[0].remaining = order_of(scene, levels[0].config, all, parameters, report, true);
   PlanningOutcome first_failure;  ///< the first placement that failed: the reason reported
   bool failed_once = false;
-  for (int attempt = 0;; ++attempt) {
+  int attempt = 0;  // placements tried (an undone one counts once; undoing itself does not)
+  for (;;) {
     Level& level = levels.back();
     if (level.remaining.empty()) break;
     const auto untried = std::find_if(level.remaining.begin(), level.remaining.end(), [&](int r) {
@@ -123,6 +124,7 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
       return result;
     }
     const int k = *untried;
+    ++attempt;
     // While the search could go elsewhere, this placement gets a share of the time left.
     const bool alternatives =
         parameters.backtrack &&
@@ -145,7 +147,7 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
       if (placed_movable) movable.insert(movable.end(), level.placed.begin(), level.placed.end());
       const Scene sub = placement_scene(scene, level.config, k, movable);
       // Attempt 0 uses the run's seed itself; later ones draw from it.
-      const std::uint64_t sub_seed = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(attempt);
+      const std::uint64_t sub_seed = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(attempt - 1);
       outcome = planner.solve(sub, sub_seed, placement_deadline);
       moved_placed = placed_movable;
       if (outcome.status == PlanningOutcome::Status::Solved) {
