@@ -295,3 +295,76 @@ TEST_CASE("scaling charts of a hand-made suite.csv: groups by numeric value, med
   CHECK(solved.series[0].bars[0]->value == 100.0);
   CHECK(read_suite_summary(dir.path / "missing.csv").empty());
 }
+
+TEST_CASE("planners' chart of a hand-made runs.csv: per planner the solved count, the medians of "
+          "every run and of the solved runs, mean PnP and median agent path of the solved runs") {
+  segman::plot_test::ScratchDir dir("planners");
+  // alpha: three solved runs and a timeout; beta: one failure and one solved run without a path.
+  dir.write("runs.csv",
+            "task,paper_name,category,planner,repeat,seed,status,time_s,pnp,plan_file,"
+            "agent_path_m\n"
+            "a,A,no-obstacle,alpha,0,1,solved,0.5,2,,10\n"
+            "a,A,no-obstacle,beta,0,1,failed,3.0,,,\n"
+            "b,B,no-obstacle,alpha,0,1,solved,2.0,4,,14\n"
+            "b,B,no-obstacle,beta,0,1,solved,1.0,7,,\n"
+            "c,C,with-obstacle,alpha,0,1,timeout,60,,,\n"
+            "d,D,with-obstacle,alpha,0,1,solved,1.0,3,,11\n");
+  const auto summaries = planner_summaries(read_runs(dir.path / "runs.csv"));
+  REQUIRE(summaries.size() == 2);
+  const PlannerSummary& alpha = summaries[0];
+  CHECK(alpha.planner == "alpha");
+  CHECK(alpha.runs == 4);
+  CHECK(alpha.solved == 3);
+  CHECK(*alpha.median_s == Approx(1.5));          // 0.5 1.0 | 2.0 60
+  CHECK(*alpha.median_solved_s == Approx(1.0));   // 0.5 1.0 2.0
+  CHECK(*alpha.mean_pnp == Approx(3.0));          // (2 + 4 + 3) / 3
+  CHECK(*alpha.median_agent_path_m == Approx(11.0));  // 10 11 14
+  const PlannerSummary& beta = summaries[1];
+  CHECK(beta.runs == 2);
+  CHECK(beta.solved == 1);
+  CHECK(*beta.median_s == Approx(2.0));  // 1.0 | 3.0
+  CHECK(*beta.median_solved_s == Approx(1.0));
+  CHECK(*beta.mean_pnp == Approx(7.0));
+  CHECK_FALSE(beta.median_agent_path_m.has_value());
+
+  const ChartStyle style;
+  const std::vector<BarChart> charts = planner_charts(summaries, style);
+  REQUIRE(charts.size() == 4);
+  for (const BarChart& chart : charts) CHECK(chart.groups == std::vector<std::string>{"alpha", "beta"});
+  CHECK(charts[0].series[0].bars[1]->value == 1.0);
+  CHECK(*charts[0].y_max == 4.0);  // the most runs of one planner
+  CHECK(charts[0].title == "Solved runs per planner");  // alpha ran 4, beta 2
+  REQUIRE(charts[1].series.size() == 2);  // every run, solved runs
+  CHECK(charts[1].scale == AxisScale::Logarithmic);
+  CHECK(charts[1].series[0].bars[0]->value == Approx(1.5));
+  CHECK(charts[1].series[1].bars[0]->value == Approx(1.0));
+  CHECK(charts[2].series[0].bars[1]->value == Approx(7.0));
+  CHECK_FALSE(charts[3].series[0].bars[1].has_value());  // beta recorded no path
+}
+
+TEST_CASE("chart grid: the charts in cells of the largest, two a row, under a title band") {
+  BarChart narrow = one_series(AxisScale::Linear, {Bar{1.0, {}, {}, {}}});
+  narrow.series[0].colour = Rgba::hex(0x2CA02C);
+  BarChart wide = narrow;
+  for (int g = 1; g <= 12; ++g) wide.groups.push_back(std::to_string(g));
+  wide.series[0].bars.resize(wide.groups.size());
+  ChartStyle style;
+  const BarChartLayout narrow_layout(narrow, style), wide_layout(wide, style);
+  REQUIRE(wide_layout.width() > narrow_layout.width());
+
+  Renderer& renderer = segman::plot_test::shared_renderer();
+  const TextStyle text;
+  const Drawing d = chart_grid({wide, narrow, narrow}, 2, "grid", style, text, renderer.fonts());
+  CHECK(d.width() == 2 * wide_layout.width());
+  CHECK(d.height() == style.grid_title_band_px + 2 * style.height_px);
+  // The third chart's only bar (value 1 of an axis to 1: the plot's full height) in the second
+  // row's first cell: its middle, shifted by the title band and one cell height.
+  const Image image = renderer.render(d);
+  const auto [x0, x1] = narrow_layout.bar_span(0, 0);
+  const double y = style.grid_title_band_px + style.height_px +
+                   0.5 * (narrow_layout.plot_top() + narrow_layout.plot_bottom());
+  CHECK(near_colour(segman::plot_test::pixel_at(image, 0.5 * (x0 + x1), y), narrow.series[0].colour));
+  // Nothing drawn in the empty fourth cell.
+  CHECK(near_colour(segman::plot_test::pixel_at(image, wide_layout.width() + 0.5 * (x0 + x1), y),
+                    style.background));
+}

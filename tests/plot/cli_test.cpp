@@ -80,7 +80,7 @@ TEST_CASE("segman_plot: --help documents the subcommands") {
   segman::plot_test::ScratchDir dir("cli_help");
   const Result r = run_plot({"--help"}, dir.path);
   CHECK(r.exit_code == 0);
-  for (const char* sub : {"scene", "montage", "charts", "run", "log", "forest", "animate"})
+  for (const char* sub : {"scene", "montage", "charts", "planners", "run", "log", "forest", "animate"})
     CHECK_THAT(r.out, Catch::Contains(sub));
   // The search pictures name the trace they read and its rounds.
   for (const char* sub : {"log", "forest"}) {
@@ -154,6 +154,7 @@ TEST_CASE("segman_plot: bad input is one line on stderr and exit code 2") {
       {"scene", "--scene", "corner", "--out", (dir.path / "no" / "such" / "dir.png").string()},
       {"montage", "--run", dir.path.string(), "--out", out},
       {"charts", "--run", dir.path.string(), "--out-dir", (dir.path / "c").string()},
+      {"planners", "--run", dir.path.string(), "--out", out},
       {"log", "--search", (dir.path / "dump.json").string(), "--out", out},
       {"forest", "--search", (dir.path / "missing.json").string(), "--out", out},
       {"scene", "--scene", "corner"},

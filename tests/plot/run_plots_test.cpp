@@ -139,3 +139,24 @@ TEST_CASE("run plots: a generated suite's summary adds the scaling charts of its
                                           "scaling-movables.png", "scaling-movables-solved.png"});
   CHECK(fs::file_size(dir.path / "plots" / "scaling-movables.png") > 1000);
 }
+
+TEST_CASE("run plots: two planners or more add the planners' chart") {
+  segman::plot_test::ScratchDir dir("run_plots_planners");
+  write_run(dir);
+  std::string runs = kRuns;
+  runs += "corner,Corner,no-obstacle,segman-slsqp,0,1,solved,0.8,1.0,3,20,,\n";
+  dir.write("runs.csv", runs);
+  const auto written = render_charts(dir.path, dir.path / "plots", test_options());
+  REQUIRE_FALSE(written.empty());
+  CHECK(written.back().filename() == "planners.png");
+  const ChartStyle style;
+  const Image chart = read_png(dir.path / "plots" / "planners.png");
+  CHECK(chart.width() == 2 * style.min_width_px);  // two planners: panels of the minimum width
+  CHECK(chart.height() == style.grid_title_band_px + 2 * style.height_px);
+
+  // The same picture on its own; a folder without runs.csv is an input error naming it.
+  render_planners_png(dir.path, dir.path / "alone.png", test_options());
+  CHECK(read_png(dir.path / "alone.png").width() == chart.width());
+  CHECK_THROWS_WITH(render_planners_png(dir.path / "plots", dir.path / "x.png", test_options()),
+                    Catch::Contains("runs.csv"));
+}

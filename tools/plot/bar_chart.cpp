@@ -146,17 +146,25 @@ std::pair<double, double> BarChartLayout::bar_span(int group, int series) const 
 
 namespace {
 
-/// A label split at the space nearest its middle when it is wider than `width`.
+/// A label split in two lines when it is wider than `width`: at the space (dropped) or after the
+/// hyphen (kept, as in planner names like "no-subset-weight") nearest its middle.
 std::vector<std::string> wrap_in_two(const std::string& text, double width, double size,
                                      const Fonts& fonts) {
   if (fonts.width(text, size) <= width) return {text};
-  std::size_t best = std::string::npos;
-  for (std::size_t i = 0; i < text.size(); ++i)
-    if (text[i] == ' ' && (best == std::string::npos ||
-                           std::abs(2.0 * i - text.size()) < std::abs(2.0 * best - text.size())))
+  // A break at i: the first line is text[0, i), the second starts at `next`.
+  std::size_t best = std::string::npos, best_next = 0;
+  for (std::size_t i = 1; i < text.size(); ++i) {
+    const bool space = text[i] == ' ';
+    const bool after_hyphen = text[i - 1] == '-';
+    if (!space && !after_hyphen) continue;
+    if (best == std::string::npos ||
+        std::abs(2.0 * i - text.size()) < std::abs(2.0 * best - text.size())) {
       best = i;
+      best_next = space ? i + 1 : i;
+    }
+  }
   if (best == std::string::npos) return {text};
-  return {text.substr(0, best), text.substr(best + 1)};
+  return {text.substr(0, best), text.substr(best_next)};
 }
 
 void draw_cross(Drawing& d, const Vec2& centre, double half, double width, Rgba colour) {
@@ -351,6 +359,27 @@ Drawing bar_chart_picture(const BarChart& chart, const ChartStyle& style, const 
   if (any_missing)
     legend.push_back({LegendEntry::Kind::Cross, style.missing_mark, chart.missing_label});
   draw_legend(d, legend, 0.62 * style.margin_top_px, style, text, fonts);
+  return d;
+}
+
+Drawing chart_grid(const std::vector<BarChart>& charts, int columns, const std::string& title,
+                   const ChartStyle& style, const TextStyle& text, const Fonts& fonts) {
+  columns = std::max(1, std::min<int>(columns, std::max<int>(1, charts.size())));
+  std::vector<Drawing> panels;
+  int cell_w = 1, cell_h = 1;
+  for (const BarChart& chart : charts) {
+    panels.push_back(bar_chart_picture(chart, style, text, fonts));
+    cell_w = std::max(cell_w, panels.back().width());
+    cell_h = std::max(cell_h, panels.back().height());
+  }
+  const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
+  Drawing d(columns * cell_w, style.grid_title_band_px + std::max(1, rows) * cell_h,
+            style.background);
+  d.text(title, Vec2(0.5 * d.width(), 0.5 * style.grid_title_band_px), style.grid_title_font_px,
+         text.colour, HAlign::Centre, VAlign::Middle, true);
+  for (std::size_t k = 0; k < panels.size(); ++k)
+    d.append(panels[k], Vec2(static_cast<double>((k % columns) * cell_w),
+                             style.grid_title_band_px + static_cast<double>((k / columns) * cell_h)));
   return d;
 }
 

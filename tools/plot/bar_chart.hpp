@@ -105,4 +105,9 @@ class BarChartLayout {
 Drawing bar_chart_picture(const BarChart& chart, const ChartStyle& style, const TextStyle& text,
                           const Fonts& fonts);
 
+/// Several charts in one picture under `title`: `columns` (>= 1) a row, each in a cell of the
+/// widest and tallest of them, the title in a band of ChartStyle::grid_title_band_px above.
+Drawing chart_grid(const std::vector<BarChart>& charts, int columns, const std::string& title,
+                   const ChartStyle& style, const TextStyle& text, const Fonts& fonts);
+
 }  // namespace segman::plot

@@ -33,6 +33,26 @@ void create_folder(const fs::path& dir) {
   if (ec || !fs::is_directory(dir)) throw InputError(dir.string(), "", "cannot create the folder");
 }
 
+std::string folder_name(const fs::path& run_dir) {
+  return fs::absolute(run_dir).lexically_normal().filename().string();
+}
+
+/// The planners' chart of `runs` (read from run_dir/runs.csv).
+Drawing planners_picture(const Renderer& renderer, const std::vector<RunRow>& runs,
+                         const fs::path& run_dir, const PlotOptions& options) {
+  std::vector<std::string> tasks;
+  for (const RunRow& run : runs)
+    if (std::find(tasks.begin(), tasks.end(), run.task) == tasks.end()) tasks.push_back(run.task);
+  const std::vector<PlannerSummary> summaries = planner_summaries(runs);
+  const std::string title = "Run " + folder_name(run_dir) + ": " +
+                            std::to_string(summaries.size()) + " planners, " +
+                            std::to_string(tasks.size()) + " tasks, " +
+                            std::to_string(runs.size()) + " runs";
+  const ChartStyle& style = options.parameters.chart;
+  return chart_grid(planner_charts(summaries, style), 2, title, style, options.parameters.text,
+                    renderer.fonts());
+}
+
 std::vector<fs::path> write_charts(Renderer& renderer, const fs::path& run_dir,
                                    const fs::path& out_dir, const PlotOptions& options) {
   ResultData data;
@@ -68,12 +88,16 @@ std::vector<fs::path> write_charts(Renderer& renderer, const fs::path& run_dir,
                         out_dir / name);
     written.push_back(out_dir / name);
   }
+  if (planner_summaries(data.runs).size() >= 2) {
+    renderer.render_png(planners_picture(renderer, data.runs, run_dir, options),
+                        out_dir / "planners.png");
+    written.push_back(out_dir / "planners.png");
+  }
   return written;
 }
 
 std::string montage_title(const fs::path& run_dir, const std::string& planner) {
-  const std::string folder = fs::absolute(run_dir).lexically_normal().filename().string();
-  return "Run " + folder + (planner.empty() ? "" : " \u00B7 " + planner) +
+  return "Run " + folder_name(run_dir) + (planner.empty() ? "" : " \u00B7 " + planner) +
          ": initial configurations and first solved plans (green: goal object moves, "
          "turquoise: obstacle relocations)";
 }
@@ -100,6 +124,13 @@ std::vector<fs::path> render_charts(const fs::path& run_dir, const fs::path& out
                                     const PlotOptions& options) {
   Renderer renderer(options.parameters);
   return write_charts(renderer, run_dir, out_dir, options);
+}
+
+void render_planners_png(const fs::path& run_dir, const fs::path& out, const PlotOptions& options) {
+  const std::vector<RunRow> runs = read_runs(run_dir / "runs.csv");
+  if (runs.empty()) throw InputError((run_dir / "runs.csv").string(), "", "no runs");
+  Renderer renderer(options.parameters);
+  renderer.render_png(planners_picture(renderer, runs, run_dir, options), out);
 }
 
 RunPlots render_run_plots(const fs::path& run_dir, const fs::path& out_dir,

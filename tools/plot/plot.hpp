@@ -47,11 +47,17 @@ void render_montage(const std::filesystem::path& run_dir, const std::filesystem:
                     const PlotOptions& options = {});
 
 /// time.png, solved.png, pnp.png and, when the table has path lengths, path.png from
-/// run_dir/table.csv (+ runs.csv, + the paper's table) into out_dir (created if needed). Returns
-/// the files written.
+/// run_dir/table.csv (+ runs.csv, + the paper's table) into out_dir (created if needed), and
+/// planners.png (render_planners_png) when runs.csv holds two planners or more. Returns the
+/// files written.
 std::vector<std::filesystem::path> render_charts(const std::filesystem::path& run_dir,
                                                  const std::filesystem::path& out_dir,
                                                  const PlotOptions& options = {});
+
+/// One bar per planner of run_dir/runs.csv (e.g. the variants of an ablation study) in four
+/// panels: solved runs, median planning time, mean PnP, median agent path (planner_charts).
+void render_planners_png(const std::filesystem::path& run_dir, const std::filesystem::path& out,
+                         const PlotOptions& options = {});
 
 struct RunPlots {
   std::vector<std::filesystem::path> written;

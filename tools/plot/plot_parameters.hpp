@@ -147,6 +147,10 @@ struct ChartStyle {
   double tick_label_gap_px = 7.0;
   double missing_mark_px = 4.0;  ///< half size of the cross marking a bar without data
   double missing_mark_width_px = 1.6;
+  /// Several charts in one picture (chart_grid): the band of its title above them (this
+  /// project's choice, like the montage's title band).
+  int grid_title_band_px = 44;
+  double grid_title_font_px = 19.0;  ///< its title, a little larger than a chart's
 };
 
 /// A local occupancy grid (paper Fig. 5: "The colors red and green, respectively, represent

@@ -7,10 +7,18 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <numeric>
 
 namespace segman::plot {
 
 namespace {
+
+std::optional<double> median(std::vector<double> values) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
 
 const ResultRow* find_row(const std::vector<ResultRow>& rows, const std::string& task,
                           const std::string& planner) {
@@ -89,12 +97,11 @@ BarChart time_chart(const ResultData& data, const ChartStyle& style) {
   for (BarSeries& series : chart.series)
     for (std::optional<Bar>& bar : series.bars) {
       if (!bar || !bar->error || *bar->error <= bar->value || bar->samples.empty()) continue;
-      std::vector<double> sorted = bar->samples;
-      std::sort(sorted.begin(), sorted.end());
-      const std::size_t n = sorted.size();
-      bar->value = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+      const auto [lowest, highest] = std::minmax_element(bar->samples.begin(), bar->samples.end());
+      const BarRange range{*lowest, *highest};
+      bar->value = *median(bar->samples);
       bar->error.reset();
-      bar->range = BarRange{sorted.front(), sorted.back()};
+      bar->range = range;
       any_range = true;
     }
   chart.title = any_range ? "Planning time per task (mean \u00B1 std over solved runs; median and "
@@ -250,6 +257,93 @@ BarChart scaling_solved_chart(const std::vector<SuiteRow>& rows, const std::stri
   chart.y_min = 0.0;
   chart.y_max = 100.0;
   return chart;
+}
+
+std::vector<PlannerSummary> planner_summaries(const std::vector<RunRow>& runs) {
+  std::vector<std::string> planners;
+  for (const RunRow& run : runs)
+    if (std::find(planners.begin(), planners.end(), run.planner) == planners.end())
+      planners.push_back(run.planner);
+  std::vector<PlannerSummary> summaries;
+  for (const std::string& planner : planners) {
+    PlannerSummary summary;
+    summary.planner = planner;
+    std::vector<double> all, solved, pnp, path;
+    for (const RunRow& run : runs) {
+      if (run.planner != planner) continue;
+      ++summary.runs;
+      if (run.time_s) all.push_back(*run.time_s);
+      if (!run.solved()) continue;
+      ++summary.solved;
+      if (run.time_s) solved.push_back(*run.time_s);
+      if (run.pnp) pnp.push_back(*run.pnp);
+      if (run.agent_path_m) path.push_back(*run.agent_path_m);
+    }
+    summary.median_s = median(all);
+    summary.median_solved_s = median(solved);
+    if (!pnp.empty())
+      summary.mean_pnp = std::accumulate(pnp.begin(), pnp.end(), 0.0) / static_cast<double>(pnp.size());
+    summary.median_agent_path_m = median(path);
+    summaries.push_back(std::move(summary));
+  }
+  return summaries;
+}
+
+std::vector<BarChart> planner_charts(const std::vector<PlannerSummary>& summaries,
+                                     const ChartStyle& style) {
+  const auto chart_of = [&](std::vector<std::pair<std::string, std::function<std::optional<double>(
+                                                                   const PlannerSummary&)>>> series) {
+    BarChart chart;
+    for (const PlannerSummary& s : summaries) chart.groups.push_back(s.planner);
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      BarSeries bars{series[k].first, style.palette[k % style.palette.size()], {}};
+      for (const PlannerSummary& s : summaries) {
+        const std::optional<double> value = series[k].second(s);
+        bars.bars.push_back(value ? std::optional<Bar>(Bar{*value, {}, {}, {}}) : std::nullopt);
+      }
+      chart.series.push_back(std::move(bars));
+    }
+    chart.missing_label = "no solved run";
+    return chart;
+  };
+
+  int most_runs = 0;
+  bool equal_runs = true;
+  for (const PlannerSummary& s : summaries) {
+    equal_runs = equal_runs && (most_runs == 0 || s.runs == most_runs);
+    most_runs = std::max(most_runs, s.runs);
+  }
+  BarChart solved = chart_of({{"solved runs", [](const PlannerSummary& s) {
+                                 return std::optional<double>(s.solved);
+                               }}});
+  solved.title = equal_runs ? "Solved runs per planner (of " + std::to_string(most_runs) + " each)"
+                            : "Solved runs per planner";
+  solved.y_label = "solved runs";
+  solved.value_label_decimals = 0;  // the differences are a few runs: the labels tell them
+  solved.y_min = 0.0;
+  solved.y_max = std::max(1, most_runs);
+
+  BarChart time = chart_of(
+      {{"every run (an unsolved one at its time)",
+        [](const PlannerSummary& s) { return s.median_s; }},
+       {"solved runs", [](const PlannerSummary& s) { return s.median_solved_s; }}});
+  time.title = "Median planning time per planner (log scale)";
+  time.y_label = "planning time (s)";
+  time.scale = AxisScale::Logarithmic;
+  time.value_label_decimals = 2;
+
+  BarChart pnp = chart_of(
+      {{"solved runs", [](const PlannerSummary& s) { return s.mean_pnp; }}});
+  pnp.title = "Mean pick-and-place count per planner (solved runs; fewer is better)";
+  pnp.y_label = "PnP count";
+  pnp.value_label_decimals = 1;
+
+  BarChart path = chart_of(
+      {{"solved runs", [](const PlannerSummary& s) { return s.median_agent_path_m; }}});
+  path.title = "Median agent path per planner (solved runs; shorter is better)";
+  path.y_label = "agent path (m)";
+  path.value_label_decimals = 1;
+  return {solved, time, pnp, path};
 }
 
 }  // namespace segman::plot

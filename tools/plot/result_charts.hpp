@@ -11,6 +11,8 @@
 #include "plot/plot_parameters.hpp"
 #include "plot/result_files.hpp"
 
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace segman::plot {
@@ -46,5 +48,27 @@ BarChart scaling_time_chart(const std::vector<SuiteRow>& rows, const std::string
                             const ChartStyle& style);
 BarChart scaling_solved_chart(const std::vector<SuiteRow>& rows, const std::string& grouping,
                               const ChartStyle& style);
+
+/// One planner of a run (a planner variant of an ablation study is a planner of its own) over
+/// all its runs in runs.csv, whatever the task: the figures of the planners' chart.
+struct PlannerSummary {
+  std::string planner;
+  int runs = 0;
+  int solved = 0;
+  /// Median planning time over every run, an unsolved one counted at its time (a timeout at the
+  /// cutoff), as suite.csv's median_s.
+  std::optional<double> median_s;
+  std::optional<double> median_solved_s;      ///< over the solved runs
+  std::optional<double> mean_pnp;             ///< over the solved runs
+  std::optional<double> median_agent_path_m;  ///< over the solved runs that record it
+};
+/// One summary per planner, in the order the planners first appear in `runs`.
+std::vector<PlannerSummary> planner_summaries(const std::vector<RunRow>& runs);
+
+/// The planners' chart as four panels, one group per planner: solved runs (a count; the axis up
+/// to the most runs of one planner), median planning time (log scale; every run and the solved
+/// runs, two series), mean PnP count and median agent path (both over the solved runs).
+std::vector<BarChart> planner_charts(const std::vector<PlannerSummary>& summaries,
+                                     const ChartStyle& style);
 
 }  // namespace segman::plot

@@ -107,12 +107,20 @@ int main(int argc, char** argv) {
                                               "run's table.csv beside the paper's figures");
   charts->add_option("--run", a.run, "run folder holding table.csv (and runs.csv)")->required();
   charts->add_option("--out-dir", a.out_dir,
-                     "folder for time.png, solved.png, pnp.png, path.png, and for a generated "
-                     "suite (suite.csv) scaling-movables.png, scaling-cells.png and their "
-                     "-solved.png")
+                     "folder for time.png, solved.png, pnp.png, path.png, for two planners or "
+                     "more planners.png, and for a generated suite (suite.csv) "
+                     "scaling-movables.png, scaling-cells.png and their -solved.png")
       ->required();
   charts->add_option("--paper", a.paper, paper_help);
   charts->callback([&] { action = [&] { render_charts(a.run, a.out_dir, options); }; });
+
+  auto* planners = app.add_subcommand(
+      "planners", "one bar per planner (variant) of a run's runs.csv, four panels: solved runs, "
+                  "median planning time (every run and solved runs, log scale), mean PnP and "
+                  "median agent path over the solved runs; an ablation study's chart");
+  planners->add_option("--run", a.run, "run folder holding runs.csv")->required();
+  planners->add_option("--out", a.out, "PNG file to write")->required();
+  planners->callback([&] { action = [&] { render_planners_png(a.run, a.out, options); }; });
 
   auto* run = app.add_subcommand("run", "every picture of a run folder (charts, montage, "
                                         "plan-TASK.png), as segman_bench writes into plots/");
