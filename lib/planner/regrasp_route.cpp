@@ -205,6 +205,11 @@ RegraspRoute search_route(const World& world, int object, const Vec2& agent,
       open.push({weight * to_goal[start], 0.0f, state});
     }
   }
+  if (open.empty()) {
+    route.failure = "the agent reaches no side of the object where it is";
+    route.no_side_reached = true;
+    return route;
+  }
   std::int32_t reached = -1;
   while (!open.empty()) {
     if (route.expansions % 256 == 0 && should_stop && should_stop()) {

@@ -63,6 +63,9 @@ struct RouteLeg {
 
 struct RegraspRoute {
   bool found = false;
+  /// Not found because the agent, where it starts, reaches no side of the object: a question of
+  /// the agent's way to the object (a pick plan), not of the object's way to the goal.
+  bool no_side_reached = false;
   std::string failure;          ///< why not found
   std::vector<RouteLeg> legs;   ///< in order; between two legs the agent regrasps
   long expansions = 0;          ///< states expanded

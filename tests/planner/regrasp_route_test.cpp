@@ -58,4 +58,16 @@ TEST_CASE("regrasp-aware route: no route when the agent cannot get round",
                                        "######.#",
                                        "A.O....#"});
   CHECK_FALSE(route.found);
+  // The agent reaches the west side: the object's way is what fails.
+  CHECK_FALSE(route.no_side_reached);
+}
+
+TEST_CASE("regrasp-aware route: an agent walled off from the object is told apart",
+          "[planner][regrasp_route]") {
+  // The object's way east is open, but the agent is shut off from every side of it: that is the
+  // agent's way to the object (Phase II's termination test then leaves it to the next round's
+  // pick plan; a large generated scene spent its cutoff rejecting such nodes).
+  const RegraspRoute route = route_of({"A#O..G"});
+  CHECK_FALSE(route.found);
+  CHECK(route.no_side_reached);
 }

@@ -338,8 +338,11 @@ bool ForwardSearch::leaves_a_route(SearchNode& node) {
                 "places flooded)",
                 node.id, route.found ? "a regrasp-aware route" : "no regrasp-aware route",
                 route.found ? "found" : route.failure, route.expansions, route.places_flooded);
-  node.leaves_a_route = route.found;
-  return route.found;
+  // The agent cut off from the goal object is the next round's type-0 blockage, which the
+  // paper's test leaves to Phase I: it says nothing of the object's way (a large generated
+  // scene spent its whole cutoff rejecting such nodes).
+  node.leaves_a_route = route.found || route.no_side_reached;
+  return *node.leaves_a_route;
 }
 
 std::vector<ManipulationState> ForwardSearch::route_relocations(const ManipulationState& base,
