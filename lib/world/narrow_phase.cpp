@@ -85,6 +85,12 @@ bool disc_contact(const b2CircleShape& disc, const b2PolygonShape& polygon, cons
   return true;
 }
 
+/// `p`, or nothing when it lies beyond `margin`: the one cut every query makes.
+std::optional<Proximity> within(const Proximity& p, double margin) {
+  if (p.distance > margin) return std::nullopt;
+  return p;
+}
+
 }  // namespace
 
 std::optional<Proximity> disc_polygon(double radius, const b2PolygonShape& polygon, const Vec2& offset,
@@ -94,16 +100,14 @@ std::optional<Proximity> disc_polygon(double radius, const b2PolygonShape& polyg
   b2WorldManifold contact;
   if (disc_contact(disc, polygon, polygon_xf, contact)) {  // touching or overlapping: d <= 0
     Proximity result = deepest_point(contact, 1);
-    if (result.distance > margin) return std::nullopt;
-    return result;
+    return within(result, margin);
   }
   if (margin <= 0.0) return std::nullopt;  // separated, so d > 0 >= margin
 
   const b2DistanceOutput gjk = core_distance(disc, polygon, polygon_xf);
   const Vec2 away_from_polygon = direction_or(-offset - from_b2(polygon.m_centroid), Vec2::UnitX());
   Proximity result = from_core_distance(gjk, disc.m_radius, polygon.m_radius, away_from_polygon);
-  if (result.distance > margin) return std::nullopt;
-  return result;
+  return within(result, margin);
 }
 
 bool disc_penetrates(double radius, const b2PolygonShape& polygon, const Vec2& offset, double tolerance) {
@@ -134,15 +138,12 @@ std::optional<Proximity> polygon_polygon(const b2PolygonShape& query, const b2Po
   if (manifold.pointCount == 0) {
     // Only when both skins are 0 and the cores are apart by less than core_contact_gap: GJK's
     // answer is then the exact (tiny, positive) distance.
-    Proximity apart = from_core_distance(gjk, query.m_radius, other.m_radius, centre_normal);
-    if (apart.distance > margin) return std::nullopt;
-    return apart;
+    return within(from_core_distance(gjk, query.m_radius, other.m_radius, centre_normal), margin);
   }
   b2WorldManifold world_manifold;
   world_manifold.Initialize(&manifold, other_xf, other.m_radius, query_xf, query.m_radius);
   Proximity result = deepest_point(world_manifold, manifold.pointCount);
-  if (result.distance > margin) return std::nullopt;
-  return result;
+  return within(result, margin);
 }
 
 std::optional<Proximity> disc_disc(double radius, const b2CircleShape& circle, const Vec2& offset, double margin) {
@@ -175,11 +176,8 @@ std::optional<Proximity> polygon_disc(const b2PolygonShape& query, const b2Circl
   query_xf.SetIdentity();
   b2Manifold manifold;
   b2CollidePolygonAndCircle(&manifold, &query, query_xf, &circle, circle_xf);
-  if (manifold.pointCount == 0) {
-    Proximity apart = from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal);
-    if (apart.distance > margin) return std::nullopt;
-    return apart;
-  }
+  if (manifold.pointCount == 0)
+    return within(from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal), margin);
   b2WorldManifold contact;
   contact.Initialize(&manifold, query_xf, query.m_radius, circle_xf, circle.m_radius);
   const Vec2 n = from_b2(contact.normal);
@@ -190,8 +188,7 @@ std::optional<Proximity> polygon_disc(const b2PolygonShape& query, const b2Circl
   result.normal = -n;
   result.point_on_query = middle - 0.5 * separation * n;
   result.point_on_other = middle + 0.5 * separation * n;
-  if (result.distance > margin) return std::nullopt;
-  return result;
+  return within(result, margin);
 }
 
 std::optional<Proximity> shape_pair(const b2Shape& query, const b2Shape& other, const Vec2& offset, double margin,

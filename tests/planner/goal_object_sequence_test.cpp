@@ -80,6 +80,14 @@ TEST_CASE("goal objects: placing obj1 first would shut obj2 out", "[planner][mul
 
 namespace {
 
+/// What the stand-in planners below do to "place" the scene's goal object: one transfer straight
+/// onto its goal, a Solved outcome.
+void place_straight(const Scene& scene, PlanningOutcome& outcome) {
+  const Vec2 from = scene.bodies[scene.goal_object_index()].position;
+  outcome.plan.append({Segment::Kind::Transfer, scene.goal_object, Vec2::Zero(), {from, scene.goal.center}});
+  outcome.status = PlanningOutcome::Status::Solved;
+}
+
 /// A stand-in planner for the sequencing logic alone: it "places" the scene's goal object with one
 /// transfer straight onto its goal, and, when it is asked to place obj1 while obj2 is movable, it
 /// first carries obj2 1 m off its goal (and fails when obj2 is not movable). The plans are not
@@ -101,9 +109,7 @@ class DisplacingPlanner final : public Planner {
       const Vec2 from = scene.bodies[scene.body_index("obj2")].position;
       outcome.plan.append({Segment::Kind::Transfer, "obj2", Vec2::Zero(), {from, from + Vec2(1.0, 0.0)}});
     }
-    const Vec2 from = scene.bodies[scene.goal_object_index()].position;
-    outcome.plan.append({Segment::Kind::Transfer, scene.goal_object, Vec2::Zero(), {from, scene.goal.center}});
-    outcome.status = PlanningOutcome::Status::Solved;
+    place_straight(scene, outcome);
     return outcome;
   }
   std::vector<std::string> calls;
@@ -172,9 +178,7 @@ class ConditionalPlanner final : public Planner {
       outcome.reason = "blocked";
       return outcome;
     }
-    const Vec2 from = scene.bodies[scene.goal_object_index()].position;
-    outcome.plan.append({Segment::Kind::Transfer, scene.goal_object, Vec2::Zero(), {from, scene.goal.center}});
-    outcome.status = PlanningOutcome::Status::Solved;
+    place_straight(scene, outcome);
     return outcome;
   }
   std::vector<std::string> calls;

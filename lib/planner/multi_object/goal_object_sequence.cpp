@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace segman {
 
@@ -82,20 +83,20 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
   std::vector<Level> levels(1);
   levels[0].config = scene.initial_configuration();
   levels[0].remaining = order_of(scene, levels[0].config, all, parameters, report, true);
-  PlanningOutcome first_failure;  ///< the first placement that failed: the reason reported
-  bool failed_once = false;
+  std::optional<PlanningOutcome> first_failure;  ///< the first placement that failed: its reason is reported
   int attempt = 0;  // placements tried (an undone one counts once; undoing itself does not)
   for (;;) {
     Level& level = levels.back();
     if (level.remaining.empty()) break;
-    const auto untried = std::find_if(level.remaining.begin(), level.remaining.end(), [&](int r) {
+    const auto not_failed_here = [&](int r) {
       return std::find(level.failed.begin(), level.failed.end(), r) == level.failed.end();
-    });
+    };
+    const auto untried = std::find_if(level.remaining.begin(), level.remaining.end(), not_failed_here);
     if (untried == level.remaining.end()) {
       // Every object failed from this state: undo the placement that made it.
       if (levels.size() == 1) {
-        first_failure.plan = level.plan;
-        return first_failure;
+        first_failure->plan = level.plan;
+        return *first_failure;
       }
       levels.pop_back();
       Level& parent = levels.back();
@@ -112,7 +113,7 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
       result.reason = "goal objects: " + std::to_string(attempt) + " placements tried, " +
                       std::to_string(level.remaining.size()) + " still to place, first " +
                       quote(goals[*untried].object);
-      if (failed_once) result.reason += "; " + first_failure.reason;
+      if (first_failure) result.reason += "; " + first_failure->reason;
       result.plan = level.plan;
       return result;
     }
@@ -128,9 +129,8 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
     // While the search could go elsewhere, this placement gets a share of the time left.
     const bool alternatives =
         parameters.backtrack &&
-        (levels.size() > 1 || std::any_of(level.remaining.begin(), level.remaining.end(), [&](int r) {
-           return r != k && std::find(level.failed.begin(), level.failed.end(), r) == level.failed.end();
-         }));
+        (levels.size() > 1 ||
+         std::count_if(level.remaining.begin(), level.remaining.end(), not_failed_here) > 1);
     // (Deadline(0) has no limit: an unlimited run stays unlimited, a limited one gets > 0 s.)
     const double left = deadline.remaining_seconds();
     const Deadline placement_deadline(
@@ -167,11 +167,10 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
       outcome.status = PlanningOutcome::Status::Failed;
       spdlog::debug("goal objects: {} not placed ({}); the others first", goals[k].object,
                     outcome.reason);
-      if (!failed_once) first_failure = outcome;
-      failed_once = true;
+      if (!first_failure) first_failure = outcome;
       if (!parameters.backtrack) {
-        first_failure.plan = level.plan;
-        return first_failure;
+        first_failure->plan = level.plan;
+        return *first_failure;
       }
       level.failed.push_back(k);
       continue;
