@@ -3,6 +3,7 @@
 #pragma once
 
 #include "manipulation_plan/plan.hpp"
+#include "planner/multi_object/multi_object_parameters.hpp"
 #include "scene/scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -61,6 +62,9 @@ class Planner {
     (void)describe;
     return nlohmann::ordered_json::object();
   }
+  /// How a scene with several goal objects is placed one object at a time with this planner
+  /// (multi_object/goal_object_sequence.hpp); part of the planner's parameters where it has any.
+  virtual MultiObjectParameters multi_object_parameters() const { return {}; }
 };
 
 /// Planners by name. The built-in planners are listed explicitly in planner_registry.cpp (no

@@ -43,6 +43,16 @@ void visit_parameters(SegmanParameters& p, ParameterVisitor& v) {
   group_field(v, "komo", "the k-order trajectory optimization (paper eq. 1)", p.komo);
   group_field(v, "phase2", "Phase II, the guided forward search for obstacle removal (paper IV-B)", p.phase2);
   group_field(v, "regrasp_route", "the regrasp-aware object route over (object place, agent side) where Phase I got stuck", p.regrasp_route);
+  group_field(v, "multi_object", "several goal objects, placed one at a time in a searched order (MO-SeGMan's scheme)", p.multi_object);
+}
+
+void visit_parameters(MultiObjectParameters& p, ParameterVisitor& v) {
+  using S = ParameterSource;
+  v.field("lattice_cell", p.lattice_cell, {"m", S::Project, greater_than(0.0), "lattice spacing of the relaxed routes and the agent's travel that the placement order is estimated from"});
+  v.field("route_check_step", p.route_check_step, {"m", S::Project, greater_than(0.0), "a relaxed route is tested against the other objects and goals at most this far apart"});
+  v.field("placements_per_object", p.placements_per_object, {"count", S::Project, at_least(1), "placements tried per goal object (re-placements included) before the planner gives up"});
+  v.field("backtrack", p.backtrack, {"bool", S::Project, any_value(), "search over placement orders: a failed object is tried after the others, a placement after which all others fail is undone (false: the first failure ends the run)"});
+  v.field("placement_time_share", p.placement_time_share, {"1", S::Project, ParameterRange{0.0, 1.0, true, false}, "share of the time left a placement gets while the order search has alternatives (1: all of it)"});
 }
 
 void visit_parameters(RegraspRouteParameters& p, ParameterVisitor& v) {

@@ -6,6 +6,7 @@
 #include "motion/rrt_parameters.hpp"
 #include "optimization/komo_parameters.hpp"
 #include "planner/phase1/adaptive_subgoal_selection.hpp"
+#include "planner/multi_object/multi_object_parameters.hpp"
 #include "planner/regrasp_route.hpp"
 #include "planner/phase2/phase2_parameters.hpp"
 
@@ -121,6 +122,9 @@ struct SegmanParameters {
   Phase2Parameters phase2;
   /// The regrasp-aware object route Phase I falls back on where it got stuck (regrasp_route.hpp).
   RegraspRouteParameters regrasp_route;
+  /// Several goal objects, placed one at a time (multi_object/goal_object_sequence.hpp); the
+  /// baselines use these too, through their SeGMan primitives.
+  MultiObjectParameters multi_object;
 };
 
 /// The field table (parameter_table/parameter_table.hpp).

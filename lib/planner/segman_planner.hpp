@@ -18,6 +18,7 @@ class SegmanPlanner final : public Planner {
   std::string name() const override { return "segman"; }
   PlanningOutcome solve(const Scene& scene, std::uint64_t seed, const Deadline& deadline) override;
   nlohmann::ordered_json parameters_json(bool describe = false) const override;
+  MultiObjectParameters multi_object_parameters() const override { return params_.multi_object; }
 
   const SegmanParameters& parameters() const { return params_; }
 

@@ -218,7 +218,7 @@ TEST_CASE("goal objects: an object that fails from a state is tried after the ot
   });
   MultiObjectParameters no_backtracking;
   no_backtracking.backtrack = false;
-  const PlanningOutcome kept = plan_goal_objects(again, scene, 1, Deadline(10.0), nullptr, no_backtracking);
+  const PlanningOutcome kept = plan_goal_objects(again, scene, 1, Deadline(10.0), nullptr, &no_backtracking);
   CHECK(kept.status == PlanningOutcome::Status::Failed);
   CHECK(kept.reason == "goal object 'obj2': blocked");
 }

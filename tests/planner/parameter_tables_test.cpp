@@ -11,6 +11,7 @@
 #include "planner/baselines/levit_planner.hpp"
 #include "planner/phase2/phase2_parameters.hpp"
 #include "planner/plan_shortening.hpp"
+#include "planner/planner.hpp"
 #include "planner/segman_parameters.hpp"
 #include "world/world_parameters.hpp"
 
@@ -111,6 +112,7 @@ TEST_CASE("parameter tables: every struct round-trips through JSON, every field 
   check_round_trip<HmapParameters>("HmapParameters");
   check_round_trip<LevitParameters>("LevitParameters");
   check_round_trip<PlanShorteningParameters>("PlanShorteningParameters");
+  check_round_trip<MultiObjectParameters>("MultiObjectParameters");
 }
 
 TEST_CASE("parameter tables: a bad override names its dotted key", "[parameters]") {
@@ -148,4 +150,24 @@ TEST_CASE("parameter tables: --set values and dotted keys", "[parameters]") {
   CHECK(nested == nlohmann::json({{"a", {{"b", 1}, {"c", 2}}}}));
   CHECK_THROWS_AS(nest_dotted_keys({{"a.", 1}}), ParameterError);
   CHECK_THROWS_AS(nest_dotted_keys({{"a", 1}, {"a.b", 2}}), ParameterError);
+}
+
+TEST_CASE("parameter tables: the multi-object scheme is set through each planner's parameters",
+          "[parameters]") {
+  // The order search is every planner's (goal_object_sequence.hpp): SeGMan's own parameters,
+  // the baselines' through their SeGMan primitives.
+  const auto& registry = PlannerRegistry::instance();
+  CHECK(registry.make("segman")->multi_object_parameters().backtrack);
+  const auto segman = registry.make("segman", nest_dotted_keys({{"multi_object.backtrack", false},
+                                                               {"multi_object.placement_time_share", 0.5}}));
+  CHECK_FALSE(segman->multi_object_parameters().backtrack);
+  CHECK(segman->multi_object_parameters().placement_time_share == 0.5);
+  CHECK(registry.make("hmap", nest_dotted_keys({{"phase1.multi_object.placements_per_object", 5}}))
+            ->multi_object_parameters()
+            .placements_per_object == 5);
+  CHECK(registry.make("levit-random", nest_dotted_keys({{"primitives.multi_object.backtrack", false}}))
+            ->multi_object_parameters()
+            .backtrack == false);
+  CHECK_THROWS_AS(registry.make("segman", nest_dotted_keys({{"multi_object.placement_time_share", 0.0}})),
+                  ParameterError);
 }

@@ -60,6 +60,9 @@ class HmapPlanner final : public Planner {
   std::string name() const override { return "hmap"; }
   PlanningOutcome solve(const Scene& scene, std::uint64_t seed, const Deadline& deadline) override;
   nlohmann::ordered_json parameters_json(bool describe = false) const override;
+  MultiObjectParameters multi_object_parameters() const override {
+    return params_.phase1.multi_object;
+  }
 
   /// The goal object's subgoals over the last solve(): every reached one is one pick-and-place.
   const SubgoalCounts& subgoal_counts() const { return counts_; }

@@ -97,6 +97,9 @@ class LevitPlanner final : public Planner {
   }
   PlanningOutcome solve(const Scene& scene, std::uint64_t seed, const Deadline& deadline) override;
   nlohmann::ordered_json parameters_json(bool describe = false) const override;
+  MultiObjectParameters multi_object_parameters() const override {
+    return params_.primitives.multi_object;
+  }
 
   /// Nodes expanded and subproblems tried / solved in the last solve().
   struct Effort {

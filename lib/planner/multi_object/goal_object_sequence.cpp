@@ -61,8 +61,10 @@ Scene placement_scene(const Scene& scene, const Configuration& config, int k,
 
 PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uint64_t seed,
                                   const Deadline& deadline, SequenceReport* report,
-                                  const MultiObjectParameters& parameters) {
+                                  const MultiObjectParameters* overrides) {
   if (scene.more_goals.empty()) return planner.solve(scene, seed, deadline);
+  const MultiObjectParameters parameters =
+      overrides ? *overrides : planner.multi_object_parameters();
 
   const std::vector<ObjectGoal> goals = scene.object_goals();
   const int n = static_cast<int>(goals.size());

@@ -39,9 +39,10 @@ Scene placement_scene(const Scene& scene, const Configuration& config, int k,
 
 /// Plans `scene` with `planner`: directly when it has one goal object, else one placement at a
 /// time as described above. The outcome's plan starts at the scene's initial configuration.
-/// `report`, when given, says what happened.
+/// `report`, when given, says what happened. `parameters` override the planner's own
+/// (Planner::multi_object_parameters) when given.
 PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uint64_t seed,
                                   const Deadline& deadline, SequenceReport* report = nullptr,
-                                  const MultiObjectParameters& parameters = {});
+                                  const MultiObjectParameters* parameters = nullptr);
 
 }  // namespace segman
