@@ -44,6 +44,23 @@ Vec2 side_middle(const BodyBounds& bounds, int axis, double sign, double radius)
   return bounds.center + sign * Vec2::Unit(axis) * (bounds.half_size[axis] + radius);
 }
 
+std::optional<Vec2> free_side_contact(const World& world, const BodyBounds& bounds, int axis,
+                                      double sign, double radius, BodyMask ignore,
+                                      double tolerance) {
+  const Vec2 middle = side_middle(bounds, axis, sign, radius);
+  const Vec2 along = Vec2::Unit(1 - axis);
+  const double extent = bounds.half_size[1 - axis];
+  // Out from the middle, alternately to either end, in steps of an eighth of the radius.
+  const double step = radius / 8.0;
+  for (int k = 0; k * step <= extent + 1e-12; ++k)
+    for (const double s : {1.0, -1.0}) {
+      if (k == 0 && s < 0.0) continue;
+      const Vec2 place = middle + s * std::min(k * step, extent) * along;
+      if (!world.disc_collides(place, radius, ignore, tolerance)) return place;
+    }
+  return std::nullopt;
+}
+
 std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, const Vec2& agent,
                                    double tolerance) {
   const Body& b = world.scene().bodies[body];

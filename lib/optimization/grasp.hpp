@@ -4,6 +4,7 @@
 
 #include "world/world.hpp"
 
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -38,5 +39,13 @@ BodyBounds body_bounds(const World& world, int body);
 /// Where the agent disc of `radius` touches `bounds` at the middle of its side facing `sign`
 /// (+1 or -1) along `axis` (0: x, 1: y): the push or pull grasp of a carry along that axis.
 Vec2 side_middle(const BodyBounds& bounds, int axis, double sign, double radius);
+/// Where the agent disc can stand on that side: side_middle when the disc there collides with
+/// nothing but the bodies in `ignore` (World::disc_collides, `tolerance`), else the free place
+/// nearest to it slid along the side, the disc's centre within the side's extent (a body at a
+/// corridor's turn, off the corridor's middle, has a free side whose middle grazes a wall);
+/// nullopt when the whole side faces a wall.
+std::optional<Vec2> free_side_contact(const World& world, const BodyBounds& bounds, int axis,
+                                      double sign, double radius, BodyMask ignore,
+                                      double tolerance);
 
 }  // namespace segman

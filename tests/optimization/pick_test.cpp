@@ -97,6 +97,26 @@ TEST_CASE("grasp candidates of the Corner object are on its two free faces", "[o
     CHECK(std::abs(world.disc_body_distance(grasp, 0.2, 0).distance) < 1e-6);
 }
 
+TEST_CASE("a free side contact slides along a side whose middle grazes a wall",
+          "[optimization][pick]") {
+  // Corner's object (0.3 m at (1.6, -1.6)), the agent r = 0.2. A ledge under the left side
+  // (top at y = -1.75) takes 0.05 m off the disc at the side's middle (1.25, -1.6): the free
+  // place is 0.05 m up the side, the second step of r / 8 = 0.025 m, where the disc touches the
+  // ledge. The right side faces the outer wall at x = 1.95 along its whole length.
+  Scene scene = test::corner();
+  scene.walls.push_back(NamedBox{"ledge", RoundedBox{Vec2(1.15, -1.85), Vec2(0.5, 0.2), 0.0}});
+  const World world(scene);
+  const BodyBounds bounds = body_bounds(world, scene.goal_object_index());
+  CHECK(world.disc_collides(side_middle(bounds, 0, -1.0, 0.2), 0.2, 0, 5e-4));
+  const std::optional<Vec2> left = free_side_contact(world, bounds, 0, -1.0, 0.2, 0, 5e-4);
+  REQUIRE(left);
+  CHECK((*left - Vec2(1.25, -1.55)).norm() < 1e-9);
+  CHECK_FALSE(free_side_contact(world, bounds, 0, 1.0, 0.2, 0, 5e-4));
+  // Without the ledge the middle is free and is the answer.
+  const World open(test::corner());
+  CHECK((*free_side_contact(open, bounds, 0, -1.0, 0.2, 0, 5e-4) - Vec2(1.25, -1.6)).norm() < 1e-9);
+}
+
 TEST_CASE("pick rejects an unknown body", "[optimization][pick]") {
   const Scene scene = test::corner();
   const World world(scene);

@@ -312,9 +312,11 @@ std::vector<Vec2> HybridManipulation::sides_only_obstacles_keep_from(
   const Vec2 agent = state.configuration.agent;
   std::optional<ReachabilityGrid> without_obstacles;
   std::vector<Vec2> sides;
-  for (const Vec2& side : {side_middle(bounds, axis, -sign, scene_.agent.radius),
-                           side_middle(bounds, axis, sign, scene_.agent.radius)}) {
-    if (world_.disc_collides(side, scene_.agent.radius, obstacles, tolerance)) continue;  // a wall
+  for (const double facing : {-sign, sign}) {
+    const std::optional<Vec2> free_side = free_side_contact(
+        world_, bounds, axis, facing, scene_.agent.radius, obstacles, tolerance);
+    if (!free_side) continue;  // a wall
+    const Vec2 side = *free_side;
     const bool reachable_now = !world_.disc_collides(side, scene_.agent.radius, 0, tolerance) &&
                                reachability().may_connect(agent, side);
     if (reachable_now) return {};  // the agent can get there: obstacles are not what stops it
@@ -371,10 +373,9 @@ bool HybridManipulation::can_reach_turn_side(const Vec2& agent, int axis) {
   const int across = 1 - axis;
   const BodyBounds bounds = body_bounds(world_, goal_object_);
   for (const double sign : {-1.0, 1.0}) {
-    const Vec2 side = side_middle(bounds, across, sign, scene_.agent.radius);
-    if (world_.disc_collides(side, scene_.agent.radius, 0, params_.komo.penetration_tolerance))
-      continue;
-    if (agent_can_get_to(agent, side)) return true;
+    const std::optional<Vec2> side = free_side_contact(
+        world_, bounds, across, sign, scene_.agent.radius, 0, params_.komo.penetration_tolerance);
+    if (side && agent_can_get_to(agent, *side)) return true;
   }
   return false;
 }
