@@ -319,7 +319,14 @@ std::vector<Vec2> HybridManipulation::sides_only_obstacles_keep_from(
     const Vec2 side = *free_side;
     const bool reachable_now = !world_.disc_collides(side, scene_.agent.radius, 0, tolerance) &&
                                reachability().may_connect(agent, side);
-    if (reachable_now) return {};  // the agent can get there: obstacles are not what stops it
+    // The agent can get there: obstacles are not what stops it. Only at the side's middle does
+    // that say the carry can be made (a place slid towards a wall is one the agent can stand on,
+    // not one a carry along the axis keeps free: rooms-027 of scenes/generated failed where it
+    // counted); slid off the middle, a reachable side is just not one to hand over.
+    const bool at_middle =
+        (side - side_middle(bounds, axis, facing, scene_.agent.radius)).norm() < 1e-12;
+    if (reachable_now && at_middle) return {};
+    if (reachable_now) continue;
     if (!without_obstacles) without_obstacles = reachability_.grid_without(world_, obstacles);
     if (without_obstacles->may_connect(agent, side)) sides.push_back(side);
   }
@@ -373,9 +380,10 @@ bool HybridManipulation::can_reach_turn_side(const Vec2& agent, int axis) {
   const int across = 1 - axis;
   const BodyBounds bounds = body_bounds(world_, goal_object_);
   for (const double sign : {-1.0, 1.0}) {
-    const std::optional<Vec2> side = free_side_contact(
-        world_, bounds, across, sign, scene_.agent.radius, 0, params_.komo.penetration_tolerance);
-    if (side && agent_can_get_to(agent, *side)) return true;
+    const Vec2 side = side_middle(bounds, across, sign, scene_.agent.radius);
+    if (world_.disc_collides(side, scene_.agent.radius, 0, params_.komo.penetration_tolerance))
+      continue;
+    if (agent_can_get_to(agent, side)) return true;
   }
   return false;
 }

@@ -715,8 +715,8 @@ int ForwardSearch::set_goal_object_aside(SearchNode& node, int expansion) {
   const Vec2 agent = node.state.configuration.agent;
   const double radius = scene_.agent.radius;
   const double tolerance = reach_params_.komo.penetration_tolerance;
-  // Is an object of o_set reachable once the goal object is out of the way? The agent disc on each
-  // of its sides (free_side_contact), free of everything but the goal object, in the agent's component
+  // Is an object of o_set reachable once the goal object is out of the way? The agent disc at the
+  // middle of each of its sides, free of everything but the goal object, in the agent's component
   // of the lattice without it.
   const ReachabilityGrid without_goal_object(world_, body_bit(goal_object),
                                              reach_params_.reachability_cell);
@@ -725,9 +725,9 @@ int ForwardSearch::set_goal_object_aside(SearchNode& node, int expansion) {
     const BodyBounds bounds = body_bounds(world_, body);
     for (int axis = 0; axis < 2 && !behind_goal_object; ++axis)
       for (const double sign : {-1.0, 1.0}) {
-        const std::optional<Vec2> side =
-            free_side_contact(world_, bounds, axis, sign, radius, body_bit(goal_object), tolerance);
-        if (side && without_goal_object.may_connect(agent, *side)) behind_goal_object = true;
+        const Vec2 side = side_middle(bounds, axis, sign, radius);
+        if (world_.disc_collides(side, radius, body_bit(goal_object), tolerance)) continue;
+        if (without_goal_object.may_connect(agent, side)) behind_goal_object = true;
       }
   }
   if (!behind_goal_object) return 0;
