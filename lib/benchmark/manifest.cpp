@@ -54,6 +54,21 @@ nlohmann::ordered_json library_versions() {
 }
 
 /// `file` under the checkout: relative to it; else relative to the run folder.
+/// A command-line argument as the manifest keeps it: an absolute path (alone, or the value of
+/// `--name=VALUE`) relative to the checkout when inside it, else to the working folder; where
+/// the checkout or a run folder lies is the machine's, not the run's.
+std::string portable_argument(const std::string& argument) {
+  namespace fs = std::filesystem;
+  const std::size_t equals = argument.rfind("--", 0) == 0 ? argument.find('=') : std::string::npos;
+  const std::string prefix = equals == std::string::npos ? "" : argument.substr(0, equals + 1);
+  const fs::path value = argument.substr(prefix.size());
+  if (!value.is_absolute()) return argument;
+  const fs::path absolute = fs::weakly_canonical(value);
+  const fs::path inside = absolute.lexically_relative(fs::weakly_canonical(fs::path(SEGMAN_SOURCE_DIR)));
+  if (!inside.empty() && *inside.begin() != "..") return prefix + inside.generic_string();
+  return prefix + absolute.lexically_relative(fs::weakly_canonical(fs::current_path())).generic_string();
+}
+
 std::pair<std::string, std::string> portable_path(const std::filesystem::path& file,
                                                   const std::filesystem::path& run_dir) {
   namespace fs = std::filesystem;
@@ -161,6 +176,7 @@ Session Session::starting_now(std::vector<std::string> argv, int jobs) {
   s.argv = std::move(argv);
   // The executable by its name: where it lies is the machine's, not the run's.
   if (!s.argv.empty()) s.argv.front() = std::filesystem::path(s.argv.front()).filename().string();
+  for (std::size_t i = 1; i < s.argv.size(); ++i) s.argv[i] = portable_argument(s.argv[i]);
   s.jobs = jobs;
   const std::string git = std::string("git -C '") + SEGMAN_SOURCE_DIR + "' ";
   if (const auto commit = command_output(git + "rev-parse HEAD 2>/dev/null"); !commit.empty()) {

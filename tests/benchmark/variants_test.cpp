@@ -129,8 +129,12 @@ TEST_CASE("variants: each variant is a planner of the protocol and the manifest 
   CHECK(task.at("sha256").get<std::string>().size() == 64);
   CHECK(manifest.at("rules").at("validator_tolerances").at("penetration") == 1e-3);
   CHECK(manifest.at("build").at("libraries").contains("ompl"));
-  // No absolute path written by the benchmark (the command line is recorded as typed).
+  // No absolute path written by the benchmark: the command line's absolute paths (the scene and
+  // the run folder here) are recorded relative to the working folder the run started in.
   for (const auto& t : manifest.at("tasks")) CHECK(t.at("scene_file").get<std::string>()[0] != '/');
+  for (const auto& a : manifest.at("argv")) CHECK(a.get<std::string>()[0] != '/');
+  CHECK_THAT(manifest.at("command_line").get<std::string>(),
+             !Catch::Contains(" /") && Catch::EndsWith("/run"));
 
   // The OMPL log lists every parameter of each variant, and how to replay it.
   const std::string log = read_text(run / "logs" / "ompl" / "corner.log");
