@@ -54,21 +54,6 @@ nlohmann::ordered_json library_versions() {
 }
 
 /// `file` under the checkout: relative to it; else relative to the run folder.
-/// A command-line argument as the manifest keeps it: an absolute path (alone, or the value of
-/// `--name=VALUE`) relative to the checkout when inside it, else to the working folder; where
-/// the checkout or a run folder lies is the machine's, not the run's.
-std::string portable_argument(const std::string& argument) {
-  namespace fs = std::filesystem;
-  const std::size_t equals = argument.rfind("--", 0) == 0 ? argument.find('=') : std::string::npos;
-  const std::string prefix = equals == std::string::npos ? "" : argument.substr(0, equals + 1);
-  const fs::path value = argument.substr(prefix.size());
-  if (!value.is_absolute()) return argument;
-  const fs::path absolute = fs::weakly_canonical(value);
-  const fs::path inside = absolute.lexically_relative(fs::weakly_canonical(fs::path(SEGMAN_SOURCE_DIR)));
-  if (!inside.empty() && *inside.begin() != "..") return prefix + inside.generic_string();
-  return prefix + absolute.lexically_relative(fs::weakly_canonical(fs::current_path())).generic_string();
-}
-
 std::pair<std::string, std::string> portable_path(const std::filesystem::path& file,
                                                   const std::filesystem::path& run_dir) {
   namespace fs = std::filesystem;
@@ -78,6 +63,17 @@ std::pair<std::string, std::string> portable_path(const std::filesystem::path& f
   if (!inside.empty() && *inside.begin() != "..") return {inside.generic_string(), kCheckout};
   const fs::path from_run = absolute.lexically_relative(fs::weakly_canonical(fs::absolute(run_dir)));
   return {from_run.generic_string(), kRunFolder};
+}
+
+/// A command-line argument as the manifest keeps it: an absolute path (alone, or the value of
+/// `--name=VALUE`) as portable_path writes it, the working folder standing for the run folder;
+/// where the checkout or a run folder lies is the machine's, not the run's.
+std::string portable_argument(const std::string& argument) {
+  const std::size_t equals = argument.rfind("--", 0) == 0 ? argument.find('=') : std::string::npos;
+  const std::string prefix = equals == std::string::npos ? "" : argument.substr(0, equals + 1);
+  const std::filesystem::path value = argument.substr(prefix.size());
+  if (!value.is_absolute()) return argument;
+  return prefix + portable_path(value, std::filesystem::current_path()).first;
 }
 
 /// Where a recorded scene file (or working folder) is now (portable_path's inverse; a format 1 absolute path as is).
