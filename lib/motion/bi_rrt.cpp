@@ -95,7 +95,8 @@ class SeededPathSimplifier final : public og::PathSimplifier {
 };
 
 /// Validity of a state: the true shape at the endpoint tolerance for the start and the goal, the
-/// shape grown by half the motion resolution elsewhere (see RrtParameters::motion_resolution).
+/// shape grown by half the motion resolution and the clearance elsewhere (see
+/// RrtParameters::motion_resolution and clearance).
 class FreeSpaceValidityChecker final : public ob::StateValidityChecker {
  public:
   FreeSpaceValidityChecker(const ob::SpaceInformationPtr& si, const FreeSpace& space,
@@ -104,7 +105,7 @@ class FreeSpaceValidityChecker final : public ob::StateValidityChecker {
         space_(space),
         start_(start),
         goal_(goal),
-        margin_(parameters.motion_resolution / 2),
+        margin_(parameters.interior_margin()),
         endpoint_tolerance_(parameters.endpoint_tolerance) {}
 
   bool isValid(const ob::State* state) const override {
@@ -217,7 +218,7 @@ Vec2 exit_direction(const Vec2& toward, int k, int n) {
 /// True when no tree can leave q: the grown check of interior states fails at q and at every
 /// state one motion_resolution away in the exit directions (RrtParameters::contact_exit_length).
 bool wedged(const FreeSpace& space, const Vec2& q, const RrtParameters& p) {
-  const double margin = p.motion_resolution / 2;
+  const double margin = p.interior_margin();
   if (space.is_free(q, margin, 0.0)) return false;
   for (int k = 0; k < p.contact_exit_directions; ++k) {
     const Vec2 step = exit_direction(Vec2::UnitX(), k, p.contact_exit_directions);
@@ -249,7 +250,7 @@ std::vector<Vec2> lattice_exit(const FreeSpace& space, const Vec2& q, const RrtP
     const int i = index / side;
     const int j = index % side;
     const Vec2 a = at(i, j);
-    if (next > 0 && space.is_free(a, cell / 2, 0.0)) {
+    if (next > 0 && space.is_free(a, p.interior_margin(), 0.0)) {
       std::vector<Vec2> path;
       for (int k = index; k != parent[k]; k = parent[k]) path.push_back(at(k / side, k % side));
       path.push_back(q);
@@ -282,7 +283,7 @@ std::vector<Vec2> lattice_exit(const FreeSpace& space, const Vec2& q, const RrtP
 /// have.
 std::vector<Vec2> contact_exit(const FreeSpace& space, const Vec2& q, const Vec2& other,
                                const RrtParameters& p, bool lattice) {
-  const double margin = p.motion_resolution / 2;
+  const double margin = p.interior_margin();
   const Vec2 toward = other == q ? Vec2::UnitX() : Vec2(other - q);
   for (double d = 2 * p.motion_resolution; d <= p.contact_exit_length + 1e-12;
        d += p.motion_resolution) {

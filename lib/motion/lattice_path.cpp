@@ -17,7 +17,7 @@ class MotionCheck {
  public:
   MotionCheck(const FreeSpace& space, const Vec2& start, const Vec2& goal, const RrtParameters& p)
       : space_(space), start_(start), goal_(goal), step_(p.motion_resolution),
-        margin_(p.motion_resolution / 2), endpoint_tolerance_(p.endpoint_tolerance) {}
+        margin_(p.interior_margin()), endpoint_tolerance_(p.endpoint_tolerance) {}
 
   bool state_free(const Vec2& q) const {
     if (q == start_ || q == goal_) return space_.is_free(q, 0.0, endpoint_tolerance_);

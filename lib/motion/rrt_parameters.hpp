@@ -28,9 +28,21 @@ struct RrtParameters {
   /// motion_resolution / getMaximumExtent() to setStateValidityCheckingResolution, so for the
   /// 4.1 m x 4.1 m arena (extent 5.80 m) the fraction is 8.6e-4. To make the discrete check
   /// conservative for the continuous motion, every state between the endpoints is checked with
-  /// the moving shape grown by motion_resolution / 2: any point of a checked motion lies within
-  /// that distance of a checked state, so it is collision-free for the true shape.
+  /// the moving shape grown by motion_resolution / 2 (plus `clearance`): any point of a checked
+  /// motion lies within that distance of a checked state, so it is collision-free for the true
+  /// shape.
   double motion_resolution = 0.005;
+  /// Smallest distance every interior state and motion keeps from every obstacle, metres: the
+  /// interior states are checked with the moving shape grown by motion_resolution / 2 + this, so
+  /// every point of a checked motion keeps it from the true shape (a zero or negative distance is
+  /// a collision, whatever the validator's tolerance allows). The start and the goal (a grasp
+  /// touches its object) keep endpoint_tolerance only, and so do their contact exits. 1 mm, the
+  /// optimizer's wall clearance (KomoParameters::wall_clearance): it narrows every passage by
+  /// 2 mm, and a passage that narrow is one the optimizer's 2 mm checkpoints do not pass either.
+  /// This project's choice.
+  double clearance = 1e-3;
+  /// The growth of the moving shape in the check of interior states.
+  double interior_margin() const { return motion_resolution / 2 + clearance; }
 
   /// Independent restarts, each with its own seed and budget (*ref* N = 1-3 tries per call).
   int tries = 3;

@@ -2,6 +2,7 @@
 // are collision-free between their waypoints, fail cleanly where no path exists, honour the
 // passable mask and the blockers, and depend on the seed alone.
 #include "motion/bi_rrt.hpp"
+#include "manipulation_plan/clearance.hpp"
 #include "manipulation_plan/polyline.hpp"
 #include "motion_scenes.hpp"
 
@@ -297,13 +298,14 @@ TEST_CASE("optional shortcutting and interpolation keep the path valid") {
 }
 
 TEST_CASE("a start wedged against a contact is left by a checked exit segment") {
-  // A corridor one agent diameter and 3 mm wide between a wall (left face x = 0.203) and a box
+  // A corridor one agent diameter and 4 mm wide between a wall (left face x = 0.204) and a box
   // body (right face x = -0.1975), the agent (r = 0.2) at the origin just above the box, 0.5 mm
   // into its rounded top corner (centre (-0.2175, -0.0295), r 0.02): the start is valid at the
   // endpoint tolerance, but every state 5 mm away fails the interior check of the disc grown by
-  // 2.5 mm (straight up keeps 0.2 mm, towards the wall 1.1 mm). 2 cm up the grown disc is free.
+  // 3.5 mm (half the motion resolution and the 1 mm clearance). 2.5 cm up, above the box, the
+  // grown disc is free.
   Scene scene = test::empty_arena();
-  scene.walls.push_back(test::wall_box("block", 0.453, -0.5, 0.5, 1.1, 0.0));
+  scene.walls.push_back(test::wall_box("block", 0.454, -0.5, 0.5, 1.1, 0.0));
   const double corner_y = -std::sqrt(0.2195 * 0.2195 - 0.2175 * 0.2175);
   scene.bodies.push_back(test::box_body("wedge", -0.2975, corner_y + 0.02 - 0.1, 0.2, 0.2));
   const World world(scene);
@@ -317,10 +319,10 @@ TEST_CASE("a start wedged against a contact is left by a checked exit segment") 
   const RrtParameters parameters = small_budget();
   const PathResult left = left_by_one_exit(world, start, goal, without);
   REQUIRE(left.waypoints.size() >= 3);
-  // The exit segment: the nearest direction to the goal (straight up) at 2 cm, no deeper into the
+  // The exit segment: the nearest direction to the goal (straight up) at 2.5 cm, no deeper into the
   // box than the endpoint tolerance anywhere; the rest of the path collision-free.
   CHECK(left.waypoints[1].x() == Approx(0.0).margin(1e-12));
-  CHECK(left.waypoints[1].y() == Approx(0.02));
+  CHECK(left.waypoints[1].y() == Approx(0.025));
   for (const Vec2& p : points_along({start, left.waypoints[1]}, 1e-4))
     CHECK_FALSE(world.disc_collides(p, 0.2, 0, parameters.endpoint_tolerance));
   const std::vector<Vec2> after_exit(left.waypoints.begin() + 1, left.waypoints.end());
@@ -331,7 +333,7 @@ TEST_CASE("a start wedged against a contact is left by a checked exit segment") 
   REQUIRE(back.found);
   CHECK(back.contact_exits == 1);
   CHECK(back.waypoints.back() == start);
-  CHECK(back.waypoints[back.waypoints.size() - 2].y() == Approx(0.02));
+  CHECK(back.waypoints[back.waypoints.size() - 2].y() == Approx(0.025));
 }
 
 TEST_CASE("a start wedged in a passage exactly its width is left along a lattice exit") {
@@ -358,4 +360,47 @@ TEST_CASE("a start wedged in a passage exactly its width is left along a lattice
                [](const Vec2& p) { return p.y() < -1.3; });
   REQUIRE(below.size() >= 2);
   CHECK(agent_path_collision_free(world, below));
+}
+
+namespace {
+
+/// The empty arena split at x = 0 by a 0.1 m wall with one gap at y = 0, `side` wider than the
+/// agent's diameter on each side (the gap is 2 r + 2 side).
+Scene gap_of(double side) {
+  Scene scene = test::empty_arena();
+  const double half = scene.agent.radius + side;
+  const double low = (-1.95 + -half) / 2, high = (1.95 + half) / 2;
+  scene.walls.push_back(test::wall_box("below_gap", 0.0, low, 0.1, -half + 1.95, 0.0));
+  scene.walls.push_back(test::wall_box("above_gap", 0.0, high, 0.1, 1.95 - half, 0.0));
+  return scene;
+}
+
+}  // namespace
+
+TEST_CASE("a Bi-RRT path keeps its clearance from the walls, exactly along every edge") {
+  const RrtParameters parameters = small_budget();
+  REQUIRE(parameters.clearance == Approx(1e-3));
+  const Vec2 start(-1.0, 0.3), goal(1.0, -0.3);
+  // A gap 3.2 mm wider than the agent on each side is closed: interior states keep 1 mm on top
+  // of half the motion resolution (3.5 mm), so a path through it would come within 1 mm.
+  {
+    const Scene scene = gap_of(3.2e-3);
+    const World world(scene);
+    CHECK_FALSE(plan_agent_path(world, start, goal, 0, parameters).found);
+  }
+  // Through a 3 cm one every point of the path keeps 1 mm from every wall (the exact clearance
+  // of the disc's configuration obstacles along each edge, manipulation_plan/clearance.hpp).
+  const Scene scene = gap_of(0.03);
+  const World world(scene);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    RrtParameters seeded = parameters;
+    seeded.seed = seed;
+    const PathResult path = plan_agent_path(world, start, goal, 0, seeded);
+    REQUIRE(path.found);
+    const RoundedBox disc{Vec2::Zero(), Vec2::Constant(2 * scene.agent.radius), scene.agent.radius};
+    for (const NamedBox& wall : scene.walls) {
+      INFO("seed " << seed << ", wall " << wall.name);
+      CHECK(path_clearance(path.waypoints, configuration_obstacle(wall.box, disc)) >= 1e-3 - 1e-9);
+    }
+  }
 }
