@@ -73,15 +73,35 @@ class ClearanceModel {
 struct PenetrationSite {
   int edge = -1;     ///< the motion from point[edge] to point[edge + 1]
   double s = 0.0;    ///< interpolation parameter in [0, 1] along that edge
+  /// The edge penetrates nothing beyond the tolerance but comes closer to a wall than the wall
+  /// clearance (find_penetrations): at s, its closest point.
+  bool shortfall = false;
 };
 
 /// The dense check (the verdict of every problem here): samples every edge of `path` in
 /// [first_edge, last_edge) at most `check_step` apart (both ends included) and reports, for each
 /// edge where `shape` penetrates a wall or a non-ignored body by more than the tolerance, the
-/// first such sample (see is_free). Empty = the motion is collision-free to the tolerance.
+/// first such sample (see is_free). Where no sample penetrates and `wall_clearance` > 0, the edge
+/// is then checked exactly against every wall (manipulation_plan/clearance.hpp: the distance
+/// along an edge is convex, its minimum is found in closed form): an edge that comes closer to a
+/// wall than wall_clearance, or than the motion's first point path[first_edge] already is to that
+/// wall where that is smaller, is reported at its closest point. Empty = the motion is
+/// collision-free to the tolerance and keeps the wall clearance.
 std::vector<PenetrationSite> find_penetrations(const World& world, const MovingShape& shape,
                                                const std::vector<Vec2>& path, int first_edge,
-                                               int last_edge, double check_step, double tolerance);
+                                               int last_edge, double check_step, double tolerance,
+                                               double wall_clearance = 0.0);
+
+/// True when every edge of `path` keeps `shape` at least `clearance` from every wall, or the
+/// path's first point's distance to that wall where smaller: exactly, the wall rule of
+/// find_penetrations (bodies are not looked at).
+bool path_keeps_wall_clearance(const World& world, const MovingShape& shape,
+                               const std::vector<Vec2>& path, double clearance);
+
+/// True when `shape` at `point` (its body, if any, at point + shape.body_offset) keeps at least
+/// `clearance` from every wall (bodies are not looked at).
+bool keeps_wall_clearance(const World& world, const MovingShape& shape, const Vec2& point,
+                          double clearance);
 
 /// True when `shape` at `point` penetrates nothing beyond `tolerance` and, when shape.clearance
 /// > 0, keeps that clearance (less the tolerance) from everything.

@@ -37,7 +37,8 @@ std::vector<PenetrationSite> motion_penetrations(const KOrderProgram& program,
   MovingShape shape = program.shape(id);
   shape.body_offset = program.shape_offset(id, trajectory);
   return find_penetrations(world, shape, trajectory, motion.first_edge, motion.last_edge,
-                           params.check_step, params.penetration_tolerance);
+                           params.check_step, params.penetration_tolerance,
+                           params.wall_clearance);
 }
 
 RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<Vec2>& trajectory,
@@ -87,10 +88,12 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
     int activated = 0;
     int added = 0;
     bool penetrates = false;
+    bool shortfalls = false;  // some site keeps too little from a wall (and penetrates nothing)
     for (const TrajectoryMotion& motion : motions) {
       for (const PenetrationSite& site :
            motion_penetrations(program, trajectory, motion, world, params)) {
         penetrates = true;
+        shortfalls = shortfalls || site.shortfall;
         // The checkpoints pruned near the penetration come back (the solver may have moved the
         // trajectory there), and the penetrating sample itself becomes one unless a checkpoint
         // is already there: then the solver could not satisfy it, and a copy would only make the
@@ -111,7 +114,8 @@ RefinementOutcome optimize_with_refinement(KOrderProgram& program, std::vector<V
       }
     }
     outcome.collision_free = !penetrates;
-    if (!penetrates || activated + added == 0 || round >= params.refinement_rounds) return outcome;
+    const int rounds = params.refinement_rounds + (shortfalls ? params.wall_clearance_rounds : 0);
+    if (!penetrates || activated + added == 0 || round >= rounds) return outcome;
     // Pruned checkpoints came back: the solver went where its constraints did not reach (e.g. it
     // switched to another grasp), so its solution is no better a start than the initial guess.
     // Only new checkpoints between steps: the solution is nearly right, start from it (and, above,

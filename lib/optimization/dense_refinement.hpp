@@ -42,7 +42,8 @@ struct RefinementOutcome {
 };
 
 /// Runs program.optimize on `trajectory` and the dense check of every motion, then, at most
-/// params.refinement_rounds more times:
+/// params.refinement_rounds more times (params.wall_clearance_rounds more while a wall-clearance
+/// shortfall is among the sites, see find_penetrations):
 ///   - the solver stopped with its own constraints violated (> resolve_violation): run again
 ///     from its result, unless it stopped far from feasibility (> abandon_violation): give up;
 ///   - the solution left the arena (SQP diverged where pruned checkpoints did not hold it):

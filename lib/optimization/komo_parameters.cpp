@@ -46,6 +46,8 @@ void visit_parameters(KomoParameters& p, ParameterVisitor& v) {
   v.field("refinement_subdivision", p.refinement_subdivision, {"count", S::Project, at_least(1), "checkpoints per penetrating edge in those rounds"});
   v.field("check_step", p.check_step, {"m", S::Project, pos, "spacing of the dense check of every motion (validator: 1 cm)"});
   v.field("penetration_tolerance", p.penetration_tolerance, {"m", S::Project, nonneg, "largest penetration the dense check accepts (validator: 1 mm)"});
+  v.field("wall_clearance", p.wall_clearance, {"m", S::Project, nonneg, "smallest distance every motion keeps from every wall, exact along each edge"});
+  v.field("wall_clearance_rounds", p.wall_clearance_rounds, {"count", S::Project, at_least(0), "refinement rounds beyond refinement_rounds while a wall-clearance shortfall is among the sites"});
   v.field("touch_tolerance", p.touch_tolerance, {"m", S::Project, nonneg, "|agent-object distance| at a grasp (validator: 1 mm)"});
   v.field("placement_tolerance", p.placement_tolerance, {"m", S::Project, nonneg, "hard positionDiff: object centre to subgoal at the last step"});
   v.field("pick_tries", p.pick_tries, {"count", S::Reference, at_least(1), "tries of the pick problem, later ones from random initial states (K = 3-4)"});

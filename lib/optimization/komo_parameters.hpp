@@ -165,6 +165,20 @@ struct KomoParameters {
   double check_step = 5e-3;
   /// Largest accepted penetration in the dense check (validator: 1 mm).
   double penetration_tolerance = 5e-4;
+  /// Smallest distance every motion keeps from every wall, metres, checked exactly along each
+  /// edge (manipulation_plan/clearance.hpp), not at the samples: a zero or negative distance to a
+  /// wall is a collision, whatever the validator's tolerance allows. A wall the motion starts
+  /// closer to (a given start) keeps that start's distance instead. Where the exact check finds an
+  /// edge too close, the refinement adds checkpoints there as for a penetration. 1 mm, half the
+  /// checkpoints' collision_margin: the chord between two checkpoints sags less than that almost
+  /// everywhere (docs/clearance.md). This project's choice.
+  double wall_clearance = 1e-3;
+  /// Rounds of the refinement beyond refinement_rounds while a wall-clearance shortfall is among
+  /// the sites: the checkpoints at a shortfall's closest point move the chord there, and the next
+  /// chords may fall short (or cut the corner) a little further on. 2: carrying round the end of
+  /// a wall, the augmented Lagrangian needed 4 rounds in all (wall_clearance_test.cpp). This
+  /// project's choice.
+  int wall_clearance_rounds = 2;
   /// touch: |agent-object signed distance| at the grasp (validator: 1 mm).
   double touch_tolerance = 5e-4;
   /// Hard positionDiff: |carried object centre - subgoal| at the last step, metres.

@@ -49,6 +49,9 @@ PickResult solve_pick(const World& world, int body, const Vec2& initial_guess,
   } else if (!is_free(world, MovingShape::agent(radius), result.grasp,
                       params.penetration_tolerance)) {
     result.reason = "the grasp penetrates a wall or a body";
+  } else if (!keeps_wall_clearance(world, MovingShape::agent(radius), result.grasp,
+                                   params.wall_clearance)) {
+    result.reason = "the grasp comes closer to a wall than the wall clearance";
   } else {
     result.feasible = true;
   }

@@ -28,7 +28,8 @@ struct PickResult {
 
 /// One try from `initial_guess`: minimises |w (x - initial_guess)|^2 (the control cost of one
 /// step from the guess) subject to touch(agent, body) and collisions. The verdict is the dense
-/// one: |touch distance| <= touch_tolerance and no penetration beyond penetration_tolerance.
+/// one: |touch distance| <= touch_tolerance, no penetration beyond penetration_tolerance and at
+/// least wall_clearance from every wall.
 PickResult solve_pick(const World& world, int body, const Vec2& initial_guess,
                       const KomoParameters& params);
 

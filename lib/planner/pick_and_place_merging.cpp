@@ -3,6 +3,7 @@
 #include "motion/bi_rrt.hpp"
 #include "motion/reachability_grid.hpp"
 #include "manipulation_plan/validator.hpp"
+#include "optimization/clearance.hpp"
 #include "planner/manipulation_state.hpp"
 #include "planner/regrasp_placement.hpp"
 
@@ -82,6 +83,14 @@ std::optional<ManipulationState> recarried(const Scene& scene, World& world, con
     Configuration grasped = at_pick;
     grasped.agent = carry.agent_path.front();
     if (!validate_continuation(scene, grasped, {carry}).valid) continue;
+    // The carry keeps the optimizer's wall clearance (KomoParameters::wall_clearance), its new
+    // grasp included: the validator alone would let it ride its 1 mm tolerance into a wall.
+    const double radius = scene.agent.radius;
+    const double wall_clearance = params.komo.wall_clearance;
+    if (!keeps_wall_clearance(world, MovingShape::agent(radius), grasped.agent, wall_clearance) ||
+        !path_keeps_wall_clearance(world, MovingShape::carrying(radius, scene.body_index(old.object), old.offset),
+                                   carry.agent_path, wall_clearance))
+      continue;
 
     ManipulationState state;
     state.configuration = configurations[site.cut];

@@ -1,6 +1,7 @@
 // The pick-and-place problem on Corner: a feasible transfer that validates, soft placement
 // toward a subgoal inside a wall, a hard one that fails cleanly, a carry around a wall, and
 // determinism.
+#include "manipulation_plan/clearance.hpp"
 #include "optimization/clearance.hpp"
 #include "optimization/pick_and_place.hpp"
 #include "scene/input_error.hpp"
@@ -219,6 +220,18 @@ TEST_CASE("pick-and-place carries the object around a wall along an object path 
   REQUIRE(result.feasible);
   CHECK(result.placement_error <= 1e-3);
   check_dense_and_validated(scene, world, problem, result);
+  // The reach and the carry keep the wall clearance along their whole motion: the exact plan
+  // clearance (manipulation_plan/clearance.hpp), independent of the optimizer's own check. With
+  // KomoParameters::wall_clearance = 0 the augmented Lagrangian's carry came within 0.17 mm of
+  // the divider here.
+  Scene at_start = scene;
+  at_start.agent.position = problem.agent_start;
+  Plan plan;
+  plan.task = scene.task;
+  for (Segment& segment : to_plan_segments(result, scene)) plan.append(std::move(segment));
+  const PlanClearance clearance = plan_clearance(at_start, plan);
+  INFO(clearance.walls_pair << " in segment " << clearance.walls_segment);
+  CHECK(clearance.walls_m >= params.wall_clearance - 1e-9);
 }
 
 TEST_CASE("a carry whose initial guess runs through a wall is not started",
