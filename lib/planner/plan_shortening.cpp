@@ -6,6 +6,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
 namespace segman {
@@ -15,6 +17,73 @@ namespace {
 /// straight out, which can bring it a hair closer to a body it touches there (0.3 um measured at
 /// a grasp on PCG 1, seed 6). 1 um: the validator's own resolution (0.5 um).
 constexpr double kClearanceRounding = 1e-6;
+
+/// Whether the straight edge a-b keeps, from every obstacle, what it must (exactly, to rounding).
+bool edge_keeps(const Vec2& a, const Vec2& b, const std::vector<SegmentObstacle>& obstacles,
+                const std::vector<double>& kept) {
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (path_clearance({a, b}, obstacles[i].obstacle, kept[i]) < kept[i] - kClearanceRounding) return false;
+  return true;
+}
+
+/// The planner's `path` pulled taut (PlanShorteningParameters::taut_step_m, taut_rounds,
+/// taut_passes): densified, shortcut greedily (from each kept point one straight edge to the
+/// following points for as long as each keeps every clearance), then each bend moved towards the
+/// chord of its neighbours as far as both its edges keep every clearance (a bisection per bend
+/// and round); again from the result in the next pass. Every edge of the result keeps what each
+/// obstacle must, so it is a candidate like a searched path.
+std::vector<Vec2> taut_path(const std::vector<Vec2>& path, const std::vector<SegmentObstacle>& obstacles,
+                            const std::vector<double>& kept, const PlanShorteningParameters& parameters) {
+  const auto keeps = [&](const Vec2& a, const Vec2& b) { return edge_keeps(a, b, obstacles, kept); };
+  std::vector<Vec2> taut = path;
+  // Each pass shortcuts, then moves the bends; the moved bends open shortcuts for the next pass.
+  for (int pass = 0; pass < parameters.taut_passes; ++pass) {
+    const std::vector<Vec2> dense = densify(taut, parameters.taut_step_m);
+    taut = {dense.front()};
+    for (std::size_t i = 0; i + 1 < dense.size();) {
+      std::size_t j = i + 1;
+      while (j + 1 < dense.size() && keeps(dense[i], dense[j + 1])) ++j;
+      taut.push_back(dense[j]);
+      i = j;
+    }
+    for (int round = 0; round < parameters.taut_rounds; ++round) {
+      bool moved = false;
+      for (std::size_t k = 1; k + 1 < taut.size(); ++k) {
+        const Vec2 before = taut[k - 1], after = taut[k + 1];
+        // The bend's target: its projection on the chord of its neighbours.
+        const Vec2 chord = after - before;
+        const double t = chord.squaredNorm() > 0
+                             ? std::clamp((taut[k] - before).dot(chord) / chord.squaredNorm(), 0.0, 1.0)
+                             : 0.0;
+        const Vec2 target = before + t * chord;
+        const auto fits = [&](double f) {
+          const Vec2 q = taut[k] + f * (target - taut[k]);
+          return keeps(before, q) && keeps(q, after);
+        };
+        double lo = 0.0, hi = 1.0;  // the fraction of the way to the target that fits, at least
+        if (fits(1.0)) {
+          lo = 1.0;
+        } else {
+          for (int step = 0; step < 12; ++step) (fits((lo + hi) / 2) ? lo : hi) = (lo + hi) / 2;
+        }
+        if (lo > 0.0 && lo * (target - taut[k]).norm() > 1e-6) {
+          taut[k] += lo * (target - taut[k]);
+          moved = true;
+        }
+      }
+      // Bends pulled onto their chord are dropped.
+      std::vector<Vec2> bends{taut.front()};
+      for (std::size_t k = 1; k + 1 < taut.size(); ++k) {
+        const Vec2 u = taut[k] - bends.back(), v = taut[k + 1] - taut[k];
+        if (std::abs(u.x() * v.y() - u.y() * v.x()) > 1e-12 || u.dot(v) < 0) bends.push_back(taut[k]);
+      }
+      bends.push_back(taut.back());
+      taut = std::move(bends);
+      if (!moved) break;
+    }
+  }
+  return taut;
+}
 }  // namespace
 
 ShorteningCounts shorten_plan(const Scene& scene, Plan& plan, const PlanShorteningParameters& parameters,
@@ -76,6 +145,22 @@ ShorteningCounts shorten_plan(const Scene& scene, Plan& plan, const PlanShorteni
       }
       taken = shortest;
       break;
+    }
+    // No path found by either search: the planner's own path pulled taut, checked the same way.
+    if (!taken && !found_shorter && !deadline.expired()) {
+      PolygonPath pulled;
+      pulled.points = taut_path(segment.agent_path, obstacles, kept, parameters);
+      pulled.length = path_length(pulled.points);
+      pulled.found = true;
+      Segment shorter = segment;
+      shorter.agent_path = pulled.points;
+      if (pulled.length <= length - parameters.min_gain_m) {
+        found_shorter = true;
+        const ValidationResult check = validate_continuation(scene, along[k], {shorter});
+        spdlog::debug("shortening: segment {} ({:.3f} m) pulled taut to {:.3f} m{}", k, length,
+                      pulled.length, check.valid ? "" : ": " + check.summary);
+        if (check.valid) taken = pulled;
+      }
     }
     counts.shorter += found_shorter ? 1 : 0;
     counts.too_close += was_too_close && !taken ? 1 : 0;

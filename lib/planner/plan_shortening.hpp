@@ -9,7 +9,8 @@
 // obstacle is grown by the margin, or by the segment's own clearance to it where that is smaller
 // (manipulation_plan/clearance.hpp, exact along the path), and enclosed by a polygon, so the new
 // path never comes closer to a wall or a body than the margin, and never closer than the
-// planner's own path already was where that was below it (docs/clearance.md). The new path is
+// planner's own path already was where that was below it (docs/clearance.md). Where no such
+// path is found, the planner's own path is pulled taut under the same exact clearances. The new path is
 // kept only if its exact clearance to every obstacle confirms that, if the validator's own rules
 // accept the segment from where the plan stands (plan/validator.hpp, validate_continuation), and
 // if it is shorter; otherwise the segment keeps its path. Endpoints do not move, so every body
@@ -46,6 +47,18 @@ struct PlanShorteningParameters {
   /// A candidate must be at least this much shorter than the segment's path to be validated and
   /// kept, metres: below a millimetre the validation costs more than the path gains.
   double min_gain_m = 1e-3;
+  /// When neither search finds a path (the planner's path squeezes through a pinch where it keeps
+  /// exactly what it must from two facing obstacles: their grown boxes touch there, and no
+  /// polygon path passes), the planner's own path is pulled taut instead: densified to at most
+  /// this spacing, metres, shortcut greedily and its bends moved towards their neighbours' chord,
+  /// every edge checked exactly against what each obstacle must keep. 2 cm: finer than the
+  /// Bi-RRT's 3 cm range. This project's choice.
+  double taut_step_m = 0.02;
+  /// Rounds of moving the bends of the taut path (each a bisection per bend) ...
+  int taut_rounds = 8;
+  /// ... in each of this many passes of shortcut and bend moves (the moved bends open new
+  /// shortcuts). This project's choices.
+  int taut_passes = 3;
 };
 /// The field table (parameter_table/parameter_table.hpp).
 void visit_parameters(PlanShorteningParameters& p, ParameterVisitor& v);

@@ -80,6 +80,9 @@ void visit_parameters(PlanShorteningParameters& p, ParameterVisitor& v) {
   v.field("enabled", p.enabled, {"bool", S::Project, any_value(), "shorten solved plans (every motion-planning benchmark simplifies its paths)"});
   group_field(v, "search", "the shortest-path search of each candidate path", p.search);
   v.field("min_gain_m", p.min_gain_m, {"m", S::Project, at_least(0.0), "a candidate must be this much shorter to be validated and kept"});
+  v.field("taut_step_m", p.taut_step_m, {"m", S::Project, greater_than(0.0), "where no path is found, the planner's path is pulled taut from points this far apart"});
+  v.field("taut_rounds", p.taut_rounds, {"count", S::Project, at_least(0), "rounds of moving the taut path's bends towards their neighbours' chord"});
+  v.field("taut_passes", p.taut_passes, {"count", S::Project, at_least(1), "passes of shortcut and bend moves of the taut path"});
   v.field("clearance_m", p.clearance_m, {"m", S::Project, at_least(0.0), "a shortened path keeps this from walls and bodies it does not hold, or the planner's own clearance where smaller (docs/clearance.md)"});
 }
 

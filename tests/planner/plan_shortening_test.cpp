@@ -225,3 +225,50 @@ TEST_CASE("shortening: round a corner the path keeps the margin, less only in a 
     CHECK(validate_continuation(scene, scene.initial_configuration(), plan.segments).valid);
   }
 }
+
+TEST_CASE("shortening: a path through a pinch between two corners is pulled taut",
+          "[planner][shortening][clearance]") {
+  // Two walls with sharp corners facing each other across x = 0: `low` fills x < 0, y < 0 (its
+  // corner at the origin), `high` fills x > 0, y > h = 2 (0.2 + 1 mm) (its corner at (0, h)). The
+  // agent (r 0.2) crosses from the upper left to the lower right only through the pinch between
+  // the corners, where its centre (0, 0.201) keeps 1 mm from both. The planner's path keeps
+  // exactly that 1 mm from each there, so the two obstacles grown by what they must keep touch at
+  // that point and no polygon path passes: the shortening pulls the planner's own path taut.
+  const double gap = 1e-3, r = 0.2, h = 2 * (r + gap);
+  Scene scene = one_wall();
+  scene.walls.back() = wall("low", -0.975, -0.975, 1.95, 1.95, 0.0);
+  scene.walls.push_back(wall("high", 0.975, (h + 1.95) / 2, 1.95, 1.95 - h, 0.0));
+  Plan plan;
+  plan.task = scene.task;
+  const double y = r + gap;
+  const Vec2 start(-1, 1), pinch(0, y), end(1, -1);
+  plan.segments = {Segment{Segment::Kind::Transit, "", Vec2::Zero(),
+                           {start, {-1.2, 1.6}, {-0.5, 0.9}, {-0.3, y}, pinch, {0.3, y}, {0.6, -0.9}, {1.2, -1.6}, end}}};
+  scene.agent.position = start;
+  REQUIRE(validate_continuation(scene, scene.initial_configuration(), plan.segments).valid);
+  REQUIRE(clearance_to(scene, plan, "low") == Approx(gap).margin(1e-9));
+  REQUIRE(clearance_to(scene, plan, "high") == Approx(gap).margin(1e-9));
+  const double before = path_length(plan.segments[0].agent_path);
+  PlanShorteningParameters parameters;
+  const ShorteningCounts counts = shorten_plan(scene, plan, parameters, Deadline(60.0));
+  CHECK(counts.accepted == 1);
+  const double after = path_length(plan.segments[0].agent_path);
+  // The shortest way keeping 1 mm from both passes the pinch level: a tangent from the start to
+  // the circle of radius R = 0.201 round `high`'s corner, its arc down to the pinch (its lowest
+  // point), the arc of the same radius round `low`'s corner on to the tangent to the end.
+  const double R = r + gap;
+  const auto wrap = [&](const Vec2& from, const Vec2& centre, double pinch_angle) {
+    const Vec2 d = from - centre;
+    // Both ways wrap counter-clockwise from the far point's side, seen from the circle's centre.
+    const double tangent_angle = std::atan2(d.y(), d.x()) + std::acos(R / d.norm());
+    return std::sqrt(d.squaredNorm() - R * R) + R * std::abs(std::remainder(pinch_angle - tangent_angle, 2 * M_PI));
+  };
+  const double shortest = wrap(start, Vec2(0, h), -M_PI / 2) + wrap(end, Vec2::Zero(), M_PI / 2);
+  CHECK(shortest == Approx(2.87722).margin(1e-4));
+  CHECK(after < before - 1.0);
+  CHECK(after >= shortest - 1e-6);
+  CHECK(after <= shortest + 2e-3);
+  CHECK(clearance_to(scene, plan, "low") >= gap - 1e-9);
+  CHECK(clearance_to(scene, plan, "high") >= gap - 1e-9);
+  CHECK(validate_continuation(scene, scene.initial_configuration(), plan.segments).valid);
+}
