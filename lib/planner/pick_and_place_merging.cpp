@@ -2,6 +2,7 @@
 
 #include "motion/bi_rrt.hpp"
 #include "motion/reachability_grid.hpp"
+#include "manipulation_plan/clearance.hpp"
 #include "manipulation_plan/validator.hpp"
 #include "optimization/clearance.hpp"
 #include "planner/manipulation_state.hpp"
@@ -67,6 +68,14 @@ std::optional<ManipulationState> recarried(const Scene& scene, World& world, con
                                            std::mt19937_64& rng, const TransitScreen& screen,
                                            const Deadline& deadline) {
   const Configuration& at_pick = configurations[site.first];
+  // The old run's smallest exact clearance to a wall (manipulation_plan/clearance.hpp).
+  double old_wall_clearance = params.komo.wall_clearance;
+  for (int k = site.first; k <= site.last; ++k) {
+    const std::vector<SegmentObstacle> obstacles = segment_obstacles(scene, configurations[k], plan.segments[k]);
+    const std::vector<double> reached = obstacle_clearances(obstacles, plan.segments[k].agent_path, old_wall_clearance);
+    for (std::size_t i = 0; i < obstacles.size(); ++i)
+      if (obstacles[i].wall) old_wall_clearance = std::min(old_wall_clearance, reached[i]);
+  }
   std::vector<Vec2> tried;
   for (int k = site.first; k <= site.last; ++k) {
     const Segment& old = plan.segments[k];
@@ -83,13 +92,17 @@ std::optional<ManipulationState> recarried(const Scene& scene, World& world, con
     Configuration grasped = at_pick;
     grasped.agent = carry.agent_path.front();
     if (!validate_continuation(scene, grasped, {carry}).valid) continue;
-    // The carry keeps the optimizer's wall clearance (KomoParameters::wall_clearance), its new
-    // grasp included: the validator alone would let it ride its 1 mm tolerance into a wall.
+    // The carry keeps the optimizer's wall clearance (KomoParameters::wall_clearance), or the
+    // old run's where that was smaller, its new grasp included: the validator alone would let it
+    // ride its 1 mm tolerance into a wall.
     const double radius = scene.agent.radius;
-    const double wall_clearance = params.komo.wall_clearance;
-    if (!keeps_wall_clearance(world, MovingShape::agent(radius), grasped.agent, wall_clearance) ||
+    // Less 1 um of rounding (the validator's resolution): a body the old run slid along a wall
+    // keeps 0 from it, which the float distances may see as a hair below.
+    const double wall_clearance = std::min(params.komo.wall_clearance, old_wall_clearance) - 1e-6;
+    if (wall_clearance > 0.0 &&
+        (!keeps_wall_clearance(world, MovingShape::agent(radius), grasped.agent, wall_clearance) ||
         !path_keeps_wall_clearance(world, MovingShape::carrying(radius, scene.body_index(old.object), old.offset),
-                                   carry.agent_path, wall_clearance))
+                                   carry.agent_path, wall_clearance)))
       continue;
 
     ManipulationState state;

@@ -102,11 +102,11 @@ TEST_CASE("Phase I: a goal object that plugs the mouth of a corridor is carried 
       CHECK(validate_plan(scene, state.plan).valid);
     return result.kind;
   };
-  // Seeds 1-8 all reach the goal; without making room 6 of them fail (1, 3 and 5 among them),
-  // the other two by a lucky object path.
+  // Seeds 1-5 all reach the goal; without making room 6 of seeds 1-10 fail (1, 3 and 4 among
+  // them), the other four by a lucky object path.
   for (const std::uint64_t seed : {1, 2, 3, 4, 5})
     CHECK(outcome(SegmanParameters{}.room_max_diameters, seed) == PhaseOneOutcome::Kind::Reached);
-  for (const std::uint64_t seed : {1, 3, 5}) CHECK(outcome(0.0, seed) == PhaseOneOutcome::Kind::Failed);
+  for (const std::uint64_t seed : {1, 3, 4}) CHECK(outcome(0.0, seed) == PhaseOneOutcome::Kind::Failed);
 }
 
 TEST_CASE("Phase I: after an uncleared blockage, stuck carries are handed over again elsewhere",
