@@ -80,6 +80,7 @@ TEST_CASE("every committed scene round trips through export-rai and import-rai",
   const std::filesystem::path root = SEGMAN_SCENES_DIR;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
     if (entry.path().extension() != ".json" || entry.path().filename() == "index.json") continue;
+    if (entry.path().parent_path().filename() == "witnesses") continue;  // a suite's witness plans
     const Scene s = load_scene(entry.path());
     if (!s.more_goals.empty()) {
       // Several goal objects pair with their goals only by trailing number in rai files.
@@ -108,4 +109,20 @@ TEST_CASE("names rai cannot hold are refused naming the field", "[rai][export]")
   s.walls[1].name = "wall b";
   REQUIRE_THROWS_WITH(scene_to_rai(s, "out.g"), Catch::Contains("out.g: walls[1].name: ") &&
                                                     Catch::Contains("cannot be a rai frame name"));
+}
+
+TEST_CASE("a frame named as another's joint frame is refused naming the field", "[rai][export]") {
+  // The agent and each body sit under a frame <name>Joint (rai_export.hpp): a wall of that name
+  // would be read back as that frame.
+  Scene s = load_scene(test::test_data("scene/minimal.json"));
+  REQUIRE(!s.bodies.empty());
+  s.walls[1].name = s.bodies[0].name + "Joint";
+  REQUIRE_THROWS_WITH(scene_to_rai(s, "out.g"), Catch::Contains("out.g: bodies[0].name: ") &&
+                                                    Catch::Contains("which is the name of another of the scene's frames"));
+  // The joint frames themselves: the agent and the bodies under them, at the published scenes'
+  // height (the floor's top at z = 0.1, shapes centred at 0.2).
+  const std::string text = scene_to_rai(load_scene(test::test_data("scene/minimal.json")), "out.g");
+  CHECK_THAT(text, Catch::Contains(s.agent.name + "Joint (world) { Q:[0 0 0.2] }"));
+  CHECK_THAT(text, Catch::Contains(s.agent.name + " (" + s.agent.name + "Joint) { shape:ssCylinder"));
+  CHECK_THAT(text, Catch::Contains(s.bodies[0].name + " (" + s.bodies[0].name + "Joint) {"));
 }
