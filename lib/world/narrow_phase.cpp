@@ -85,6 +85,12 @@ bool disc_contact(const b2CircleShape& disc, const b2PolygonShape& polygon, cons
   return true;
 }
 
+/// `p`, or nothing when it lies beyond `margin`: the one cut every query makes.
+std::optional<Proximity> within(const Proximity& p, double margin) {
+  if (p.distance > margin) return std::nullopt;
+  return p;
+}
+
 }  // namespace
 
 std::optional<Proximity> disc_polygon(double radius, const b2PolygonShape& polygon, const Vec2& offset,
@@ -94,16 +100,14 @@ std::optional<Proximity> disc_polygon(double radius, const b2PolygonShape& polyg
   b2WorldManifold contact;
   if (disc_contact(disc, polygon, polygon_xf, contact)) {  // touching or overlapping: d <= 0
     Proximity result = deepest_point(contact, 1);
-    if (result.distance > margin) return std::nullopt;
-    return result;
+    return within(result, margin);
   }
   if (margin <= 0.0) return std::nullopt;  // separated, so d > 0 >= margin
 
   const b2DistanceOutput gjk = core_distance(disc, polygon, polygon_xf);
   const Vec2 away_from_polygon = direction_or(-offset - from_b2(polygon.m_centroid), Vec2::UnitX());
   Proximity result = from_core_distance(gjk, disc.m_radius, polygon.m_radius, away_from_polygon);
-  if (result.distance > margin) return std::nullopt;
-  return result;
+  return within(result, margin);
 }
 
 bool disc_penetrates(double radius, const b2PolygonShape& polygon, const Vec2& offset, double tolerance) {
@@ -117,8 +121,13 @@ std::optional<Proximity> polygon_polygon(const b2PolygonShape& query, const b2Po
   const b2Transform other_xf = translation(offset);
   const b2DistanceOutput gjk = core_distance(query, other, other_xf);
   const Vec2 centre_normal = direction_or(from_b2(query.m_centroid) - offset - from_b2(other.m_centroid), Vec2::UnitX());
-  if (gjk.distance - query.m_radius - other.m_radius > margin) return std::nullopt;
-  if (gjk.distance > core_contact_gap) return from_core_distance(gjk, query.m_radius, other.m_radius, centre_normal);
+  // GJK's core distance is 0 for overlapping cores, so "core distance - skins > margin" says
+  // nothing once they touch: a negative margin (a check with a tolerance) would drop a deep
+  // overlap of two sharp shapes. Only cores apart by more than the gap may end the query here.
+  if (gjk.distance > core_contact_gap) {
+    if (gjk.distance - query.m_radius - other.m_radius > margin) return std::nullopt;
+    return from_core_distance(gjk, query.m_radius, other.m_radius, centre_normal);
+  }
 
   // The cores overlap (or all but touch): the separating-axis depth of the manifold. Box2D's
   // shape A is the world shape so that the manifold normal points towards the query.
@@ -129,13 +138,12 @@ std::optional<Proximity> polygon_polygon(const b2PolygonShape& query, const b2Po
   if (manifold.pointCount == 0) {
     // Only when both skins are 0 and the cores are apart by less than core_contact_gap: GJK's
     // answer is then the exact (tiny, positive) distance.
-    return from_core_distance(gjk, query.m_radius, other.m_radius, centre_normal);
+    return within(from_core_distance(gjk, query.m_radius, other.m_radius, centre_normal), margin);
   }
   b2WorldManifold world_manifold;
   world_manifold.Initialize(&manifold, other_xf, other.m_radius, query_xf, query.m_radius);
   Proximity result = deepest_point(world_manifold, manifold.pointCount);
-  if (result.distance > margin) return std::nullopt;
-  return result;
+  return within(result, margin);
 }
 
 std::optional<Proximity> disc_disc(double radius, const b2CircleShape& circle, const Vec2& offset, double margin) {
@@ -154,10 +162,13 @@ std::optional<Proximity> polygon_disc(const b2PolygonShape& query, const b2Circl
                                       double margin, double core_contact_gap) {
   const b2Transform circle_xf = translation(offset);
   const b2DistanceOutput gjk = core_distance(query, circle, circle_xf);
-  if (gjk.distance - query.m_radius - circle.m_radius > margin) return std::nullopt;
   const Vec2 centre_normal =
       direction_or(from_b2(query.m_centroid) - offset - from_b2(circle.m_p), Vec2::UnitX());
-  if (gjk.distance > core_contact_gap) return from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal);
+  // As in polygon_polygon: only a core apart from the centre may end the query here.
+  if (gjk.distance > core_contact_gap) {
+    if (gjk.distance - query.m_radius - circle.m_radius > margin) return std::nullopt;
+    return from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal);
+  }
 
   // The disc centre is in or at the core: the manifold's separation is its signed distance. Here
   // Box2D's shape A is the query, so the manifold normal points from the query to the disc.
@@ -165,7 +176,8 @@ std::optional<Proximity> polygon_disc(const b2PolygonShape& query, const b2Circl
   query_xf.SetIdentity();
   b2Manifold manifold;
   b2CollidePolygonAndCircle(&manifold, &query, query_xf, &circle, circle_xf);
-  if (manifold.pointCount == 0) return from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal);
+  if (manifold.pointCount == 0)
+    return within(from_core_distance(gjk, query.m_radius, circle.m_radius, centre_normal), margin);
   b2WorldManifold contact;
   contact.Initialize(&manifold, query_xf, query.m_radius, circle_xf, circle.m_radius);
   const Vec2 n = from_b2(contact.normal);
@@ -176,8 +188,7 @@ std::optional<Proximity> polygon_disc(const b2PolygonShape& query, const b2Circl
   result.normal = -n;
   result.point_on_query = middle - 0.5 * separation * n;
   result.point_on_other = middle + 0.5 * separation * n;
-  if (result.distance > margin) return std::nullopt;
-  return result;
+  return within(result, margin);
 }
 
 std::optional<Proximity> shape_pair(const b2Shape& query, const b2Shape& other, const Vec2& offset, double margin,

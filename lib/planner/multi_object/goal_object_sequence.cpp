@@ -7,6 +7,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 namespace segman {
 
@@ -81,19 +83,20 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
   std::vector<Level> levels(1);
   levels[0].config = scene.initial_configuration();
   levels[0].remaining = order_of(scene, levels[0].config, all, parameters, report, true);
-  PlanningOutcome first_failure;  ///< the first placement that failed: the reason reported
-  bool failed_once = false;
-  for (int attempt = 0;; ++attempt) {
+  std::optional<PlanningOutcome> first_failure;  ///< the first placement that failed: its reason is reported
+  int attempt = 0;  // placements tried (an undone one counts once; undoing itself does not)
+  for (;;) {
     Level& level = levels.back();
     if (level.remaining.empty()) break;
-    const auto untried = std::find_if(level.remaining.begin(), level.remaining.end(), [&](int r) {
+    const auto not_failed_here = [&](int r) {
       return std::find(level.failed.begin(), level.failed.end(), r) == level.failed.end();
-    });
+    };
+    const auto untried = std::find_if(level.remaining.begin(), level.remaining.end(), not_failed_here);
     if (untried == level.remaining.end()) {
       // Every object failed from this state: undo the placement that made it.
       if (levels.size() == 1) {
-        first_failure.plan = level.plan;
-        return first_failure;
+        first_failure->plan = level.plan;
+        return *first_failure;
       }
       levels.pop_back();
       Level& parent = levels.back();
@@ -110,7 +113,7 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
       result.reason = "goal objects: " + std::to_string(attempt) + " placements tried, " +
                       std::to_string(level.remaining.size()) + " still to place, first " +
                       quote(goals[*untried].object);
-      if (failed_once) result.reason += "; " + first_failure.reason;
+      if (first_failure) result.reason += "; " + first_failure->reason;
       result.plan = level.plan;
       return result;
     }
@@ -122,6 +125,18 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
       return result;
     }
     const int k = *untried;
+    ++attempt;
+    // While the search could go elsewhere, this placement gets a share of the time left.
+    const bool alternatives =
+        parameters.backtrack &&
+        (levels.size() > 1 ||
+         std::count_if(level.remaining.begin(), level.remaining.end(), not_failed_here) > 1);
+    // (Deadline(0) has no limit: an unlimited run stays unlimited, a limited one gets > 0 s.)
+    const double left = deadline.remaining_seconds();
+    const Deadline placement_deadline(
+        !std::isfinite(left) ? 0.0
+                             : std::max(1e-6, alternatives ? parameters.placement_time_share * left
+                                                           : left));
     // First with the placed objects fixed; then, if that fails, movable too.
     PlanningOutcome outcome;
     bool moved_placed = false;
@@ -132,8 +147,8 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
       if (placed_movable) movable.insert(movable.end(), level.placed.begin(), level.placed.end());
       const Scene sub = placement_scene(scene, level.config, k, movable);
       // Attempt 0 uses the run's seed itself; later ones draw from it.
-      const std::uint64_t sub_seed = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(attempt);
-      outcome = planner.solve(sub, sub_seed, deadline);
+      const std::uint64_t sub_seed = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(attempt - 1);
+      outcome = planner.solve(sub, sub_seed, placement_deadline);
       moved_placed = placed_movable;
       if (outcome.status == PlanningOutcome::Status::Solved) {
         after = configurations_along(sub, outcome.plan).back();
@@ -143,17 +158,19 @@ PlanningOutcome plan_goal_objects(Planner& planner, const Scene& scene, std::uin
     }
     if (outcome.status != PlanningOutcome::Status::Solved) {
       outcome.reason = "goal object " + quote(goals[k].object) + ": " + outcome.reason;
-      if (outcome.status == PlanningOutcome::Status::Timeout) {
+      if (outcome.status == PlanningOutcome::Status::Timeout && deadline.expired()) {
         outcome.plan = level.plan;
         return outcome;
       }
+      if (outcome.status == PlanningOutcome::Status::Timeout)
+        outcome.reason += " (its share of the time)";
+      outcome.status = PlanningOutcome::Status::Failed;
       spdlog::debug("goal objects: {} not placed ({}); the others first", goals[k].object,
                     outcome.reason);
-      if (!failed_once) first_failure = outcome;
-      failed_once = true;
+      if (!first_failure) first_failure = outcome;
       if (!parameters.backtrack) {
-        first_failure.plan = level.plan;
-        return first_failure;
+        first_failure->plan = level.plan;
+        return *first_failure;
       }
       level.failed.push_back(k);
       continue;
