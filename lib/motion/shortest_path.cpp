@@ -404,6 +404,18 @@ PolygonPath shortest_path_in(const SegmentSpace& space, const Vec2& start, const
                              parameters.inside, max_length);
 }
 
+PolygonPath shortest_path_keeping(const SegmentSpace& space, const Vec2& start, const Vec2& goal,
+                                  double clearance) {
+  std::vector<double> ladder{clearance};
+  if (clearance > 0.0) ladder.push_back(0.0);
+  for (const double kept : ladder) {
+    ShortestPathParameters keeping = ShortestPathParameters::clearance_keeping();
+    keeping.shrink = -kept;  // enclosing polygons of the boxes grown by `kept`
+    if (PolygonPath path = shortest_path_in(space, start, goal, keeping); path.found) return path;
+  }
+  return shortest_path_in(space, start, goal, ShortestPathParameters::candidate());
+}
+
 double agent_path_lower_bound(const Scene& scene, const Plan& plan, double margin_m) {
   const std::vector<Configuration> along = configurations_along(scene, plan);
   double bound = 0.0;

@@ -147,6 +147,16 @@ PolygonPath shortest_path_in(const SegmentSpace& space, const Vec2& start, const
                              const ShortestPathParameters& parameters,
                              double max_length = std::numeric_limits<double>::infinity());
 
+/// The shortest path from `start` to `goal` in `space` that keeps `clearance` from every
+/// obstacle (each box grown by it, enclosed: ShortestPathParameters::clearance_keeping()). Where
+/// the passage is narrower than the moving shape and twice the clearance, the one that keeps no
+/// clearance (enclosed, touching allowed), and where not even that is found (a passage exactly as
+/// wide as the moving shape, closed by rounding), ShortestPathParameters::candidate()'s, which
+/// may enter an obstacle by 0.75 mm. So a clearance never refuses a passage the moving shape fits
+/// through.
+PolygonPath shortest_path_keeping(const SegmentSpace& space, const Vec2& start, const Vec2& goal,
+                                  double clearance);
+
 /// A lower bound of the agent's path length of `plan` (valid for `scene`): for every segment, the
 /// shortest path of its moving shape between its endpoints in the configuration it starts in,
 /// added up. With `margin_m` = 0, of every path the validator accepts

@@ -130,12 +130,13 @@ RouteFollowing follow_regrasp_route(World& world, const Scene& scene, Manipulati
       PathResult transit = plan_agent_path(world, trial.configuration.agent, grasp, 0, rrt);
       if (!transit.found) {
         // The route's way round is often a long walk through one-cell corridors, where the
-        // Bi-RRT's budget runs out: the shortest path among the configuration-space obstacles.
+        // Bi-RRT's budget runs out: the shortest path among the configuration-space obstacles,
+        // keeping the Bi-RRT's clearance wherever the corridor leaves room for it.
         Segment walk;
         walk.agent_path = {trial.configuration.agent, grasp};
         const PolygonPath shortest =
-            shortest_path_in(segment_space(scene, trial.configuration, walk),
-                             trial.configuration.agent, grasp, ShortestPathParameters::candidate());
+            shortest_path_keeping(segment_space(scene, trial.configuration, walk),
+                                  trial.configuration.agent, grasp, rrt.clearance);
         transit.found = shortest.found;
         transit.waypoints = shortest.points;
       }

@@ -3,10 +3,13 @@
 #include "motion/free_space.hpp"
 #include "motion/shortest_path.hpp"
 #include "motion_scenes.hpp"
+#include "scene/scene_json.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 using namespace segman;
 
@@ -243,5 +246,59 @@ TEST_CASE("shortest path: a turned square's obstacle is inscribed in the true on
     const bool beyond_x = p.x() - p.y() > 0.2 * r2, beyond_y = p.y() - p.x() > 0.2 * r2;
     const double d = beyond_x ? (p - corner_x).norm() : beyond_y ? (p - corner_y).norm() : face;
     CHECK(d == Approx(0.099).margin(1e-9));
+  }
+}
+
+TEST_CASE("shortest path: a walk keeps its clearance where the corridor leaves room, less only where narrower",
+          "[motion][shortest][clearance]") {
+  // tests/data/scene/ring-corridor.json: a 0.3 m corridor round a block (corner (-0.5, 0.5)); the
+  // walk from (-0.65, 0) to (0, 0.65) goes round that corner. By hand, for a disc obstacle of
+  // radius R = r + kept about the corner: the start and the goal are d = sqrt(0.15^2 + 0.5^2)
+  // from it, each tangent sqrt(d^2 - R^2) long, and the arc between the tangent points turns by
+  // 2 pi - acos(-0.15 / 0.2725) - 2 acos(R / d). r = 0.135, kept 1 mm (R = 0.136): 1.214019 m;
+  // r = 0.1496, kept 0 (the corridor is 0.8 mm wider than the agent): 1.234991 m.
+  Scene scene = load_scene(std::string(SEGMAN_TEST_DATA_DIR) + "/scene/ring-corridor.json");
+  const Vec2 start(-0.65, 0.0), goal(0.0, 0.65);
+  const Segment transit{Segment::Kind::Transit, "", Vec2::Zero(), {}};
+  const auto closest = [&](const std::vector<Vec2>& path) {
+    const std::vector<double> each = obstacle_clearances(
+        segment_obstacles(scene, scene.initial_configuration(), transit), path, 1.0);
+    return *std::min_element(each.begin(), each.end());
+  };
+  {
+    const SegmentSpace space = segment_space(scene, scene.initial_configuration(), transit);
+    const PolygonPath walk = shortest_path_keeping(space, start, goal, 1e-3);
+    REQUIRE(walk.found);
+    CHECK(closest(walk.points) >= 1e-3 - 1e-9);
+    // Enclosing polygons: a little longer than the arc, by less than a millimetre here.
+    CHECK(walk.length >= 1.214019 - 1e-6);
+    CHECK(walk.length <= 1.214019 + 1e-3);
+    // The rule the walk used before: the block's corner 0.25 mm smaller, inscribed chords; the
+    // path rides into the wall (what a plan's exact clearance found below zero).
+    const PolygonPath candidate =
+        shortest_path_in(space, start, goal, ShortestPathParameters::candidate());
+    REQUIRE(candidate.found);
+    CHECK(closest(candidate.points) < 0.0);
+  }
+  {
+    // The corridor 0.4 mm wider than the agent on each side: 1 mm cannot be kept anywhere along
+    // it, so the walk keeps what the corridor allows (none) instead of finding no path, and never
+    // penetrates.
+    scene.agent.radius = 0.1496;
+    const SegmentSpace space = segment_space(scene, scene.initial_configuration(), transit);
+    const PolygonPath walk = shortest_path_keeping(space, start, goal, 1e-3);
+    REQUIRE(walk.found);
+    CHECK(closest(walk.points) >= -1e-9);
+    CHECK(closest(walk.points) < 1e-3);
+    CHECK(walk.length >= 1.234991 - 1e-6);
+    CHECK(walk.length <= 1.234991 + 1e-3);
+  }
+  {
+    // Exactly as wide as the agent: only the candidate rule's 0.25 mm open it; at most 0.75 mm deep.
+    scene.agent.radius = 0.15;
+    const SegmentSpace space = segment_space(scene, scene.initial_configuration(), transit);
+    const PolygonPath walk = shortest_path_keeping(space, start, goal, 1e-3);
+    REQUIRE(walk.found);
+    CHECK(closest(walk.points) >= -7.5e-4 - 1e-9);
   }
 }
