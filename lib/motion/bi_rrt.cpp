@@ -95,8 +95,7 @@ class SeededPathSimplifier final : public og::PathSimplifier {
 };
 
 /// Validity of a state: the true shape at the endpoint tolerance for the start and the goal, the
-/// shape grown by half the motion resolution and the clearance elsewhere (see
-/// RrtParameters::motion_resolution and clearance).
+/// shape grown by half the motion resolution elsewhere (see RrtParameters::motion_resolution).
 class FreeSpaceValidityChecker final : public ob::StateValidityChecker {
  public:
   FreeSpaceValidityChecker(const ob::SpaceInformationPtr& si, const FreeSpace& space,
@@ -142,8 +141,8 @@ std::vector<Vec2> run_try(const FreeSpace& space, const Vec2& start, const Vec2&
   si->setStateValidityChecker(
       std::make_shared<FreeSpaceValidityChecker>(si, space, start, goal, parameters));
   // OMPL's resolution is a fraction of the maximum extent; this makes the discrete motion
-  // validator check states at most motion_resolution metres apart.
-  si->setStateValidityCheckingResolution(parameters.motion_resolution /
+  // validator check states at most check_step() metres apart.
+  si->setStateValidityCheckingResolution(parameters.check_step() /
                                          state_space->getMaximumExtent());
   si->setup();
 
@@ -187,6 +186,8 @@ void check_parameters(const RrtParameters& p) {
   };
   require(p.range > 0, "range must be positive");
   require(p.motion_resolution > 0, "motion_resolution must be positive");
+  require(p.clearance >= 0 && p.clearance < p.motion_resolution / 2,
+          "clearance must be at least 0 and below half the motion_resolution");
   require(p.tries >= 1, "tries must be at least 1");
   require(p.max_samples_per_try >= 1, "max_samples_per_try must be at least 1");
   require(p.time_budget_per_try > 0, "time_budget_per_try must be positive");

@@ -2,8 +2,8 @@
 // and in the object-as-agent space (docs/design.md). The pick plan connects the agent to a
 // grasp with plan_agent_path; the object path (subgoals of the goal object) is plan_object_path.
 //
-// Validity: interior states are checked with the moving shape grown by motion_resolution / 2 and
-// RrtParameters::clearance at zero tolerance, states along a motion at most motion_resolution
+// Validity: interior states are checked with the moving shape grown by motion_resolution / 2 at
+// zero tolerance, states along a motion at most motion_resolution - 2 RrtParameters::clearance
 // apart (OMPL's discrete motion validator), so every point of the returned polyline keeps at
 // least that clearance from every obstacle (contact exits aside, see below). The
 // start and the goal are checked with the true shape at RrtParameters::endpoint_tolerance, so an

@@ -16,7 +16,7 @@ namespace {
 class MotionCheck {
  public:
   MotionCheck(const FreeSpace& space, const Vec2& start, const Vec2& goal, const RrtParameters& p)
-      : space_(space), start_(start), goal_(goal), step_(p.motion_resolution),
+      : space_(space), start_(start), goal_(goal), step_(p.check_step()),
         margin_(p.interior_margin()), endpoint_tolerance_(p.endpoint_tolerance) {}
 
   bool state_free(const Vec2& q) const {

@@ -1,6 +1,6 @@
 // A resolution-complete fallback for the Bi-RRT: A* over a square lattice of the same free space,
-// with the Bi-RRT's own validity rule (bi_rrt.hpp: interior states grown by motion_resolution / 2
-// and the clearance, at most motion_resolution apart; start and goal with the true shape at
+// with the Bi-RRT's own validity rule (bi_rrt.hpp: interior states grown by motion_resolution / 2,
+// at most RrtParameters::check_step() apart; start and goal with the true shape at
 // endpoint_tolerance).
 //
 // Why: RRTConnect is probabilistically complete, but where the free band of a passage is a few

@@ -11,8 +11,8 @@ void visit_parameters(RrtParameters& p, ParameterVisitor& v) {
   const ParameterRange nonneg = at_least(0.0), pos = greater_than(0.0);
   // seed and stop are set per query by the caller, not parameters.
   v.field("range", p.range, {"m", S::Reference, pos, "RRTConnect range: longest motion added to a tree in one extension"});
-  v.field("motion_resolution", p.motion_resolution, {"m", S::Project, pos, "spacing of the checked states along a motion (interior states grown by half of it)"});
-  v.field("clearance", p.clearance, {"m", S::Project, nonneg, "smallest distance every interior state and motion keeps from every obstacle"});
+  v.field("motion_resolution", p.motion_resolution, {"m", S::Project, pos, "validity resolution: interior states grown by half of it, checked along a motion at most motion_resolution - 2 clearance apart"});
+  v.field("clearance", p.clearance, {"m", S::Project, nonneg, "smallest distance every interior state and motion keeps from every obstacle (by denser checks along a motion, not by growing the states)"});
   v.field("tries", p.tries, {"count", S::Reference, at_least(1), "independent restarts, each with its own seed and budget (N = 1-3)"});
   v.field("max_samples_per_try", p.max_samples_per_try, {"count", S::Project, at_least(1), "deterministic budget of one try (99th percentile of successful queries <= 11000)"});
   v.field("time_budget_per_try", p.time_budget_per_try, {"s", S::Project, pos, "wall-clock safety net of one try"});

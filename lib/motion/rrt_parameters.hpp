@@ -23,26 +23,31 @@ struct RrtParameters {
   /// waypoints of a path are therefore at most this far apart.
   double range = kPickPathRange;
 
-  /// Largest spacing of the states checked along a motion, metres (0.5 cm). OMPL takes this as a
-  /// fraction of the state space's maximum extent (its L2 diagonal): the planner passes
-  /// motion_resolution / getMaximumExtent() to setStateValidityCheckingResolution, so for the
-  /// 4.1 m x 4.1 m arena (extent 5.80 m) the fraction is 8.6e-4. To make the discrete check
-  /// conservative for the continuous motion, every state between the endpoints is checked with
-  /// the moving shape grown by motion_resolution / 2 (plus `clearance`): any point of a checked
-  /// motion lies within that distance of a checked state, so it is collision-free for the true
-  /// shape.
+  /// The validity resolution of a motion, metres (0.5 cm): every state between the endpoints is
+  /// checked with the moving shape grown by half of it (interior_margin()), and the states along
+  /// a motion are checked at most check_step() = motion_resolution - 2 clearance apart. OMPL
+  /// takes that spacing as a fraction of the state space's maximum extent (its L2 diagonal): the
+  /// planner passes check_step() / getMaximumExtent() to setStateValidityCheckingResolution (for
+  /// the 4.1 m x 4.1 m arena, extent 5.80 m, 3 mm give 5.2e-4). Any point of a checked motion
+  /// lies within check_step() / 2 of a checked state, so it keeps motion_resolution / 2 -
+  /// check_step() / 2 = clearance from the true shape.
   double motion_resolution = 0.005;
-  /// Smallest distance every interior state and motion keeps from every obstacle, metres: the
-  /// interior states are checked with the moving shape grown by motion_resolution / 2 + this, so
-  /// every point of a checked motion keeps it from the true shape (a zero or negative distance is
-  /// a collision, whatever the validator's tolerance allows). The start and the goal (a grasp
-  /// touches its object) keep endpoint_tolerance only, and so do their contact exits. 1 mm, the
-  /// optimizer's wall clearance (KomoParameters::wall_clearance): it narrows every passage by
-  /// 2 mm, and a passage that narrow is one the optimizer's 2 mm checkpoints do not pass either.
-  /// This project's choice.
+  /// Smallest distance every interior state and motion keeps from every obstacle, metres (a zero
+  /// or negative distance is a collision, whatever the validator's tolerance allows). Bought by
+  /// checking the states along a motion more densely (check_step()), not by growing them more:
+  /// a passage is exactly as wide for the Bi-RRT and the lattice as without it, so the clearance
+  /// never refuses a passage the agent fits through (growing the states by it instead narrowed
+  /// every band by 2 mm: a regrasp sliding along the face of the body it touches, in a corridor
+  /// a centimetre wider than agent and body, went from a 6 mm band to 4 mm, and its transits ran
+  /// to their sample caps; the multi-object suite took 2.4 times as long). The start and the goal
+  /// (a grasp touches its object) keep endpoint_tolerance only, and so do their contact exits.
+  /// Below motion_resolution / 2. 1 mm, the optimizer's wall clearance
+  /// (KomoParameters::wall_clearance). This project's choice.
   double clearance = 1e-3;
   /// The growth of the moving shape in the check of interior states.
-  double interior_margin() const { return motion_resolution / 2 + clearance; }
+  double interior_margin() const { return motion_resolution / 2; }
+  /// The largest spacing of the states checked along a motion.
+  double check_step() const { return motion_resolution - 2 * clearance; }
 
   /// Independent restarts, each with its own seed and budget (*ref* N = 1-3 tries per call).
   int tries = 3;

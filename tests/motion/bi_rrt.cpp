@@ -2,6 +2,8 @@
 // are collision-free between their waypoints, fail cleanly where no path exists, honour the
 // passable mask and the blockers, and depend on the seed alone.
 #include "motion/bi_rrt.hpp"
+#include "motion/free_space.hpp"
+#include "motion/lattice_path.hpp"
 #include "manipulation_plan/clearance.hpp"
 #include "manipulation_plan/polyline.hpp"
 #include "motion_scenes.hpp"
@@ -298,14 +300,13 @@ TEST_CASE("optional shortcutting and interpolation keep the path valid") {
 }
 
 TEST_CASE("a start wedged against a contact is left by a checked exit segment") {
-  // A corridor one agent diameter and 4 mm wide between a wall (left face x = 0.204) and a box
+  // A corridor one agent diameter and 3 mm wide between a wall (left face x = 0.203) and a box
   // body (right face x = -0.1975), the agent (r = 0.2) at the origin just above the box, 0.5 mm
   // into its rounded top corner (centre (-0.2175, -0.0295), r 0.02): the start is valid at the
   // endpoint tolerance, but every state 5 mm away fails the interior check of the disc grown by
-  // 3.5 mm (half the motion resolution and the 1 mm clearance). 2.5 cm up, above the box, the
-  // grown disc is free.
+  // 2.5 mm (straight up keeps 0.2 mm, towards the wall 1.1 mm). 2 cm up the grown disc is free.
   Scene scene = test::empty_arena();
-  scene.walls.push_back(test::wall_box("block", 0.454, -0.5, 0.5, 1.1, 0.0));
+  scene.walls.push_back(test::wall_box("block", 0.453, -0.5, 0.5, 1.1, 0.0));
   const double corner_y = -std::sqrt(0.2195 * 0.2195 - 0.2175 * 0.2175);
   scene.bodies.push_back(test::box_body("wedge", -0.2975, corner_y + 0.02 - 0.1, 0.2, 0.2));
   const World world(scene);
@@ -319,10 +320,10 @@ TEST_CASE("a start wedged against a contact is left by a checked exit segment") 
   const RrtParameters parameters = small_budget();
   const PathResult left = left_by_one_exit(world, start, goal, without);
   REQUIRE(left.waypoints.size() >= 3);
-  // The exit segment: the nearest direction to the goal (straight up) at 2.5 cm, no deeper into the
+  // The exit segment: the nearest direction to the goal (straight up) at 2 cm, no deeper into the
   // box than the endpoint tolerance anywhere; the rest of the path collision-free.
   CHECK(left.waypoints[1].x() == Approx(0.0).margin(1e-12));
-  CHECK(left.waypoints[1].y() == Approx(0.025));
+  CHECK(left.waypoints[1].y() == Approx(0.02));
   for (const Vec2& p : points_along({start, left.waypoints[1]}, 1e-4))
     CHECK_FALSE(world.disc_collides(p, 0.2, 0, parameters.endpoint_tolerance));
   const std::vector<Vec2> after_exit(left.waypoints.begin() + 1, left.waypoints.end());
@@ -333,7 +334,7 @@ TEST_CASE("a start wedged against a contact is left by a checked exit segment") 
   REQUIRE(back.found);
   CHECK(back.contact_exits == 1);
   CHECK(back.waypoints.back() == start);
-  CHECK(back.waypoints[back.waypoints.size() - 2].y() == Approx(0.025));
+  CHECK(back.waypoints[back.waypoints.size() - 2].y() == Approx(0.02));
 }
 
 TEST_CASE("a start wedged in a passage exactly its width is left along a lattice exit") {
@@ -380,11 +381,12 @@ Scene gap_of(double side) {
 TEST_CASE("a Bi-RRT path keeps its clearance from the walls, exactly along every edge") {
   const RrtParameters parameters = small_budget();
   REQUIRE(parameters.clearance == Approx(1e-3));
+  REQUIRE(parameters.check_step() == Approx(3e-3));
   const Vec2 start(-1.0, 0.3), goal(1.0, -0.3);
-  // A gap 3.2 mm wider than the agent on each side is closed: interior states keep 1 mm on top
-  // of half the motion resolution (3.5 mm), so a path through it would come within 1 mm.
+  // The clearance narrows no passage: a gap 2.2 mm wider than the agent on each side is closed
+  // (interior states grown by half the motion resolution, 2.5 mm), as it is without a clearance.
   {
-    const Scene scene = gap_of(3.2e-3);
+    const Scene scene = gap_of(2.2e-3);
     const World world(scene);
     CHECK_FALSE(plan_agent_path(world, start, goal, 0, parameters).found);
   }
@@ -403,4 +405,34 @@ TEST_CASE("a Bi-RRT path keeps its clearance from the walls, exactly along every
       CHECK(path_clearance(path.waypoints, configuration_obstacle(wall.box, disc)) >= 1e-3 - 1e-9);
     }
   }
+}
+
+TEST_CASE("the clearance narrows no passage: the lattice threads a gap 3 mm wider than the agent",
+          "[motion][clearance]") {
+  // The gap of gap_of(3 mm), moved so that a row of the lattice (cells of 2 cm, centres at
+  // lower + (j + 1/2) cell) runs through its middle: the lattice's interior states there keep
+  // 3 mm from both sides, more than the 2.5 mm growth, so the row is open. (Grown by the
+  // clearance too, 3.5 mm, it was closed.) The states along each motion are checked 3 mm apart,
+  // so the path keeps 1 mm from every wall, exactly, along every edge.
+  Scene scene = test::empty_arena();
+  const RrtParameters parameters = small_budget();
+  const double cell = parameters.lattice_cell;
+  const double lower = scene.arena_min.y();
+  const double row = lower + (std::floor(-lower / cell) + 0.5) * cell;
+  const double half = scene.agent.radius + 3e-3;
+  scene.walls.push_back(test::wall_box("below_gap", 0.0, (-1.95 + row - half) / 2, 0.1, row - half + 1.95, 0.0));
+  scene.walls.push_back(test::wall_box("above_gap", 0.0, (1.95 + row + half) / 2, 0.1, 1.95 - row - half, 0.0));
+  const World world(scene);
+  const AgentFreeSpace space(world, 0);
+  const Vec2 start(-0.5, row), goal(0.5, row);
+  const LatticePath path = plan_lattice_path(space, start, goal, parameters);
+  REQUIRE(path.found);
+  const RoundedBox disc{Vec2::Zero(), Vec2::Constant(2 * scene.agent.radius), scene.agent.radius};
+  for (const NamedBox& wall : scene.walls) {
+    INFO("wall " << wall.name);
+    CHECK(path_clearance(path.waypoints, configuration_obstacle(wall.box, disc)) >= 1e-3 - 1e-9);
+  }
+  // Through the gap itself: the straight row, 3 mm from both sides.
+  const RoundedBox below = configuration_obstacle(scene.walls[4].box, disc);
+  CHECK(path_clearance(path.waypoints, below) == Approx(3e-3).margin(1e-6));
 }

@@ -104,15 +104,15 @@ TEST_CASE("Phase I: a goal object that plugs the mouth of a corridor is carried 
     return result.kind;
   };
   // Seeds 1-10 all reach the goal; without making room (and without the regrasp-aware route,
-  // which turns the object there too) 6 of them fail (1, 3, 4, 6, 7 and 10), the other four by a
+  // which turns the object there too) 6 of them fail (1, 3, 5, 7, 8 and 10), the other four by a
   // lucky object path.
   for (const std::uint64_t seed : {1, 2, 3, 4, 5})
     CHECK(outcome(SegmanParameters{}.room_max_diameters, seed) == PhaseOneOutcome::Kind::Reached);
-  for (const std::uint64_t seed : {1, 3, 4})
+  for (const std::uint64_t seed : {1, 3, 5})
     CHECK(outcome(0.0, seed, /*route=*/false) == PhaseOneOutcome::Kind::Failed);
-  // The regrasp-aware route alone (four of those six: 1, 6, 7, 10): carried out of the mouth,
-  // regrasped from the room's side.
-  for (const std::uint64_t seed : {1, 6, 7})
+  // The regrasp-aware route alone (all six of them): carried out of the mouth, regrasped from the
+  // room's side.
+  for (const std::uint64_t seed : {1, 3, 5})
     CHECK(outcome(0.0, seed) == PhaseOneOutcome::Kind::Reached);
 }
 
