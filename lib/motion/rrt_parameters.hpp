@@ -41,9 +41,14 @@ struct RrtParameters {
   /// a centimetre wider than agent and body, went from a 6 mm band to 4 mm, and its transits ran
   /// to their sample caps; the multi-object suite took 2.4 times as long). The start and the goal
   /// (a grasp touches its object) keep endpoint_tolerance only, and so do their contact exits.
-  /// Below motion_resolution / 2. 1 mm, the optimizer's wall clearance
-  /// (KomoParameters::wall_clearance). This project's choice.
-  double clearance = 1e-3;
+  /// Below motion_resolution / 2. 0.5 mm, half the optimizer's wall clearance
+  /// (KomoParameters::wall_clearance), measured against 1 mm (docs/clearance.md): the denser the
+  /// checks, the nearer to a contact the first checked state of a motion leaving it (4 mm away
+  /// must keep 2.5 mm from the face: within 51 degrees of its normal; 3 mm: 34 degrees; 5 mm:
+  /// 60), and with 1 mm the multi-object suite took a median 1.16 times as long as without and
+  /// the large family lost 2 of 20 runs at 60 s; with 0.5 mm 1.0-1.1 times. This project's
+  /// choice.
+  double clearance = 5e-4;
   /// The growth of the moving shape in the check of interior states.
   double interior_margin() const { return motion_resolution / 2; }
   /// The largest spacing of the states checked along a motion.
@@ -153,9 +158,13 @@ struct RrtParameters {
   /// Reference parameters of a pick path (agent space).
   static RrtParameters pick_path() { return RrtParameters{}; }
   /// Reference parameters of the object path on granularity level `level` (0 = coarsest).
+  /// No clearance: an object path only guides the subgoals, the carries along it are the
+  /// optimizer's, which keep KomoParameters::wall_clearance; with one, every check along the
+  /// long object paths of the generated scenes would be 5/3 as dense for nothing.
   static RrtParameters object_path(int level) {
     RrtParameters p;
     p.range = level <= 0 ? kObjectPathRangeCoarse : kObjectPathRangeFine;
+    p.clearance = 0.0;
     return p;
   }
 };

@@ -379,8 +379,8 @@ Scene gap_of(double side) {
 }  // namespace
 
 TEST_CASE("a Bi-RRT path keeps its clearance from the walls, exactly along every edge") {
-  const RrtParameters parameters = small_budget();
-  REQUIRE(parameters.clearance == Approx(1e-3));
+  RrtParameters parameters = small_budget();
+  parameters.clearance = 1e-3;
   REQUIRE(parameters.check_step() == Approx(3e-3));
   const Vec2 start(-1.0, 0.3), goal(1.0, -0.3);
   // The clearance narrows no passage: a gap 2.2 mm wider than the agent on each side is closed
@@ -415,7 +415,8 @@ TEST_CASE("the clearance narrows no passage: the lattice threads a gap 3 mm wide
   // clearance too, 3.5 mm, it was closed.) The states along each motion are checked 3 mm apart,
   // so the path keeps 1 mm from every wall, exactly, along every edge.
   Scene scene = test::empty_arena();
-  const RrtParameters parameters = small_budget();
+  RrtParameters parameters = small_budget();
+  parameters.clearance = 1e-3;
   const double cell = parameters.lattice_cell;
   const double lower = scene.arena_min.y();
   const double row = lower + (std::floor(-lower / cell) + 0.5) * cell;

@@ -47,6 +47,7 @@ PlacementFacts placement_facts(const Scene& scene, const std::vector<int>& objec
   facts.objects = objects;
   facts.problem.objects = n;
   RrtParameters rrt;
+  rrt.clearance = 0.0;  // routes and their lengths only: no motion of the plan follows these paths
   rrt.lattice_cell = parameters.lattice_cell;
   rrt.range = parameters.route_check_step;
 
