@@ -312,12 +312,21 @@ std::vector<Vec2> HybridManipulation::sides_only_obstacles_keep_from(
   const Vec2 agent = state.configuration.agent;
   std::optional<ReachabilityGrid> without_obstacles;
   std::vector<Vec2> sides;
-  for (const Vec2& side : {side_middle(bounds, axis, -sign, scene_.agent.radius),
-                           side_middle(bounds, axis, sign, scene_.agent.radius)}) {
-    if (world_.disc_collides(side, scene_.agent.radius, obstacles, tolerance)) continue;  // a wall
+  for (const double facing : {-sign, sign}) {
+    const std::optional<Vec2> free_side = free_side_contact(
+        world_, bounds, axis, facing, scene_.agent.radius, obstacles, tolerance);
+    if (!free_side) continue;  // a wall
+    const Vec2 side = *free_side;
     const bool reachable_now = !world_.disc_collides(side, scene_.agent.radius, 0, tolerance) &&
                                reachability().may_connect(agent, side);
-    if (reachable_now) return {};  // the agent can get there: obstacles are not what stops it
+    // The agent can get there: obstacles are not what stops it. Only at the side's middle does
+    // that say the carry can be made (a place slid towards a wall is one the agent can stand on,
+    // not one a carry along the axis keeps free: rooms-027 of scenes/generated failed where it
+    // counted); slid off the middle, a reachable side is just not one to hand over.
+    const bool at_middle =
+        (side - side_middle(bounds, axis, facing, scene_.agent.radius)).norm() < 1e-12;
+    if (reachable_now && at_middle) return {};
+    if (reachable_now) continue;
     if (!without_obstacles) without_obstacles = reachability_.grid_without(world_, obstacles);
     if (without_obstacles->may_connect(agent, side)) sides.push_back(side);
   }
