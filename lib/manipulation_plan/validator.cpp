@@ -499,7 +499,8 @@ ValidationResult validate_segments(const Scene& scene, const Configuration& star
 }
 
 /// How close a plan comes, in words: "; clearance: walls 3.2 mm, bodies 1.05 mm, 2 contacts",
-/// with "grazing" or "penetrating within tolerance" and where, when it is so.
+/// with "grazing" or "penetrating within tolerance" and where, for walls and for bodies each
+/// (walls first), when it is so.
 std::string clearance_summary(const PlanClearance& c, double grazing) {
   const auto millimetres = [](double x) {
     if (!std::isfinite(x)) return std::string("none near");
@@ -509,12 +510,13 @@ std::string clearance_summary(const PlanClearance& c, double grazing) {
   };
   std::string text = "; clearance: walls " + millimetres(c.walls_m) + ", bodies " + millimetres(c.bodies_m) +
                      ", " + std::to_string(c.contacts) + (c.contacts == 1 ? " contact" : " contacts");
-  const bool walls = c.walls_m <= c.bodies_m;
-  const double closest = walls ? c.walls_m : c.bodies_m;
-  const std::string where = "segment " + std::to_string(walls ? c.walls_segment : c.bodies_segment) + ", " +
-                            (walls ? c.walls_pair : c.bodies_pair);
-  if (closest < 0.0) text += "; penetrating within tolerance (" + where + ")";
-  else if (closest < grazing) text += "; grazing (" + where + ")";
+  const auto verdict = [&](double closest, int segment, const std::string& pair) {
+    const std::string where = "segment " + std::to_string(segment) + ", " + pair;
+    if (closest < 0.0) text += "; penetrating within tolerance (" + where + ")";
+    else if (closest < grazing) text += "; grazing (" + where + ")";
+  };
+  verdict(c.walls_m, c.walls_segment, c.walls_pair);
+  verdict(c.bodies_m, c.bodies_segment, c.bodies_pair);
   return text;
 }
 

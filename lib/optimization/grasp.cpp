@@ -15,6 +15,16 @@ namespace {
 constexpr int kProjectionIterations = 4;
 /// Candidates closer than this are the same grasp (metres).
 constexpr double kSameGrasp = 1e-6;
+/// Steps of slide_off_walls: one per wall the slide meets (two suffice beside one wall, where
+/// the first step is exact on a flat face and the second absorbs the touch projection).
+constexpr int kSlideSteps = 4;
+/// A wall whose normal the contact's tangent carries less of than this cannot be slid away from
+/// (it faces the grasp: sliding 1 mm would take more than 5 mm along the face).
+constexpr double kSlideMinShare = 0.2;
+/// What a slide adds beyond the clearance lacking, so rounding leaves it on the free side (metres).
+constexpr double kSlideExtra = 1e-6;
+/// Every body ignored: a slide looks at the walls only.
+constexpr BodyMask kWallsOnly = ~BodyMask{0};
 
 }  // namespace
 
@@ -61,8 +71,32 @@ std::optional<Vec2> free_side_contact(const World& world, const BodyBounds& boun
   return std::nullopt;
 }
 
+std::optional<Vec2> slide_off_walls(const World& world, int body, double radius, const Vec2& grasp,
+                                    double clearance, double tolerance) {
+  const MovingShape disc = MovingShape::agent(radius);
+  Vec2 place = grasp;
+  std::vector<Proximity> walls;
+  for (int step = 0; step <= kSlideSteps; ++step) {
+    walls.clear();
+    world.disc_proximities(place, radius, kWallsOnly, clearance, walls);
+    const auto closest = std::min_element(walls.begin(), walls.end(), [](const Proximity& a, const Proximity& b) {
+      return a.distance < b.distance;
+    });
+    if (closest == walls.end() || closest->distance >= clearance)
+      return is_free(world, disc, place, tolerance) ? std::optional<Vec2>(place) : std::nullopt;
+    if (step == kSlideSteps) break;
+    const Vec2 touch_normal = world.disc_body_distance(place, radius, body).normal;
+    const Vec2 tangent(-touch_normal.y(), touch_normal.x());
+    const double share = closest->normal.dot(tangent);
+    if (std::abs(share) < kSlideMinShare) break;
+    place = project_to_touch(world, body, radius,
+                             place + (clearance - closest->distance + kSlideExtra) / share * tangent);
+  }
+  return std::nullopt;
+}
+
 std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, const Vec2& agent,
-                                   double tolerance) {
+                                   double tolerance, double wall_clearance) {
   const Body& b = world.scene().bodies[body];
   const Vec2 origin = world.body_position(body);
   std::vector<Vec2> raw;
@@ -104,10 +138,13 @@ std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, 
 
   std::vector<Vec2> candidates;
   const MovingShape disc = MovingShape::agent(radius);
-  for (const Vec2& g : raw) {
+  for (Vec2 g : raw) {
+    if (!is_free(world, disc, g, tolerance)) continue;
+    if (wall_clearance > 0.0)
+      if (const auto slid = slide_off_walls(world, body, radius, g, wall_clearance, tolerance)) g = *slid;
     const bool duplicate = std::any_of(candidates.begin(), candidates.end(),
                                        [&](const Vec2& c) { return (c - g).norm() < kSameGrasp; });
-    if (!duplicate && is_free(world, disc, g, tolerance)) candidates.push_back(g);
+    if (!duplicate) candidates.push_back(g);
   }
   return candidates;
 }

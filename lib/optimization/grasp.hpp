@@ -15,13 +15,26 @@ namespace segman {
 /// step wherever the closest feature does not change.
 Vec2 project_to_touch(const World& world, int body, double radius, Vec2 point);
 
+/// `grasp` (a place where the agent disc of `radius` touches `body`) slid along the body's
+/// surface, still touching it, until the disc keeps `clearance` from every wall: each step moves
+/// it along the contact's tangent by what the closest wall lacks, divided by how much of the
+/// wall's normal the tangent carries. `grasp` itself when it keeps the clearance already; nullopt
+/// when the face leaves no room for it (a wall across the face, or walls on both sides closer
+/// than the clearance) or the slid place penetrates anything by more than `tolerance`. A box
+/// placed off a corridor's middle has the middle of its face a hair from a wall, and a grasp
+/// there is a collision a robot cannot follow.
+std::optional<Vec2> slide_off_walls(const World& world, int body, double radius, const Vec2& grasp,
+                                    double clearance, double tolerance);
+
 /// Candidate grasps of `body` at its current position: the middle of every side of every part
 /// pushed out by the agent radius (a flat contact, the most stable for a rigid carry), then both
 /// ends of the flat part of every side (where a corridor leaves room only beside a wall), followed
 /// by the touch point nearest `agent` (where an agent that already holds the body stays). Candidates
-/// where the agent penetrates anything by more than `tolerance` are dropped; duplicates merged.
+/// where the agent penetrates anything by more than `tolerance` are dropped; one closer to a wall
+/// than `wall_clearance` is slid off it where its face leaves room (slide_off_walls), else kept
+/// as it is; duplicates merged.
 std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, const Vec2& agent,
-                                   double tolerance);
+                                   double tolerance, double wall_clearance = 0.0);
 
 /// A random touch point of `body`: the projection of a point drawn uniformly on a circle around
 /// the body's bounding box (a random initial state of the pick problem). Draws where the agent

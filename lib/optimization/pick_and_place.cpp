@@ -70,7 +70,8 @@ class PickAndPlaceSolver {
   std::vector<Vec2> ranked_grasps() const {
     std::vector<Vec2> candidates = grasp_candidates(world_, problem_.body, radius_,
                                                     problem_.agent_start,
-                                                    params_.penetration_tolerance);
+                                                    params_.penetration_tolerance,
+                                                    params_.wall_clearance);
     if (problem_.placement == Placement::Hard &&
         std::none_of(candidates.begin(), candidates.end(),
                      [&](const Vec2& g) { return fits_both_ends(g); })) {
@@ -217,8 +218,12 @@ class PickAndPlaceSolver {
     std::vector<Vec2> fitting;
     for (int k = 0; k < params_.touch_samples; ++k) {
       const double a = 2.0 * std::numbers::pi * k / params_.touch_samples;
-      const Vec2 g = project_to_touch(world_, problem_.body, radius_,
-                                      bounds.center + distance * Vec2(std::cos(a), std::sin(a)));
+      Vec2 g = project_to_touch(world_, problem_.body, radius_,
+                                bounds.center + distance * Vec2(std::cos(a), std::sin(a)));
+      if (params_.wall_clearance > 0.0)
+        if (const auto slid = slide_off_walls(world_, problem_.body, radius_, g, params_.wall_clearance,
+                                              params_.penetration_tolerance))
+          g = *slid;
       if (fits_both_ends(g)) fitting.push_back(g);
     }
     std::stable_sort(fitting.begin(), fitting.end(), [&](const Vec2& a, const Vec2& b) {

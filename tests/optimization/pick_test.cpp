@@ -117,6 +117,36 @@ TEST_CASE("a free side contact slides along a side whose middle grazes a wall",
   CHECK((*free_side_contact(open, bounds, 0, -1.0, 0.2, 0, 5e-4) - Vec2(1.25, -1.6)).norm() < 1e-9);
 }
 
+TEST_CASE("a grasp a hair from a wall slides along its face to keep the wall clearance",
+          "[optimization][pick][clearance]") {
+  // Corner's object (0.3 m at (1.6, -1.6)), the agent r = 0.2. A post whose left face is at
+  // x = 1.8003 beside the top side: the disc at the top side's middle (1.6, -1.25) is 0.3 mm from
+  // it. Keeping 1 mm takes 0.7 mm to the left along the flat face (the slide's 1 um extra on top),
+  // still touching the object.
+  Scene scene = test::corner();
+  scene.walls.push_back(NamedBox{"post", RoundedBox{Vec2(1.8503, -1.15), Vec2(0.1, 0.3), 0.0}});
+  const World world(scene);
+  const int object = scene.goal_object_index();
+  const Vec2 middle(1.6, -1.25);
+  const std::optional<Vec2> slid = slide_off_walls(world, object, 0.2, middle, 1e-3, 5e-4);
+  REQUIRE(slid);
+  CHECK(slid->x() == Approx(1.6 - 7e-4 - 1e-6).margin(1e-9));
+  CHECK(slid->y() == Approx(-1.25).margin(1e-9));
+  CHECK(std::abs(world.disc_body_distance(*slid, 0.2, object).distance) < 1e-9);
+  CHECK(keeps_wall_clearance(world, MovingShape::agent(0.2), *slid, 1e-3));
+  // A grasp that keeps the clearance already is its own answer.
+  CHECK((*slide_off_walls(world, object, 0.2, Vec2(1.25, -1.6), 1e-3, 5e-4) - Vec2(1.25, -1.6)).norm() < 1e-12);
+  // The candidates carry the slid grasp in the middle's place.
+  const std::vector<Vec2> candidates = grasp_candidates(world, object, 0.2, Vec2(0.0, 0.0), 5e-4, 1e-3);
+  REQUIRE(candidates.size() >= 2u);
+  CHECK((candidates[1] - *slid).norm() < 1e-9);
+  // A wall across the face (0.3 mm above the disc on the top side) leaves no slide.
+  Scene lid = test::corner();
+  lid.walls.push_back(NamedBox{"lid", RoundedBox{Vec2(1.6, -0.9997), Vec2(0.4, 0.1), 0.0}});
+  const World covered(lid);
+  CHECK_FALSE(slide_off_walls(covered, object, 0.2, middle, 1e-3, 5e-4));
+}
+
 TEST_CASE("pick rejects an unknown body", "[optimization][pick]") {
   const Scene scene = test::corner();
   const World world(scene);

@@ -428,7 +428,8 @@ std::vector<Vec2> HybridManipulation::push_grasps(const Vec2& agent, const Vec2&
   const int axis = main_axis(onward);
   const double behind = onward[axis] > 0.0 ? -1.0 : 1.0;
   std::vector<Vec2> grasps = grasp_candidates(world_, goal_object_, scene_.agent.radius, agent,
-                                              params_.komo.penetration_tolerance);
+                                              params_.komo.penetration_tolerance,
+                                              params_.komo.wall_clearance);
   // A push grasp lies beyond the side that faces away from the onward carry (its middle or an
   // end of its flat part: off the middle where a wall leaves room only there).
   std::erase_if(grasps, [&](const Vec2& grasp) {

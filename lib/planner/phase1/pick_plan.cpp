@@ -31,7 +31,8 @@ PickPlan find_pick_plan(const World& world, const Vec2& agent, int body, BodyMas
   std::vector<Vec2> reachable_sides;
   if (grid != nullptr) {
     for (const Vec2& side : grasp_candidates(world, body, world.scene().agent.radius, agent,
-                                             params.komo.penetration_tolerance))
+                                             params.komo.penetration_tolerance,
+                                             params.komo.wall_clearance))
       if (grid->may_connect(agent, side)) reachable_sides.push_back(side);
     std::stable_sort(reachable_sides.begin(), reachable_sides.end(),
                      [&](const Vec2& a, const Vec2& b) {
