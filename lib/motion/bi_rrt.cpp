@@ -104,7 +104,7 @@ class FreeSpaceValidityChecker final : public ob::StateValidityChecker {
         space_(space),
         start_(start),
         goal_(goal),
-        margin_(parameters.motion_resolution / 2),
+        margin_(parameters.interior_margin()),
         endpoint_tolerance_(parameters.endpoint_tolerance) {}
 
   bool isValid(const ob::State* state) const override {
@@ -141,8 +141,8 @@ std::vector<Vec2> run_try(const FreeSpace& space, const Vec2& start, const Vec2&
   si->setStateValidityChecker(
       std::make_shared<FreeSpaceValidityChecker>(si, space, start, goal, parameters));
   // OMPL's resolution is a fraction of the maximum extent; this makes the discrete motion
-  // validator check states at most motion_resolution metres apart.
-  si->setStateValidityCheckingResolution(parameters.motion_resolution /
+  // validator check states at most check_step() metres apart.
+  si->setStateValidityCheckingResolution(parameters.check_step() /
                                          state_space->getMaximumExtent());
   si->setup();
 
@@ -186,6 +186,8 @@ void check_parameters(const RrtParameters& p) {
   };
   require(p.range > 0, "range must be positive");
   require(p.motion_resolution > 0, "motion_resolution must be positive");
+  require(p.clearance >= 0 && p.clearance < p.motion_resolution / 2,
+          "clearance must be at least 0 and below half the motion_resolution");
   require(p.tries >= 1, "tries must be at least 1");
   require(p.max_samples_per_try >= 1, "max_samples_per_try must be at least 1");
   require(p.time_budget_per_try > 0, "time_budget_per_try must be positive");
@@ -217,7 +219,7 @@ Vec2 exit_direction(const Vec2& toward, int k, int n) {
 /// True when no tree can leave q: the grown check of interior states fails at q and at every
 /// state one motion_resolution away in the exit directions (RrtParameters::contact_exit_length).
 bool wedged(const FreeSpace& space, const Vec2& q, const RrtParameters& p) {
-  const double margin = p.motion_resolution / 2;
+  const double margin = p.interior_margin();
   if (space.is_free(q, margin, 0.0)) return false;
   for (int k = 0; k < p.contact_exit_directions; ++k) {
     const Vec2 step = exit_direction(Vec2::UnitX(), k, p.contact_exit_directions);
@@ -249,7 +251,7 @@ std::vector<Vec2> lattice_exit(const FreeSpace& space, const Vec2& q, const RrtP
     const int i = index / side;
     const int j = index % side;
     const Vec2 a = at(i, j);
-    if (next > 0 && space.is_free(a, cell / 2, 0.0)) {
+    if (next > 0 && space.is_free(a, p.interior_margin(), 0.0)) {
       std::vector<Vec2> path;
       for (int k = index; k != parent[k]; k = parent[k]) path.push_back(at(k / side, k % side));
       path.push_back(q);
@@ -282,7 +284,7 @@ std::vector<Vec2> lattice_exit(const FreeSpace& space, const Vec2& q, const RrtP
 /// have.
 std::vector<Vec2> contact_exit(const FreeSpace& space, const Vec2& q, const Vec2& other,
                                const RrtParameters& p, bool lattice) {
-  const double margin = p.motion_resolution / 2;
+  const double margin = p.interior_margin();
   const Vec2 toward = other == q ? Vec2::UnitX() : Vec2(other - q);
   for (double d = 2 * p.motion_resolution; d <= p.contact_exit_length + 1e-12;
        d += p.motion_resolution) {

@@ -2,6 +2,9 @@
 // are collision-free between their waypoints, fail cleanly where no path exists, honour the
 // passable mask and the blockers, and depend on the seed alone.
 #include "motion/bi_rrt.hpp"
+#include "motion/free_space.hpp"
+#include "motion/lattice_path.hpp"
+#include "manipulation_plan/clearance.hpp"
 #include "manipulation_plan/polyline.hpp"
 #include "motion_scenes.hpp"
 
@@ -358,4 +361,79 @@ TEST_CASE("a start wedged in a passage exactly its width is left along a lattice
                [](const Vec2& p) { return p.y() < -1.3; });
   REQUIRE(below.size() >= 2);
   CHECK(agent_path_collision_free(world, below));
+}
+
+namespace {
+
+/// The empty arena split at x = 0 by a 0.1 m wall with one gap at y = 0, `side` wider than the
+/// agent's diameter on each side (the gap is 2 r + 2 side).
+Scene gap_of(double side) {
+  Scene scene = test::empty_arena();
+  const double half = scene.agent.radius + side;
+  const double low = (-1.95 + -half) / 2, high = (1.95 + half) / 2;
+  scene.walls.push_back(test::wall_box("below_gap", 0.0, low, 0.1, -half + 1.95, 0.0));
+  scene.walls.push_back(test::wall_box("above_gap", 0.0, high, 0.1, 1.95 - half, 0.0));
+  return scene;
+}
+
+}  // namespace
+
+TEST_CASE("a Bi-RRT path keeps its clearance from the walls, exactly along every edge") {
+  RrtParameters parameters = small_budget();
+  parameters.clearance = 1e-3;
+  REQUIRE(parameters.check_step() == Approx(3e-3));
+  const Vec2 start(-1.0, 0.3), goal(1.0, -0.3);
+  // The clearance narrows no passage: a gap 2.2 mm wider than the agent on each side is closed
+  // (interior states grown by half the motion resolution, 2.5 mm), as it is without a clearance.
+  {
+    const Scene scene = gap_of(2.2e-3);
+    const World world(scene);
+    CHECK_FALSE(plan_agent_path(world, start, goal, 0, parameters).found);
+  }
+  // Through a 3 cm one every point of the path keeps 1 mm from every wall (the exact clearance
+  // of the disc's configuration obstacles along each edge, manipulation_plan/clearance.hpp).
+  const Scene scene = gap_of(0.03);
+  const World world(scene);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    RrtParameters seeded = parameters;
+    seeded.seed = seed;
+    const PathResult path = plan_agent_path(world, start, goal, 0, seeded);
+    REQUIRE(path.found);
+    const RoundedBox disc{Vec2::Zero(), Vec2::Constant(2 * scene.agent.radius), scene.agent.radius};
+    for (const NamedBox& wall : scene.walls) {
+      INFO("seed " << seed << ", wall " << wall.name);
+      CHECK(path_clearance(path.waypoints, configuration_obstacle(wall.box, disc)) >= 1e-3 - 1e-9);
+    }
+  }
+}
+
+TEST_CASE("the clearance narrows no passage: the lattice threads a gap 3 mm wider than the agent",
+          "[motion][clearance]") {
+  // The gap of gap_of(3 mm), moved so that a row of the lattice (cells of 2 cm, centres at
+  // lower + (j + 1/2) cell) runs through its middle: the lattice's interior states there keep
+  // 3 mm from both sides, more than the 2.5 mm growth, so the row is open. (Grown by the
+  // clearance too, 3.5 mm, it was closed.) The states along each motion are checked 3 mm apart,
+  // so the path keeps 1 mm from every wall, exactly, along every edge.
+  Scene scene = test::empty_arena();
+  RrtParameters parameters = small_budget();
+  parameters.clearance = 1e-3;
+  const double cell = parameters.lattice_cell;
+  const double lower = scene.arena_min.y();
+  const double row = lower + (std::floor(-lower / cell) + 0.5) * cell;
+  const double half = scene.agent.radius + 3e-3;
+  scene.walls.push_back(test::wall_box("below_gap", 0.0, (-1.95 + row - half) / 2, 0.1, row - half + 1.95, 0.0));
+  scene.walls.push_back(test::wall_box("above_gap", 0.0, (1.95 + row + half) / 2, 0.1, 1.95 - row - half, 0.0));
+  const World world(scene);
+  const AgentFreeSpace space(world, 0);
+  const Vec2 start(-0.5, row), goal(0.5, row);
+  const LatticePath path = plan_lattice_path(space, start, goal, parameters);
+  REQUIRE(path.found);
+  const RoundedBox disc{Vec2::Zero(), Vec2::Constant(2 * scene.agent.radius), scene.agent.radius};
+  for (const NamedBox& wall : scene.walls) {
+    INFO("wall " << wall.name);
+    CHECK(path_clearance(path.waypoints, configuration_obstacle(wall.box, disc)) >= 1e-3 - 1e-9);
+  }
+  // Through the gap itself: the straight row, 3 mm from both sides.
+  const RoundedBox below = configuration_obstacle(scene.walls[4].box, disc);
+  CHECK(path_clearance(path.waypoints, below) == Approx(3e-3).margin(1e-6));
 }
