@@ -132,7 +132,9 @@ TEST_CASE("shortening: an expired deadline leaves the plan as it is", "[planner]
 
 TEST_CASE("shortening: SeGMan's plans stay valid, never longer, same PnPs and final configuration",
           "[planner][shortening]") {
-  for (const std::string task : {"corner", "wall-easy", "two-blocks"}) {
+  // Maze Easy and PCG 1 Hard: their plans went up to 0.40 and 0.53 mm into a wall before the
+  // planners' own motions kept a clearance.
+  for (const std::string task : {"corner", "wall-easy", "two-blocks", "maze-easy", "pcg-1-hard"}) {
     const Scene scene = test::task(task);
     SegmanPlanner planner;
     for (std::uint64_t seed : {1, 2}) {
@@ -140,6 +142,11 @@ TEST_CASE("shortening: SeGMan's plans stay valid, never longer, same PnPs and fi
       const Plan before = plan;
       const ShorteningCounts counts = shorten_plan(scene, plan, {}, Deadline(60.0));
       INFO(task << " seed " << seed);
+      // A zero or negative distance to a wall is a collision, whatever the validator's tolerance
+      // allows: exact and continuous (manipulation_plan/clearance.hpp), the planner's own plan
+      // and the shortened one.
+      CHECK(plan_clearance(scene, before).walls_m > 0.0);
+      CHECK(plan_clearance(scene, plan).walls_m > 0.0);
       const ValidationResult validation = validate_plan(scene, plan);
       INFO(validation.summary);
       CHECK(validation.valid);
