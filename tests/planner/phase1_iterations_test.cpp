@@ -14,10 +14,9 @@ using namespace segman;
 
 namespace {
 
-/// A safety net only, never what ends a run: the runs count iterations, and the longest (20
-/// outer iterations) takes seconds in a Release build (the four Phase I cases here: 33 s) and
-/// over 120 s in the sanitizer build on a loaded machine, where a 120 s deadline cut it short.
-constexpr double kSafetyNetDeadline = 3600.0;
+// The runs count iterations; the deadline only guards against a hang: the planner tests' own
+// (test::kTestDeadlineS, longer in the sanitizer build, where the 20-iteration run took 142 s on
+// a loaded machine and a 120 s deadline cut it short).
 
 /// Corner with its goal at the dead end of a tube along the top wall, 0.38 m high: the object
 /// (0.30 m, 0.36 m as an object-as-agent footprint) fits, the agent (0.40 m) does not, so the
@@ -42,7 +41,7 @@ SubgoalCounts run_stuck(bool resume_at_finest_level, int iterations, int stalled
   params.max_stalled_iterations = stalled_iterations;
   World world(scene);
   std::mt19937_64 rng(1);
-  const Deadline deadline(kSafetyNetDeadline);
+  const Deadline deadline(test::kTestDeadlineS);
   HybridManipulation phase1(scene, world, params, rng, deadline);
   ManipulationState state = ManipulationState::initial(scene);
   const PhaseOneOutcome outcome = phase1.run(state);
@@ -99,7 +98,7 @@ TEST_CASE("Phase I: a goal object that plugs the mouth of a corridor is carried 
     params.regrasp_route.enabled = route;
     World world(scene);
     std::mt19937_64 rng(seed);
-    const Deadline deadline(kSafetyNetDeadline);
+    const Deadline deadline(test::kTestDeadlineS);
     HybridManipulation phase1(scene, world, params, rng, deadline);
     ManipulationState state = ManipulationState::initial(scene);
     const PhaseOneOutcome result = phase1.run(state);
@@ -136,7 +135,7 @@ TEST_CASE("Phase I: after an uncleared blockage, stuck carries are handed over a
   params.max_outer_iterations = 1;  // a run that does not hand over fails after one iteration
   World world(scene);
   std::mt19937_64 rng(1);
-  const Deadline deadline(kSafetyNetDeadline);
+  const Deadline deadline(test::kTestDeadlineS);
   HybridManipulation phase1(scene, world, params, rng, deadline);
   ManipulationState stuck = ManipulationState::initial(scene);
   const PhaseOneOutcome first = phase1.run(stuck);
