@@ -95,6 +95,12 @@ std::optional<Vec2> slide_off_walls(const World& world, int body, double radius,
   return std::nullopt;
 }
 
+Vec2 slid_off_walls_or_kept(const World& world, int body, double radius, const Vec2& grasp,
+                            double clearance, double tolerance) {
+  if (!(clearance > 0.0)) return grasp;
+  return slide_off_walls(world, body, radius, grasp, clearance, tolerance).value_or(grasp);
+}
+
 std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, const Vec2& agent,
                                    double tolerance, double wall_clearance) {
   const Body& b = world.scene().bodies[body];
@@ -140,8 +146,7 @@ std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, 
   const MovingShape disc = MovingShape::agent(radius);
   for (Vec2 g : raw) {
     if (!is_free(world, disc, g, tolerance)) continue;
-    if (wall_clearance > 0.0)
-      if (const auto slid = slide_off_walls(world, body, radius, g, wall_clearance, tolerance)) g = *slid;
+    g = slid_off_walls_or_kept(world, body, radius, g, wall_clearance, tolerance);
     const bool duplicate = std::any_of(candidates.begin(), candidates.end(),
                                        [&](const Vec2& c) { return (c - g).norm() < kSameGrasp; });
     if (!duplicate) candidates.push_back(g);

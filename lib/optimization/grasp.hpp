@@ -25,6 +25,10 @@ Vec2 project_to_touch(const World& world, int body, double radius, Vec2 point);
 /// there is a collision a robot cannot follow.
 std::optional<Vec2> slide_off_walls(const World& world, int body, double radius, const Vec2& grasp,
                                     double clearance, double tolerance);
+/// slide_off_walls where it finds a place, else `grasp` as it is; `grasp` too when `clearance`
+/// is not positive (no wall clearance asked for).
+Vec2 slid_off_walls_or_kept(const World& world, int body, double radius, const Vec2& grasp,
+                            double clearance, double tolerance);
 
 /// Candidate grasps of `body` at its current position: the middle of every side of every part
 /// pushed out by the agent radius (a flat contact, the most stable for a rigid carry), then both

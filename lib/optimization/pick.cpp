@@ -39,13 +39,10 @@ PickResult solve_pick(const World& world, int body, const Vec2& initial_guess,
   PickResult result;
   result.body = body;
   result.tries = 1;
-  result.grasp = trajectory[1];
   // The solver stops where the touch and the collision terms balance, which beside a wall can
   // be a hair inside its clearance: slid off it where the face leaves room.
-  if (params.wall_clearance > 0.0)
-    if (const auto slid = slide_off_walls(world, body, radius, result.grasp, params.wall_clearance,
-                                          params.penetration_tolerance))
-      result.grasp = *slid;
+  result.grasp = slid_off_walls_or_kept(world, body, radius, trajectory[1], params.wall_clearance,
+                                        params.penetration_tolerance);
   result.offset = world.body_position(body) - result.grasp;
   result.touch_distance = world.disc_body_distance(result.grasp, radius, body).distance;
   if (std::abs(result.touch_distance) > params.touch_tolerance) {

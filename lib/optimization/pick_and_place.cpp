@@ -218,12 +218,11 @@ class PickAndPlaceSolver {
     std::vector<Vec2> fitting;
     for (int k = 0; k < params_.touch_samples; ++k) {
       const double a = 2.0 * std::numbers::pi * k / params_.touch_samples;
-      Vec2 g = project_to_touch(world_, problem_.body, radius_,
-                                bounds.center + distance * Vec2(std::cos(a), std::sin(a)));
-      if (params_.wall_clearance > 0.0)
-        if (const auto slid = slide_off_walls(world_, problem_.body, radius_, g, params_.wall_clearance,
-                                              params_.penetration_tolerance))
-          g = *slid;
+      const Vec2 g = slid_off_walls_or_kept(
+          world_, problem_.body, radius_,
+          project_to_touch(world_, problem_.body, radius_,
+                           bounds.center + distance * Vec2(std::cos(a), std::sin(a))),
+          params_.wall_clearance, params_.penetration_tolerance);
       if (fits_both_ends(g)) fitting.push_back(g);
     }
     std::stable_sort(fitting.begin(), fitting.end(), [&](const Vec2& a, const Vec2& b) {
