@@ -13,11 +13,18 @@ namespace {
 
 /// The validity rule of a motion from `a` to `b`: the states strictly between them at most
 /// `step` apart grown by `margin`, and `b` itself (grown unless it is an endpoint of the query).
+/// An edge of the start or the goal may instead keep the rule of a contact exit (the true shape
+/// within endpoint_tolerance, checked every contact_exit_check_step): an endpoint touching an
+/// object beside a wall (an agent left on the box it placed, in a corridor 3 cm wider than
+/// itself) has no lattice point within one cell whose edge's grown midpoint clears both, and the
+/// search never left it, although the agent moves off freely. No contact exits
+/// (contact_exit_length 0), no such edges.
 class MotionCheck {
  public:
   MotionCheck(const FreeSpace& space, const Vec2& start, const Vec2& goal, const RrtParameters& p)
       : space_(space), start_(start), goal_(goal), step_(p.check_step()),
-        margin_(p.interior_margin()), endpoint_tolerance_(p.endpoint_tolerance) {}
+        margin_(p.interior_margin()), endpoint_tolerance_(p.endpoint_tolerance),
+        exit_step_(p.contact_exit_length > 0.0 ? p.contact_exit_check_step : 0.0) {}
 
   bool state_free(const Vec2& q) const {
     if (q == start_ || q == goal_) return space_.is_free(q, 0.0, endpoint_tolerance_);
@@ -32,12 +39,21 @@ class MotionCheck {
     return true;
   }
 
+  /// An edge of the lattice search: a lattice edge by interior_free, an endpoint's edge by it or
+  /// by the contact-exit rule.
+  bool edge_free(const Vec2& a, const Vec2& b) const {
+    if (interior_free(a, b)) return true;
+    if (a != start_ && b != goal_) return false;
+    return exit_step_ > 0.0 &&
+           path_is_free(space_, {a, b}, exit_step_, exit_step_ / 2, endpoint_tolerance_);
+  }
+
   bool motion_free(const Vec2& a, const Vec2& b) const { return interior_free(a, b) && state_free(b); }
 
  private:
   const FreeSpace& space_;
   Vec2 start_, goal_;
-  double step_, margin_, endpoint_tolerance_;
+  double step_, margin_, endpoint_tolerance_, exit_step_;
 };
 
 /// Greedy shortcut: from each kept point, the farthest later point reachable by one valid
@@ -121,10 +137,10 @@ LatticePath plan_lattice_path(const FreeSpace& space, const Vec2& start, const V
         const int m = i + j * nx;
         if (m == n || closed[static_cast<std::size_t>(m)] || !point_free(m)) continue;
         const Vec2 q = position(m);
-        if (check.interior_free(p, q)) relax(n, m, (q - p).norm());
+        if (check.edge_free(p, q)) relax(n, m, (q - p).norm());
       }
     if (n != start_node && std::abs(ci - gi) <= 1 && std::abs(cj - gj) <= 1 &&
-        check.motion_free(p, goal))
+        check.edge_free(p, goal) && check.state_free(goal))
       relax(n, goal_node, (goal - p).norm());
   }
   if (!closed[static_cast<std::size_t>(goal_node)]) {

@@ -216,3 +216,44 @@ TEST_CASE("path disproof: where it proves nothing, the same path as without it",
   CHECK(with.waypoints == without.waypoints);
   CHECK(with.tries == without.tries);
 }
+
+TEST_CASE("lattice path: leaves an agent left on the box it placed beside a wall",
+          "[motion][lattice]") {
+  // Phase I's way-back check as it met a tight maze (scenes/tight/maze-000 at seed 1): a corridor
+  // 0.3 m wide (faces x = -0.75 and -0.45, y 0.75..1.65) for the agent (r = 0.135), which sits on
+  // the top face (y = 0.667) of the box it just placed below the corridor's mouth, 6.3 mm from
+  // the right face. With the check's 1 cm interior margin the free band is x in [-0.605, -0.595]
+  // and holds the lattice column x = -0.60; but every lattice point within one cell of the start
+  // has a grown midpoint on its edge that fails by a millimetre, so the search never left the
+  // start (1 point expanded), although the agent moves off freely. The start's edges keep the
+  // contact-exit rule instead (the true shape within the endpoint tolerance).
+  Scene scene = test::empty_arena();
+  scene.agent.radius = 0.135;
+  scene.walls.push_back(test::wall_box("left", -0.9, 0.6, 0.3, 2.1, 0.0));
+  scene.walls.push_back(test::wall_box("right", -0.3, 1.2, 0.3, 0.9, 0.0));
+  scene.bodies.push_back(test::box_body("placed", -0.55, 0.577, 0.18, 0.18));
+  const World world(scene);
+  const Vec2 start(-0.5913, 0.8021), goal(-0.6, 1.8);
+  REQUIRE(world.disc_body_distance(start, 0.135, 1).distance == Approx(0.0001).margin(1e-5));
+
+  RrtParameters params;
+  params.motion_resolution = 0.02;  // Phase I's way-back check (SegmanParameters::trap_clearance)
+  const AgentFreeSpace space(world, 0);
+  const LatticePath found = plan_lattice_path(space, start, goal, params);
+  REQUIRE(found.found);
+  CHECK(found.waypoints.front() == start);
+  CHECK(found.waypoints.back() == goal);
+  for (std::size_t i = 1; i < found.waypoints.size(); ++i) {
+    const Vec2 a = found.waypoints[i - 1], b = found.waypoints[i];
+    const int n = static_cast<int>(std::ceil((b - a).norm() / 1e-4));
+    for (int k = 0; k <= n; ++k)
+      REQUIRE_FALSE(world.disc_collides(a + (b - a) * k / n, 0.135, 0, params.endpoint_tolerance));
+  }
+
+  // Without the contact-exit rule (no contact exits at all) the search stays at the start.
+  params.contact_exit_length = 0.0;
+  const LatticePath stuck = plan_lattice_path(space, start, goal, params);
+  CHECK_FALSE(stuck.found);
+  CHECK(stuck.exhausted);
+  CHECK(stuck.expanded == 1);
+}
