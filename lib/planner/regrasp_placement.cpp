@@ -121,8 +121,13 @@ RouteFollowing follow_regrasp_route(World& world, const Scene& scene, Manipulati
   for (std::size_t l = 0; l < route.legs.size(); ++l) {
     if (deadline.expired()) return fail(l, "deadline");
     const RouteLeg& leg = route.legs[l];
-    // To the leg's grasp first: the reach of a pick-and-place only bends a motion locally.
-    const Vec2 grasp = world.body_position(body) + leg.grasp_offset;
+    // To the leg's grasp first: the reach of a pick-and-place only bends a motion locally. The
+    // route's grasp is a face middle or end as its search saw it; slid off the walls like every
+    // grasp candidate (maze-021 seed 1: the grasp 0.3 mm into a corridor wall, and the plan too).
+    const Vec2 grasp = slid_off_walls_or_kept(world, body, scene.agent.radius,
+                                              world.body_position(body) + leg.grasp_offset,
+                                              params.komo.wall_clearance,
+                                              params.komo.penetration_tolerance);
     if ((grasp - trial.configuration.agent).norm() > params.regrasp_min_distance) {
       RrtParameters rrt = params.pick_path;
       rrt.seed = rng();

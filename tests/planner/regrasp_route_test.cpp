@@ -1,6 +1,9 @@
 // The regrasp-aware object route (planner/regrasp_route.hpp) on hand-drawn lattices of
 // 0.3 m cells (a 0.27 m agent, 0.18 m boxes: a one-cell corridor leaves the agent 1.5 cm a side).
+#include "optimization/clearance.hpp"
+#include "planner/regrasp_placement.hpp"
 #include "planner/regrasp_route.hpp"
+#include "planner/segman_parameters.hpp"
 #include "planner_test_support.hpp"
 #include "world/world.hpp"
 
@@ -70,4 +73,39 @@ TEST_CASE("regrasp-aware route: an agent walled off from the object is told apar
   const RegraspRoute route = route_of({"A#O..G"});
   CHECK_FALSE(route.found);
   CHECK(route.no_side_reached);
+}
+
+TEST_CASE("following a route: the leg's grasp is slid off a corridor wall",
+          "[planner][regrasp_route]") {
+  // The box (0.18 m) and its goal 15.3 mm off the corridor's middle, towards the north wall: the
+  // west face's middle, the route's push grasp, is 0.3 mm into that wall (maze-021 seed 1: a
+  // route's grasp 0.3 mm into a corridor wall, and the plan kept it). The transit ends at the
+  // grasp slid down the face instead, and keeps the optimizer's wall clearance.
+  Scene scene = test::lattice_scene("route-off-middle", {"A.O..G"});
+  const int body = scene.goal_object_index();
+  scene.bodies[body].position.y() += 0.0153;
+  scene.goal.center.y() += 0.0153;  // a straight push still ends on it
+  const MovingShape agent = MovingShape::agent(scene.agent.radius);
+  World world(scene);
+  // One leg: pushed from the west face's middle (offset: half the box and the agent radius)
+  // straight to the goal, as the route search gives it (grasp_offsets, a face middle).
+  RegraspRoute route;
+  route.found = true;
+  route.legs = {RouteLeg{Vec2(-(0.09 + scene.agent.radius), 0.0),
+                         {scene.bodies[body].position, scene.goal.center}}};
+  const Vec2 middle = route.legs[0].object_path.front() + route.legs[0].grasp_offset;
+  REQUIRE_FALSE(keeps_wall_clearance(world, agent, middle, 0.0));
+  const SegmanParameters params;
+  std::mt19937_64 rng(1);
+  ManipulationState state = ManipulationState::initial(scene);
+  const RouteFollowing following = follow_regrasp_route(
+      world, scene, state, body, route, params, rng, Deadline(test::kTestDeadlineS), {});
+  REQUIRE(following.reached);
+  // Every motion keeps the clearance, the transit to the grasp (and the reach the pick adds to
+  // it) included; the route's own grasp was on it.
+  for (const Segment& segment : state.plan.segments) {
+    if (segment.kind != Segment::Kind::Transit) continue;
+    CHECK(path_keeps_wall_clearance(world, agent, segment.agent_path,
+                                    params.komo.wall_clearance - 1e-9));
+  }
 }
