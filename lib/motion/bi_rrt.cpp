@@ -228,17 +228,36 @@ bool wedged(const FreeSpace& space, const Vec2& q, const RrtParameters& p) {
   return true;
 }
 
-/// The true shape at every point of a -> b within the endpoint tolerance: states at most
-/// contact_exit_check_step apart, both ends included, each grown by half of it.
-bool exit_segment_free(const FreeSpace& space, const Vec2& a, const Vec2& b,
-                       const RrtParameters& p) {
-  return path_is_free(space, {a, b}, p.contact_exit_check_step, p.contact_exit_check_step / 2,
-                      p.endpoint_tolerance);
-}
+/// The rule an exit from the endpoint `from` keeps: the true shape at every point within the
+/// endpoint tolerance (states at most contact_exit_check_step apart, both ends included, each
+/// grown by half of it); `strict`, also no wall entered farther than a motion_resolution from
+/// the endpoint (leaves_without_entering_walls), which an exit is asked first so that it does
+/// not ride the tolerance into a wall where it need not (grid-080 seed 1, H-MaP: a lattice exit
+/// cut a corridor's corner 0.72 mm deep).
+struct ExitRule {
+  const FreeSpace& space;
+  const RrtParameters& p;
+  Vec2 from;
+  bool strict = false;
+
+  bool point_free(const Vec2& b) const {
+    return space.is_free(b, 0.0, p.endpoint_tolerance) &&
+           (!strict || (b - from).norm() <= p.motion_resolution || space.walls_free(b, 0.0, 0.0));
+  }
+  bool segment_free(const Vec2& a, const Vec2& b) const {
+    if (strict)
+      return leaves_without_entering_walls(space, from, a, b, p.contact_exit_check_step,
+                                           p.endpoint_tolerance, p.motion_resolution);
+    return path_is_free(space, {a, b}, p.contact_exit_check_step, p.contact_exit_check_step / 2,
+                        p.endpoint_tolerance);
+  }
+};
 
 /// The lattice exit of RrtParameters::contact_exit_search_radius: breadth-first over the
 /// 8-connected lattice q + motion_resolution (i, j), so the path found has the fewest steps.
-std::vector<Vec2> lattice_exit(const FreeSpace& space, const Vec2& q, const RrtParameters& p) {
+std::vector<Vec2> lattice_exit(const Vec2& q, const ExitRule& rule) {
+  const FreeSpace& space = rule.space;
+  const RrtParameters& p = rule.p;
   const double cell = p.motion_resolution;
   const int reach = static_cast<int>(std::floor(p.contact_exit_search_radius / cell));
   const int side = 2 * reach + 1;
@@ -267,9 +286,7 @@ std::vector<Vec2> lattice_exit(const FreeSpace& space, const Vec2& q, const RrtP
         if (parent[neighbour] >= 0) continue;
         const Vec2 b = at(ni, nj);
         if ((b - q).norm() > p.contact_exit_search_radius || !in_bounds(space, b)) continue;
-        if (!space.is_free(b, 0.0, p.endpoint_tolerance) || !exit_segment_free(space, a, b, p)) {
-          continue;
-        }
+        if (!rule.point_free(b) || !rule.segment_free(a, b)) continue;
         parent[neighbour] = index;
         queue.push_back(neighbour);
       }
@@ -286,18 +303,21 @@ std::vector<Vec2> contact_exit(const FreeSpace& space, const Vec2& q, const Vec2
                                const RrtParameters& p, bool lattice) {
   const double margin = p.interior_margin();
   const Vec2 toward = other == q ? Vec2::UnitX() : Vec2(other - q);
-  for (double d = 2 * p.motion_resolution; d <= p.contact_exit_length + 1e-12;
-       d += p.motion_resolution) {
-    for (int k = 0; k < p.contact_exit_directions; ++k) {
-      const Vec2 c = q + d * exit_direction(toward, k, p.contact_exit_directions);
-      if (in_bounds(space, c) && space.is_free(c, margin, 0.0) &&
-          exit_segment_free(space, q, c, p)) {
-        return {q, c};
+  // First by the strict rule, then within the endpoint tolerance.
+  for (const bool strict : {true, false}) {
+    const ExitRule rule{space, p, q, strict};
+    for (double d = 2 * p.motion_resolution; d <= p.contact_exit_length + 1e-12;
+         d += p.motion_resolution) {
+      for (int k = 0; k < p.contact_exit_directions; ++k) {
+        const Vec2 c = q + d * exit_direction(toward, k, p.contact_exit_directions);
+        if (in_bounds(space, c) && space.is_free(c, margin, 0.0) && rule.segment_free(q, c))
+          return {q, c};
       }
     }
+    if (lattice && p.contact_exit_search_radius > 0)
+      if (std::vector<Vec2> path = lattice_exit(q, rule); !path.empty()) return path;
   }
-  return lattice && p.contact_exit_search_radius > 0 ? lattice_exit(space, q, p)
-                                                     : std::vector<Vec2>{};
+  return {};
 }
 
 PathResult make_result(PathResult::Status status, std::vector<Vec2> waypoints,

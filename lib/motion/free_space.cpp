@@ -17,6 +17,10 @@ bool AgentFreeSpace::is_free(const Vec2& q, double margin, double tolerance) con
   return !world_.disc_collides(q, radius_ + margin, passable_, tolerance);
 }
 
+bool AgentFreeSpace::walls_free(const Vec2& q, double margin, double tolerance) const {
+  return !world_.disc_collides(q, radius_ + margin, ~BodyMask{0}, tolerance);
+}
+
 namespace {
 
 /// Whether the axis-aligned rounded box of half sizes `half` and corner radius `radius` centred at
@@ -210,6 +214,18 @@ bool path_is_free(const FreeSpace& space, const std::vector<Vec2>& path, double 
     for (int k = 1; k < pieces; ++k)
       if (!space.is_free(path[i] + delta * (static_cast<double>(k) / pieces), margin, tolerance))
         return false;
+  }
+  return true;
+}
+
+bool leaves_without_entering_walls(const FreeSpace& space, const Vec2& from, const Vec2& a,
+                                   const Vec2& b, double step, double tolerance, double near) {
+  if (!path_is_free(space, {a, b}, step, step / 2, tolerance)) return false;
+  const Vec2 delta = b - a;
+  const int pieces = std::max(1, static_cast<int>(std::ceil(delta.norm() / step)));
+  for (int k = 0; k <= pieces; ++k) {
+    const Vec2 q = a + delta * (static_cast<double>(k) / pieces);
+    if ((q - from).norm() > near && !space.walls_free(q, step / 2, 0.0)) return false;
   }
   return true;
 }

@@ -29,6 +29,13 @@ class FreeSpace {
   /// of that radius) penetrates no obstacle by more than `tolerance`. Touching is free.
   virtual bool is_free(const Vec2& q, double margin = 0.0, double tolerance = 0.0) const = 0;
 
+  /// is_free against the walls alone, the bodies left out: a way out of a contact may slide
+  /// along the body it touches, never into a wall (leaves_without_entering_walls). By default
+  /// is_free itself, which is stricter.
+  virtual bool walls_free(const Vec2& q, double margin, double tolerance) const {
+    return is_free(q, margin, tolerance);
+  }
+
   /// A conservative test for path disproofs: false only when no position within `radius` of q
   /// is free at `tolerance`. By default the shape at q with `radius` more tolerance: a rigid shape
   /// moved by d penetrates at most d deeper, so this holds for any space whose shape does not
@@ -51,6 +58,7 @@ class AgentFreeSpace final : public FreeSpace {
  public:
   AgentFreeSpace(const World& world, BodyMask passable);
   bool is_free(const Vec2& q, double margin = 0.0, double tolerance = 0.0) const override;
+  bool walls_free(const Vec2& q, double margin, double tolerance) const override;
 
  private:
   const World& world_;
@@ -137,5 +145,13 @@ RoundedBox axis_aligned_cover(const RoundedBox& shape);
 /// on a path it modified (e.g. after smoothing) before trusting it.
 bool path_is_free(const FreeSpace& space, const std::vector<Vec2>& path, double step,
                   double margin = 0.0, double tolerance = 0.0);
+
+/// A way out of the endpoint `from` (a grasp, an agent left on the box it placed): true when the
+/// states of a -> b at most `step` apart (both ends included), each grown by step / 2, penetrate
+/// by at most `tolerance` (the endpoint's contact may slide along the body it touches), and those
+/// farther than `near` from `from` enter no wall at all (FreeSpace::walls_free). The tolerance
+/// alone let a way out cut a corridor's corner 0.72 mm deep.
+bool leaves_without_entering_walls(const FreeSpace& space, const Vec2& from, const Vec2& a,
+                                   const Vec2& b, double step, double tolerance, double near);
 
 }  // namespace segman

@@ -13,18 +13,18 @@ namespace {
 
 /// The validity rule of a motion from `a` to `b`: the states strictly between them at most
 /// `step` apart grown by `margin`, and `b` itself (grown unless it is an endpoint of the query).
-/// An edge of the start or the goal may instead keep the rule of a contact exit (the true shape
-/// within endpoint_tolerance, checked every contact_exit_check_step): an endpoint touching an
-/// object beside a wall (an agent left on the box it placed, in a corridor 3 cm wider than
-/// itself) has no lattice point within one cell whose edge's grown midpoint clears both, and the
-/// search never left it, although the agent moves off freely. No contact exits
-/// (contact_exit_length 0), no such edges.
+/// An edge of the start or the goal may instead keep the strict rule of a contact exit
+/// (leaves_without_entering_walls, checked every contact_exit_check_step): an endpoint touching an object beside a wall (an
+/// agent left on the box it placed, in a corridor 3 cm wider than itself) has no lattice point
+/// within one cell whose edge's grown midpoint clears both, and the search never left it,
+/// although the agent moves off freely. No contact exits (contact_exit_length 0), no such edges.
 class MotionCheck {
  public:
   MotionCheck(const FreeSpace& space, const Vec2& start, const Vec2& goal, const RrtParameters& p)
       : space_(space), start_(start), goal_(goal), step_(p.check_step()),
         margin_(p.interior_margin()), endpoint_tolerance_(p.endpoint_tolerance),
-        exit_step_(p.contact_exit_length > 0.0 ? p.contact_exit_check_step : 0.0) {}
+        exit_step_(p.contact_exit_length > 0.0 ? p.contact_exit_check_step : 0.0),
+        near_(p.motion_resolution) {}
 
   bool state_free(const Vec2& q) const {
     if (q == start_ || q == goal_) return space_.is_free(q, 0.0, endpoint_tolerance_);
@@ -43,9 +43,12 @@ class MotionCheck {
   /// by the contact-exit rule.
   bool edge_free(const Vec2& a, const Vec2& b) const {
     if (interior_free(a, b)) return true;
-    if (a != start_ && b != goal_) return false;
-    return exit_step_ > 0.0 &&
-           path_is_free(space_, {a, b}, exit_step_, exit_step_ / 2, endpoint_tolerance_);
+    if (exit_step_ <= 0.0) return false;
+    if (a == start_)
+      return leaves_without_entering_walls(space_, a, a, b, exit_step_, endpoint_tolerance_, near_);
+    if (b == goal_)
+      return leaves_without_entering_walls(space_, b, b, a, exit_step_, endpoint_tolerance_, near_);
+    return false;
   }
 
   bool motion_free(const Vec2& a, const Vec2& b) const { return interior_free(a, b) && state_free(b); }
@@ -53,7 +56,7 @@ class MotionCheck {
  private:
   const FreeSpace& space_;
   Vec2 start_, goal_;
-  double step_, margin_, endpoint_tolerance_, exit_step_;
+  double step_, margin_, endpoint_tolerance_, exit_step_, near_;
 };
 
 /// Greedy shortcut: from each kept point, the farthest later point reachable by one valid

@@ -128,8 +128,10 @@ struct RrtParameters {
   /// segment penetrates no deeper than an endpoint may; the validator judges the plan as always.
   /// This project's choice: 5 cm, 16 directions; with 2 cm the agent left 0.5 mm into a placed
   /// box and 2.5 mm from a wall beside it (tests/planner/goal_object_sequence_test.cpp) stayed
-  /// wedged, since its first free state is 2.5 cm away. The lattice fallback's edges from the
-  /// start and to the goal may keep the same rule (lattice_path.hpp); 0 turns both off.
+  /// wedged, since its first free state is 2.5 cm away. An exit is first asked to enter no wall
+  /// beyond one motion_resolution of its endpoint (leaves_without_entering_walls, free_space.hpp),
+  /// and only where none does held to the tolerance alone. The lattice fallback's edges from the
+  /// start and to the goal may keep that first rule (lattice_path.hpp); 0 turns both off.
   double contact_exit_length = 0.05;
   int contact_exit_directions = 16;
   double contact_exit_check_step = 5e-4;

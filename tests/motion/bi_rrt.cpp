@@ -337,6 +337,36 @@ TEST_CASE("a start wedged against a contact is left by a checked exit segment") 
   CHECK(back.waypoints[back.waypoints.size() - 2].y() == Approx(0.02));
 }
 
+TEST_CASE("a wedged start's exit slides along the body it touches, not into a wall") {
+  // grid-080 of the generated suite as H-MaP left it at seed 1: the agent (r = 0.135) against the
+  // west face of the box it released (0.18 m, origin (0.2121, 1.4121)), 2.1 mm from the end of a
+  // wall (x <= -0.15, y 1.35..1.65). No straight exit; the lattice exit slides down the box's
+  // face. Within the endpoint tolerance alone it cut the wall's corner 0.72 mm deep; held to
+  // enter no wall beyond a motion resolution of the start, it passes the corner outside.
+  Scene scene = test::empty_arena();
+  scene.agent.radius = 0.135;
+  scene.walls.push_back(test::wall_box("wall_5_11", -0.3, 1.5, 0.3, 0.3, 0.0));
+  scene.bodies.push_back(test::box_body("released", 0.212122, 1.412131, 0.18, 0.18));
+  const World world(scene);
+  const Vec2 start(-0.01286793676192063, 1.4060794812640394);
+  const Vec2 goal(-0.5, 0.9);
+  REQUIRE(world.disc_body_distance(start, 0.135, 1).distance == Approx(0.0).margin(1e-4));
+  const PathResult path = plan_agent_path(world, start, goal, 0, small_budget());
+  REQUIRE(path.found);
+  CHECK(path.contact_exits == 1);
+  const RoundedBox disc{Vec2::Zero(), Vec2::Constant(2 * scene.agent.radius), scene.agent.radius};
+  for (const NamedBox& wall : scene.walls) {
+    INFO("wall " << wall.name);
+    CHECK(path_clearance(path.waypoints, configuration_obstacle(wall.box, disc)) >= 0.0);
+  }
+  // The segment check with the endpoint tolerance alone takes a step 0.72 mm into the corner,
+  // the rule refuses it.
+  const AgentFreeSpace space(world, 0);
+  const Vec2 a(-0.01286793676192063, 1.3310794812640394), b(-0.01786793676192063, 1.3260794812640393);
+  CHECK(path_is_free(space, {a, b}, 5e-4, 2.5e-4, 1e-3));
+  CHECK_FALSE(leaves_without_entering_walls(space, start, a, b, 5e-4, 1e-3, 0.005));
+}
+
 TEST_CASE("a start wedged in a passage exactly its width is left along a lattice exit") {
   // Wall (scenes/wall.json) as SeGMan left it at seed 16: the agent (r = 0.2) in the 0.4 m
   // passage between the front wall (face x = -1.95) and the end of the lower wall (face x = -1.55,

@@ -226,7 +226,8 @@ TEST_CASE("lattice path: leaves an agent left on the box it placed beside a wall
   // and holds the lattice column x = -0.60; but every lattice point within one cell of the start
   // has a grown midpoint on its edge that fails by a millimetre, so the search never left the
   // start (1 point expanded), although the agent moves off freely. The start's edges keep the
-  // contact-exit rule instead (the true shape within the endpoint tolerance).
+  // contact-exit rule instead (the true shape within the endpoint tolerance, no wall entered
+  // beyond a motion resolution of the start).
   Scene scene = test::empty_arena();
   scene.agent.radius = 0.135;
   scene.walls.push_back(test::wall_box("left", -0.9, 0.6, 0.3, 2.1, 0.0));
