@@ -240,10 +240,9 @@ struct ExitRule {
   Vec2 from;
   bool strict = false;
 
-  bool point_free(const Vec2& b) const {
-    return space.is_free(b, 0.0, p.endpoint_tolerance) &&
-           (!strict || (b - from).norm() <= p.motion_resolution || space.walls_free(b, 0.0, 0.0));
-  }
+  /// A cheap first test of a lattice exit's point; segment_free checks it again, grown, under the
+  /// rule.
+  bool point_free(const Vec2& b) const { return space.is_free(b, 0.0, p.endpoint_tolerance); }
   bool segment_free(const Vec2& a, const Vec2& b) const {
     if (strict)
       return leaves_without_entering_walls(space, from, a, b, p.contact_exit_check_step,

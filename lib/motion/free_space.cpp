@@ -220,11 +220,14 @@ bool path_is_free(const FreeSpace& space, const std::vector<Vec2>& path, double 
 
 bool leaves_without_entering_walls(const FreeSpace& space, const Vec2& from, const Vec2& a,
                                    const Vec2& b, double step, double tolerance, double near) {
-  if (!path_is_free(space, {a, b}, step, step / 2, tolerance)) return false;
+  if (step <= 0) throw std::invalid_argument("leaves_without_entering_walls: step must be positive");
+  // The states of path_is_free(space, {a, b}, step, step / 2, tolerance), each also checked
+  // against the walls where it is beyond `near`.
   const Vec2 delta = b - a;
   const int pieces = std::max(1, static_cast<int>(std::ceil(delta.norm() / step)));
   for (int k = 0; k <= pieces; ++k) {
     const Vec2 q = a + delta * (static_cast<double>(k) / pieces);
+    if (!space.is_free(q, step / 2, tolerance)) return false;
     if ((q - from).norm() > near && !space.walls_free(q, step / 2, 0.0)) return false;
   }
   return true;
