@@ -377,19 +377,21 @@ PathResult plan_path(const FreeSpace& space, const Vec2& start, const Vec2& goal
   // The disproof is about the query as asked, from its own endpoints.
   const bool disproved =
       parameters.disproof_first && lattice_disproves_path(space, start, goal, parameters).disproved;
-  while (waypoints.empty() && tries < parameters.tries && !stopped() && !disproved) {
-    waypoints = from == to ? std::vector<Vec2>{from}
-                           : run_try(space, from, to, parameters, tries++, drawn);
-  }
-
   long lattice_expanded = 0;
   bool lattice = false;
-  if (waypoints.empty() && parameters.lattice_fallback && !stopped() && !disproved) {
+  const auto run_lattice = [&] {
+    if (!waypoints.empty() || !parameters.lattice_fallback || stopped() || disproved) return;
     LatticePath fallback = plan_lattice_path(space, from, to, parameters);
     lattice_expanded = fallback.expanded;
     lattice = fallback.found;
     waypoints = std::move(fallback.waypoints);
+  };
+  if (parameters.lattice_first) run_lattice();
+  while (waypoints.empty() && tries < parameters.tries && !stopped() && !disproved) {
+    waypoints = from == to ? std::vector<Vec2>{from}
+                           : run_try(space, from, to, parameters, tries++, drawn);
   }
+  if (!parameters.lattice_first) run_lattice();
   if (!waypoints.empty()) {
     // The exits' points up to the search's own ends (their last points), the goal's reversed.
     if (!start_exit.empty())

@@ -20,6 +20,7 @@ void visit_parameters(RrtParameters& p, ParameterVisitor& v) {
   v.field("object_min_side_in_agent_diameters", p.object_min_side_in_agent_diameters, {"agent diameters", S::Reference, nonneg, "object-as-agent footprint: each side raised to this (room for the agent)"});
   v.field("object_own_footprint_zone_in_agent_diameters", p.object_own_footprint_zone_in_agent_diameters, {"agent diameters", S::Project, nonneg, "near start and goal the object's own footprint is used where the inflated one does not fit"});
   v.field("lattice_fallback", p.lattice_fallback, {"bool", S::Project, any_value(), "when every try fails, an A* over a lattice of the free space decides"});
+  v.field("lattice_first", p.lattice_first, {"bool", S::Project, any_value(), "the lattice search runs before the tries (for a yes/no query: same answer, cheaper)"});
   v.field("lattice_cell", p.lattice_cell, {"m", S::Project, pos, "lattice spacing: below the narrowest band it must thread"});
   v.field("disproof_first", p.disproof_first, {"bool", S::Project, any_value(), "a coarse lattice test may prove first that no path exists (same results, cheaper)"});
   v.field("disproof_cell", p.disproof_cell, {"m", S::Project, pos, "spacing of the disproof lattice, at most"});

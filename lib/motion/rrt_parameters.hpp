@@ -100,6 +100,12 @@ struct RrtParameters {
   /// a 0.27 m agent in 0.3 m), where the lattice finds the path or proves there is none at its
   /// resolution.
   bool lattice_fallback = true;
+  /// With lattice_fallback, the lattice search runs before the tries, which run only when it
+  /// fails. For a caller that asks only whether a path exists (Phase I's way-back check): the
+  /// answer, found by the tries or by the lattice, is the same either way, but in the one-cell
+  /// corridors where a try runs to its sample cap (~20 ms) the lattice decides first in a few
+  /// ms. The path found is the lattice's. This project's choice: off for paths that are followed.
+  bool lattice_first = false;
   /// Lattice spacing, metres: below the narrowest band it must thread (3 cm for the agent in a
   /// one-cell corridor, less the validity margin), coarse enough that exhausting a 4 m arena
   /// costs ~40 000 state checks, about one failing Bi-RRT try.

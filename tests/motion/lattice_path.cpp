@@ -98,6 +98,34 @@ TEST_CASE("plan_path: where the Bi-RRT's sample cap ends every try, the lattice 
   CHECK_FALSE(plan_path(band, Vec2(-1.9, 0.0), Vec2(1.8, 1.9), params).found);
 }
 
+TEST_CASE("plan_path: lattice first decides without a try where the lattice finds the path, and "
+          "tries where it does not", "[motion][lattice]") {
+  RrtParameters params;
+  params.tries = 1;
+  params.max_samples_per_try = 200;
+  params.seed = 7;
+  params.lattice_first = true;
+  SECTION("the band: the lattice's path, no sample drawn") {
+    const PathResult result = plan_path(LBand(0.015, false), Vec2(-1.9, 0.0), Vec2(1.8, 1.9), params);
+    CHECK(result.found);
+    CHECK(result.lattice);
+    CHECK(result.tries == 0);
+    CHECK(result.samples == 0);
+  }
+  SECTION("an open floor the lattice search may not cross: the try finds it") {
+    // A 3.8 m straight line in a free floor: more than 50 lattice points, one RRTConnect step
+    // of each tree.
+    const LBand open(2.0, false);
+    params.lattice_max_points = 50;
+    params.max_samples_per_try = 10000;
+    const PathResult result = plan_path(open, Vec2(-1.9, 0.0), Vec2(1.8, 1.5), params);
+    CHECK(result.found);
+    CHECK_FALSE(result.lattice);
+    CHECK(result.tries == 1);
+    CHECK(result.lattice_expanded > 0);
+  }
+}
+
 TEST_CASE("the caller's stop condition ends the Bi-RRT tries and the lattice search",
           "[motion][lattice][deadline]") {
   const LBand band(0.015, false);

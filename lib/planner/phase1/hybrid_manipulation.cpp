@@ -349,6 +349,7 @@ bool HybridManipulation::agent_can_get_to(const Vec2& agent, const Vec2& point) 
   rrt.motion_resolution = 2.0 * params_.trap_clearance;
   rrt.contact_exit_search_radius = 0.0;
   rrt.tries = params_.trap_tries;
+  rrt.lattice_first = true;  // only whether a way exists is asked, not which
   return plan_agent_path(world_, agent, point, 0, rrt).found;
 }
 
