@@ -2,9 +2,12 @@
 
 #include "optimization/clearance.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace segman {
 
@@ -50,15 +53,45 @@ BodyBounds body_bounds(const World& world, int body) {
   return {(lo + hi) / 2.0, (hi - lo) / 2.0};
 }
 
+BodyBounds body_frame_bounds(const World& world, int body) {
+  const Body& b = world.scene().bodies[body];
+  // The angle the parts share modulo a quarter turn, in [-45, 45) degrees.
+  constexpr double kQuarter = std::numbers::pi / 2;
+  constexpr double kSameAngle = 1e-9;  // radians
+  std::optional<double> shared;
+  for (const NamedBox& part : b.parts) {
+    if (part.box.kind == ShapeKind::Disc) continue;
+    const double a = part.box.angle - kQuarter * std::floor(part.box.angle / kQuarter + 0.5);
+    if (!shared) shared = a;
+    else if (std::abs(*shared - a) > kSameAngle) return body_bounds(world, body);
+  }
+  if (!shared || *shared == 0.0) return body_bounds(world, body);
+  const Eigen::Matrix2d axes = Eigen::Rotation2Dd(*shared).toRotationMatrix();
+  const Vec2 origin = world.body_position(body);
+  Vec2 lo = Vec2::Constant(INFINITY);
+  Vec2 hi = Vec2::Constant(-INFINITY);
+  for (const NamedBox& part : b.parts) {
+    // The part in the frame's coordinates: its centre seen along the axes, its angle less the
+    // frame's (a polygon's vertices are in its own frame and turn with it).
+    RoundedBox local = part_at(part, origin);
+    local.center = axes.transpose() * local.center;
+    local.angle -= *shared;
+    const Bounds box = shape_bounds(local);
+    lo = lo.cwiseMin(box.lower);
+    hi = hi.cwiseMax(box.upper);
+  }
+  return {axes * ((lo + hi) / 2.0), (hi - lo) / 2.0, axes};
+}
+
 Vec2 side_middle(const BodyBounds& bounds, int axis, double sign, double radius) {
-  return bounds.center + sign * Vec2::Unit(axis) * (bounds.half_size[axis] + radius);
+  return bounds.center + sign * bounds.axis(axis) * (bounds.half_size[axis] + radius);
 }
 
 std::optional<Vec2> free_side_contact(const World& world, const BodyBounds& bounds, int axis,
                                       double sign, double radius, BodyMask ignore,
                                       double tolerance) {
   const Vec2 middle = side_middle(bounds, axis, sign, radius);
-  const Vec2 along = Vec2::Unit(1 - axis);
+  const Vec2 along = bounds.axis(1 - axis);
   const double extent = bounds.half_size[1 - axis];
   // Out from the middle, alternately to either end, in steps of an eighth of the radius.
   const double step = radius / 8.0;

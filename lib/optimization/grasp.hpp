@@ -47,14 +47,27 @@ std::vector<Vec2> grasp_candidates(const World& world, int body, double radius, 
 Vec2 random_grasp(const World& world, int body, double radius, std::mt19937_64& rng,
                   double tolerance, int draws);
 
-/// Centre and half extents of the bounding box of `body`'s parts at its current position.
+/// A box bounding a body's parts at its current position, its sides along `axes`.
 struct BodyBounds {
-  Vec2 center = Vec2::Zero();
-  Vec2 half_size = Vec2::Zero();
+  Vec2 center = Vec2::Zero();     ///< world coordinates
+  Vec2 half_size = Vec2::Zero();  ///< half extents along axes.col(0) and axes.col(1)
+  Eigen::Matrix2d axes = Eigen::Matrix2d::Identity();  ///< the box's axes, world coordinates
+
+  /// The box's axis 0 or 1 as a world direction.
+  Vec2 axis(int i) const { return axes.col(i); }
+  /// A world vector's coordinates along the box's axes.
+  Vec2 local(const Vec2& v) const { return axes.transpose() * v; }
 };
+/// The smallest axis-aligned box holding `body`'s parts (world axes).
 BodyBounds body_bounds(const World& world, int body);
+/// The smallest box holding `body`'s parts in the body's own frame: its axes turned by the angle
+/// its parts share modulo 90 degrees (discs have none), so a turned box is bounded by itself and
+/// a push "along an axis" is along its faces in any turned world. body_bounds where the parts
+/// share no angle, or share 0.
+BodyBounds body_frame_bounds(const World& world, int body);
 /// Where the agent disc of `radius` touches `bounds` at the middle of its side facing `sign`
-/// (+1 or -1) along `axis` (0: x, 1: y): the push or pull grasp of a carry along that axis.
+/// (+1 or -1) along `axis` (0 or 1 of bounds.axes): the push or pull grasp of a carry along that
+/// axis.
 Vec2 side_middle(const BodyBounds& bounds, int axis, double sign, double radius);
 /// Where the agent disc can stand on that side: side_middle when the disc there collides with
 /// nothing but the bodies in `ignore` (World::disc_collides, `tolerance`), else the free place

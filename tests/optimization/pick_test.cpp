@@ -9,6 +9,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <numbers>
+
 using namespace segman;
 
 namespace {
@@ -115,6 +118,53 @@ TEST_CASE("a free side contact slides along a side whose middle grazes a wall",
   // Without the ledge the middle is free and is the answer.
   const World open(test::corner());
   CHECK((*free_side_contact(open, bounds, 0, -1.0, 0.2, 0, 5e-4) - Vec2(1.25, -1.6)).norm() < 1e-9);
+}
+
+TEST_CASE("a turned body is bounded in its own frame, its side middles on its faces",
+          "[optimization][pick][planar]") {
+  // Corner's object, 0.3 m square at (1.6, -1.6), as one box 0.4 x 0.2 turned by 30 degrees.
+  Scene scene = test::corner();
+  Body& object = scene.bodies[scene.goal_object_index()];
+  const double a = std::numbers::pi / 6;
+  object.parts = {NamedBox{"core", RoundedBox{Vec2::Zero(), Vec2(0.4, 0.2), 0.01, a}}};
+  const Vec2 centre = World(scene).body_position(scene.goal_object_index());
+  const Vec2 along(std::cos(a), std::sin(a)), across(-std::sin(a), std::cos(a));
+  SECTION("one turned box: the frame is its own, the bound the box itself") {
+    const World world(scene);
+    const BodyBounds frame = body_frame_bounds(world, scene.goal_object_index());
+    CHECK((frame.center - centre).norm() < 1e-12);
+    CHECK(frame.half_size.x() == Approx(0.2).margin(1e-12));
+    CHECK(frame.half_size.y() == Approx(0.1).margin(1e-12));
+    CHECK((frame.axis(0) - along).norm() < 1e-12);
+    // The push grasp behind the long side: on the face's normal, the radius off the face.
+    CHECK((side_middle(frame, 0, -1.0, 0.2) - (centre - 0.4 * along)).norm() < 1e-12);
+    CHECK((side_middle(frame, 1, 1.0, 0.2) - (centre + 0.3 * across)).norm() < 1e-12);
+    CHECK(std::abs(world.disc_body_distance(side_middle(frame, 1, 1.0, 0.2), 0.2,
+                                            scene.goal_object_index()).distance) < 1e-9);
+    // The world-axis bound of the same box is larger: its core's half extents (0.19, 0.09)
+    // turned, plus the 1 cm skin: 0.19 cos30 + 0.09 sin30 + 0.01 = 0.2195.
+    CHECK(body_bounds(world, scene.goal_object_index()).half_size.x() ==
+          Approx(0.19 * std::cos(a) + 0.09 * std::sin(a) + 0.01).margin(1e-12));
+  }
+  SECTION("a second part a quarter turn on shares the frame (30 and 120 degrees are one frame)") {
+    object.parts.push_back(NamedBox{"arm", RoundedBox{0.3 * along, Vec2(0.2, 0.1), 0.0,
+                                                      a + std::numbers::pi / 2}});
+    const World world(scene);
+    const BodyBounds frame = body_frame_bounds(world, scene.goal_object_index());
+    CHECK((frame.axis(0) - along).norm() < 1e-12);
+    // Along the frame's x: from -0.2 (the core) to 0.3 + 0.05 (the arm, 0.1 wide that way).
+    CHECK(frame.half_size.x() == Approx(0.275).margin(1e-12));
+    CHECK((frame.center - (centre + 0.075 * along)).norm() < 1e-12);
+  }
+  SECTION("parts at angles that differ modulo a quarter turn: the world's axes") {
+    object.parts.push_back(NamedBox{"arm", RoundedBox{0.3 * along, Vec2(0.2, 0.1), 0.0, 0.1}});
+    const World world(scene);
+    const BodyBounds frame = body_frame_bounds(world, scene.goal_object_index());
+    const BodyBounds aabb = body_bounds(world, scene.goal_object_index());
+    CHECK(frame.axes == Eigen::Matrix2d::Identity());
+    CHECK(frame.center == aabb.center);
+    CHECK(frame.half_size == aabb.half_size);
+  }
 }
 
 TEST_CASE("a grasp a hair from a wall slides along its face to keep the wall clearance",

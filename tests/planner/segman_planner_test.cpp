@@ -6,6 +6,7 @@
 #include "planner/segman_planner.hpp"
 #include "planner_test_support.hpp"
 #include "scene/scene_json.hpp"
+#include "scene/scene_transform.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -39,6 +40,22 @@ TEST_CASE("Maze Easy: the goal object goes round the corridor turn", "[planner][
   // into the corridor would shut the agent in (HybridManipulation::can_carry_on).
   const Plan plan = solved_plan(task("maze-easy"), 3);
   CHECK(plan.pnp_count() >= 2);
+}
+
+TEST_CASE("Maze Easy turned by 15 degrees takes the regrasps of the unturned task",
+          "[planner][segman][planar]") {
+  // Phase I's push grasps, corner detours and turn sides are taken along the goal object's own
+  // axes (body_frame_bounds). Along the world's, the turned task's regrasps landed on the far
+  // side of the object, out of the agent's reach: 9 + 6 + 8 pick-and-places at seeds 2-4
+  // against the unturned task's 4 + 4 + 4; along the object's, 4 + 3 + 4.
+  const Scene unturned = task("maze-easy");
+  const Scene turned = transform_scene(unturned, PlaneTransform{15.0, false, Vec2::Zero()});
+  int pnp_unturned = 0, pnp_turned = 0;
+  for (const std::uint64_t seed : {2, 3, 4}) {
+    pnp_unturned += solved_plan(unturned, seed).pnp_count();
+    pnp_turned += solved_plan(turned, seed).pnp_count();
+  }
+  CHECK(pnp_turned <= pnp_unturned + 2);
 }
 
 TEST_CASE("Maze Hard: the goal object creeps up through the crossing", "[planner][segman]") {

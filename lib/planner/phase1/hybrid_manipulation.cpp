@@ -21,7 +21,8 @@
 namespace segman {
 
 namespace {
-/// The axis (0: x, 1: y) a motion mostly goes along: every wall of a corridor is axis-aligned.
+/// The axis (0 or 1) a motion mostly goes along, in the coordinates it is given in: those of the
+/// goal object's frame (body_frame_bounds), along whose faces a corridor it is carried in runs.
 int main_axis(const Vec2& v) { return std::abs(v.x()) >= std::abs(v.y()) ? 0 : 1; }
 }  // namespace
 
@@ -277,10 +278,14 @@ int HybridManipulation::slices_for(int level, const Vec2& agent, double carry_le
 bool HybridManipulation::place_around_corner(ManipulationState& state, const Vec2& subgoal,
                                              int level, const Vec2& onward) {
   const Vec2 object = world_.body_position(goal_object_);
-  const Vec2 move = subgoal - object;
+  // The two L-shaped detours along the object's own axes (the world's for an unturned object).
+  const BodyBounds frame = body_frame_bounds(world_, goal_object_);
+  const Vec2 move = frame.local(subgoal - object);
   if (std::min(std::abs(move.x()), std::abs(move.y())) < params_.corner_min_offset) return false;
+  const Vec2 from = frame.local(object), to = frame.local(subgoal);
   const MovingShape footprint = MovingShape::object(goal_object_);
-  for (const Vec2& corner : {Vec2(subgoal.x(), object.y()), Vec2(object.x(), subgoal.y())}) {
+  for (const Vec2& corner : {Vec2(frame.axes * Vec2(to.x(), from.y())),
+                             Vec2(frame.axes * Vec2(from.x(), to.y()))}) {
     if (deadline_.expired()) return false;
     if (!is_free(world_, footprint, corner, 0.0)) continue;
     ManipulationState trial = state;
@@ -302,10 +307,11 @@ std::vector<Vec2> HybridManipulation::sides_only_obstacles_keep_from(
   const Vec2 object = world_.body_position(goal_object_);
   const Vec2 carry = stuck_towards_ - object;
   if (carry.norm() < 1e-9) return {};
-  // Every wall is axis-aligned: the carry's main axis is the one a corridor leaves it.
-  const int axis = main_axis(carry);
-  const double sign = carry[axis] > 0.0 ? 1.0 : -1.0;
-  const BodyBounds bounds = body_bounds(world_, goal_object_);
+  // The carry's main axis in the object's frame: the one a corridor along its faces leaves it.
+  const BodyBounds bounds = body_frame_bounds(world_, goal_object_);
+  const Vec2 carry_along = bounds.local(carry);
+  const int axis = main_axis(carry_along);
+  const double sign = carry_along[axis] > 0.0 ? 1.0 : -1.0;
   BodyMask obstacles = 0;
   for (const int b : scene_.movable_obstacle_indices()) obstacles |= body_bit(b);
   const double tolerance = params_.komo.penetration_tolerance;
@@ -368,7 +374,7 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
   }
   if (!any_free) return true;  // both covered (by the object, say): no evidence of a trap
   // Cut off from home, the agent is not shut in if it can still get behind the object and push
-  // it on (along the onward carry's main axis: every wall of a corridor is axis-aligned): a carry
+  // it on (along the onward carry's main axis in the object's frame): a carry
   // into a one-cell corridor leaves the way home plugged by the object itself until the object
   // is out at the far end.
   for (const Vec2& grasp : push_grasps(agent, onward))
@@ -379,7 +385,7 @@ bool HybridManipulation::can_carry_on(const ManipulationState& state, const Vec2
 bool HybridManipulation::can_reach_turn_side(const Vec2& agent, int axis) {
   // The sides across `axis`: a push or a pull that turns the object off the axis it came along.
   const int across = 1 - axis;
-  const BodyBounds bounds = body_bounds(world_, goal_object_);
+  const BodyBounds bounds = body_frame_bounds(world_, goal_object_);
   for (const double sign : {-1.0, 1.0}) {
     const Vec2 side = side_middle(bounds, across, sign, scene_.agent.radius);
     if (world_.disc_collides(side, scene_.agent.radius, 0, params_.komo.penetration_tolerance))
@@ -395,9 +401,10 @@ bool HybridManipulation::make_room(ManipulationState& state) {
   // The way the object came; when it did not move on the last path, the way the agent pushes it.
   const Vec2 along = stuck_incoming_.norm() > 1e-9 ? stuck_incoming_ : Vec2(object - agent);
   if (along.norm() < 1e-9) return false;
-  const int axis = main_axis(along);
-  Vec2 direction = Vec2::Zero();
-  direction[axis] = along[axis] > 0.0 ? 1.0 : -1.0;
+  const BodyBounds frame = body_frame_bounds(world_, goal_object_);
+  const Vec2 along_local = frame.local(along);
+  const int axis = main_axis(along_local);
+  const Vec2 direction = (along_local[axis] > 0.0 ? 1.0 : -1.0) * frame.axis(axis);
   if (can_reach_turn_side(agent, axis)) return false;  // the object is not what stops the turn
   const double diameter = 2.0 * scene_.agent.radius;
   const double step = params_.room_step_diameters * diameter;
@@ -425,16 +432,17 @@ bool HybridManipulation::make_room(ManipulationState& state) {
 }
 
 std::vector<Vec2> HybridManipulation::push_grasps(const Vec2& agent, const Vec2& onward) const {
-  const BodyBounds bounds = body_bounds(world_, goal_object_);
-  const int axis = main_axis(onward);
-  const double behind = onward[axis] > 0.0 ? -1.0 : 1.0;
+  const BodyBounds bounds = body_frame_bounds(world_, goal_object_);
+  const Vec2 onward_along = bounds.local(onward);
+  const int axis = main_axis(onward_along);
+  const double behind = onward_along[axis] > 0.0 ? -1.0 : 1.0;
   std::vector<Vec2> grasps = grasp_candidates(world_, goal_object_, scene_.agent.radius, agent,
                                               params_.komo.penetration_tolerance,
                                               params_.komo.wall_clearance);
   // A push grasp lies beyond the side that faces away from the onward carry (its middle or an
   // end of its flat part: off the middle where a wall leaves room only there).
   std::erase_if(grasps, [&](const Vec2& grasp) {
-    return behind * (grasp[axis] - bounds.center[axis]) < bounds.half_size[axis];
+    return behind * bounds.local(grasp - bounds.center)[axis] < bounds.half_size[axis];
   });
   return grasps;
 }

@@ -117,9 +117,10 @@ class HybridManipulation {
   /// 200-variable one whose dense SQP dominates the run time.
   int slices_for(int level, const Vec2& agent, double carry_length) const;
   /// A diagonal step the object cannot make in one carry (the path cuts the corner of a corridor
-  /// turn, where no grasp can push both ways at once) made as two axis-aligned carries through
-  /// the corner (subgoal.x, object.y) or (object.x, subgoal.y): two pick-and-places. Nothing
-  /// rotates and every wall is axis-aligned, so a turn of a corridor is such a corner.
+  /// turn, where no grasp can push both ways at once) made as two carries along the object's
+  /// axes (body_frame_bounds; the world's for an unturned object) through either corner of the L
+  /// between the object and the subgoal: two pick-and-places. Nothing rotates, and a corridor
+  /// the object fits runs along its faces, so a turn of a corridor is such a corner.
   bool place_around_corner(ManipulationState& state, const Vec2& subgoal, int level,
                            const Vec2& onward);
   /// Whether, in `state` (the World in its configuration), the agent can still get back to where
@@ -148,7 +149,7 @@ class HybridManipulation {
   /// reachability grid first, then a Bi-RRT that keeps SegmanParameters::trap_clearance.
   bool agent_can_get_to(const Vec2& agent, const Vec2& point);
   /// The grasps from which the goal object, where it is now, is pushed along `onward`'s main axis
-  /// (every wall of a corridor is axis-aligned): free candidates beyond the side facing away.
+  /// in the object's frame: free candidates beyond the side facing away.
   std::vector<Vec2> push_grasps(const Vec2& agent, const Vec2& onward) const;
 
   std::optional<Vec2> route_failed_at_;  ///< the object's place when follow_regrasp_route failed

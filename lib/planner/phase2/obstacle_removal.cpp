@@ -722,7 +722,7 @@ int ForwardSearch::set_goal_object_aside(SearchNode& node, int expansion) {
                                              reach_params_.reachability_cell);
   bool behind_goal_object = false;
   for (const int body : trees_[node.tree].subset) {
-    const BodyBounds bounds = body_bounds(world_, body);
+    const BodyBounds bounds = body_frame_bounds(world_, body);
     for (int axis = 0; axis < 2 && !behind_goal_object; ++axis)
       for (const double sign : {-1.0, 1.0}) {
         const Vec2 side = side_middle(bounds, axis, sign, radius);
