@@ -77,12 +77,98 @@ double convex_signed_distance(const Vec2& p, const std::vector<Vec2>& core, doub
   return (inside ? depth : outside) - skin;
 }
 
+/// Whether the segments a-b and c-d cross or touch.
+bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const auto cross = [](const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); };
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
+  // Collinear or touching: an endpoint of one on the other.
+  return point_segment_distance(c, a, b) == 0.0 || point_segment_distance(d, a, b) == 0.0 ||
+         point_segment_distance(a, c, d) == 0.0 || point_segment_distance(b, c, d) == 0.0;
+}
+
+/// segment_clearance for a convex shape in its general form (core polygon counter-clockwise in
+/// the world frame, grown by `skin`), exactly. Where the segment crosses the core, the depth
+/// max_i n_i . (p - v_i) over the edges' outward unit normals is convex and piecewise linear
+/// along it, so its minimum lies at an end of the crossing part (Cyrus-Beck clipping) or where
+/// two of the terms are equal; where it misses the core, the closest pair of a segment and a
+/// convex polygon has an endpoint of one of them on the other.
+double convex_segment_clearance(const Vec2& a, const Vec2& b, std::vector<Vec2> core, double skin) {
+  // Repeated vertices (a box whose core is a point or a segment) would make edges of no length.
+  core.erase(std::unique(core.begin(), core.end()), core.end());
+  while (core.size() > 1 && core.back() == core.front()) core.pop_back();
+  const Vec2 d = b - a;
+  if (core.size() >= 3) {
+    struct Term {
+      double at_a, rate;  // n . (a - v) and n . d: the term is at_a + t rate
+    };
+    std::vector<Term> terms;
+    terms.reserve(core.size());
+    for (std::size_t i = 0; i < core.size(); ++i) {
+      const Vec2 e = core[(i + 1) % core.size()] - core[i];
+      const Vec2 n = Vec2(e.y(), -e.x()) / e.norm();  // outward for a counter-clockwise polygon
+      terms.push_back({n.dot(a - core[i]), n.dot(d)});
+    }
+    double t0 = 0.0, t1 = 1.0;
+    bool crosses = true;
+    for (const Term& term : terms) {  // inside while at_a + t rate <= 0
+      if (term.rate == 0.0) {
+        if (term.at_a > 0.0) crosses = false;
+      } else if (term.rate > 0.0) {
+        t1 = std::min(t1, -term.at_a / term.rate);
+      } else {
+        t0 = std::max(t0, -term.at_a / term.rate);
+      }
+    }
+    if (crosses && t0 <= t1) {
+      const auto depth = [&](double t) {
+        double worst = -std::numeric_limits<double>::infinity();
+        for (const Term& term : terms) worst = std::max(worst, term.at_a + t * term.rate);
+        return worst;
+      };
+      double best = std::min(depth(t0), depth(t1));
+      for (std::size_t i = 0; i < terms.size(); ++i)
+        for (std::size_t j = i + 1; j < terms.size(); ++j) {
+          const double rate = terms[i].rate - terms[j].rate;
+          if (rate == 0.0) continue;
+          const double t = (terms[j].at_a - terms[i].at_a) / rate;
+          if (t > t0 && t < t1) best = std::min(best, depth(t));
+        }
+      return best - skin;
+    }
+  }
+  if (core.size() == 1) return point_segment_distance(core[0], a, b) - skin;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < core.size(); ++i) {
+    const Vec2& v = core[i];
+    const Vec2& w = core[(i + 1) % core.size()];
+    if (core.size() == 2 && i == 1) break;  // a segment core has one edge
+    if (segments_meet(a, b, v, w)) return -skin;
+    best = std::min({best, point_segment_distance(a, v, w), point_segment_distance(b, v, w),
+                     point_segment_distance(v, a, b)});
+  }
+  if (core.size() == 2) best = std::min(best, point_segment_distance(core[1], a, b));
+  return best - skin;
+}
+
 }  // namespace
 
 RoundedBox configuration_obstacle(const RoundedBox& fixed, const RoundedBox& moving) {
   if (is_axis_aligned(fixed) && is_axis_aligned(moving))
     return RoundedBox{fixed.center - moving.center, fixed.size + moving.size,
                       fixed.corner_radius + moving.corner_radius};
+  // A moving disc (the agent: a rounded box whose core is a point) grows `fixed` by its radius,
+  // whatever its form: no hull needed.
+  if (moving.kind == ShapeKind::Disc ||
+      (moving.kind == ShapeKind::Box && moving.size == Vec2::Constant(2 * moving.corner_radius))) {
+    RoundedBox sum = fixed;
+    sum.center -= moving.center;
+    sum.corner_radius += moving.corner_radius;
+    if (sum.kind != ShapeKind::Polygon) sum.size.array() += 2 * moving.corner_radius;
+    return sum;
+  }
   // Turned boxes and polygons: the sum of the cores is the convex hull of every difference of
   // their vertices (both convex), grown by both skins. Vertices relative to the sum's centre.
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -108,20 +194,7 @@ double signed_distance(const Vec2& p, const RoundedBox& box) {
 }
 
 double segment_clearance(const Vec2& a, const Vec2& b, const RoundedBox& box) {
-  if (!is_axis_aligned(box)) {
-    // A convex shape's signed distance is convex along the segment: golden-section search to
-    // well below a micrometre over segments of the arena's size.
-    const std::vector<Vec2> core = core_vertices(box);  // once, not at every probe
-    const auto at = [&](double t) { return convex_signed_distance(a + t * (b - a), core, box.corner_radius); };
-    const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
-    double lo = 0.0, hi = 1.0, x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
-    double f1 = at(x1), f2 = at(x2);
-    for (int k = 0; k < 80; ++k) {
-      if (f1 <= f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - phi * (hi - lo); f1 = at(x1); }
-      else { lo = x1; x1 = x2; f1 = f2; x2 = lo + phi * (hi - lo); f2 = at(x2); }
-    }
-    return std::min({at(0.0), at(1.0), f1, f2});
-  }
+  if (!is_axis_aligned(box)) return convex_segment_clearance(a, b, core_vertices(box), box.corner_radius);
   const Vec2 half = (box.size / 2).array() - box.corner_radius;
   const Vec2 p = a - box.center, q = b - box.center;
   double t0 = 0.0, t1 = 1.0;

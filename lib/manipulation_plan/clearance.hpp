@@ -1,14 +1,15 @@
 // The clearance of a plan: how close, along its whole continuous motion, the agent and every body
 // it carries come to the walls and to the bodies it does not hold (docs/clearance.md).
 //
-// Every shape of a scene is an axis-aligned rounded box and nothing rotates, so the signed
-// distance between a moving shape and a fixed one is the signed distance of the moving shape's
-// reference point (the agent's centre) to their configuration-space obstacle, the Minkowski sum
-// fixed + (-moving): again a rounded box. Along one edge of a plan (the agent moving on a straight
-// line between two vertices) that distance is a convex, piecewise smooth function whose minimum is
-// found exactly, not at samples: where the edge misses the obstacle's core rectangle the minimum
-// is attained at an endpoint of the edge or at the projection of a core corner; where it crosses
-// it, at one of the finitely many kinks of the depth (segment_clearance). Distances follow the
+// Every shape is convex (a rounded box, a disc, a convex polygon with a skin) and nothing
+// rotates, so the signed distance between a moving shape and a fixed one is the signed distance
+// of the moving shape's reference point (the agent's centre) to their configuration-space
+// obstacle, the Minkowski sum fixed + (-moving): again a convex core grown by a skin (a rounded
+// box when both are axis-aligned). Along one edge of a plan (the agent moving on a straight line
+// between two vertices) that distance is a convex, piecewise smooth function whose minimum is
+// found exactly, not at samples: where the edge misses the obstacle's core the minimum is attained
+// at an endpoint of the edge or at the projection of a core vertex; where it crosses it, at one
+// of the finitely many kinks of the depth (segment_clearance). Distances follow the
 // World's convention (positive = gap, negative = penetration depth), so a clearance here and a
 // depth the validator reports are the same number.
 //

@@ -60,6 +60,38 @@ TEST_CASE("clearance: the exact minimum is never above a dense sampling of the e
     }
 }
 
+TEST_CASE("clearance: turned boxes, polygons and segment cores, exact against a dense sampling",
+          "[manipulation_plan][clearance][planar]") {
+  const double pi = std::acos(-1.0);
+  const std::vector<RoundedBox> shapes{
+      {Vec2(0.1, -0.2), Vec2(0.6, 0.3), 0.05, 0.3},
+      {Vec2(0, 0), Vec2(0.4, 0.4), 0.0, pi / 4},
+      {Vec2(-0.2, 0.1), Vec2(1.0, 0.2), 0.1, -1.1},  // core 0.8 x 0: a segment grown by 0.1
+      {Vec2(0.2, 0.0), Vec2::Zero(), 0.02, 0.4, ShapeKind::Polygon,
+       {Vec2(-0.3, -0.2), Vec2(0.4, -0.1), Vec2(0.1, 0.35)}},
+      {Vec2(-0.1, 0.2), Vec2::Zero(), 0.0, -0.2, ShapeKind::Polygon,
+       {Vec2(-0.2, -0.2), Vec2(0.1, -0.3), Vec2(0.35, 0.0), Vec2(0.2, 0.3), Vec2(-0.25, 0.15)}}};
+  const Vec2 ends[][2] = {{{-1, -1}, {1, 0.7}},   {{-0.5, 0.4}, {0.7, -0.6}}, {{0.9, 0.9}, {-0.9, 0.1}},
+                          {{-1, 0.21}, {1, 0.19}}, {{0.05, -1}, {0.05, 1}},    {{0.6, 0.6}, {0.9, 0.2}},
+                          {{0.0, 0.0}, {0.01, 0.0}}, {{-0.9, -0.7}, {-0.9, -0.7}}};
+  for (const RoundedBox& shape : shapes)
+    for (const auto& e : ends) {
+      const double exact = segment_clearance(e[0], e[1], shape);
+      double sampled = std::numeric_limits<double>::infinity();
+      for (int k = 0; k <= 20000; ++k)
+        sampled = std::min(sampled, signed_distance(e[0] + (e[1] - e[0]) * (k / 20000.0), shape));
+      INFO("shape at (" << shape.center.x() << ", " << shape.center.y() << "), segment from ("
+                        << e[0].x() << ", " << e[0].y() << ")");
+      CHECK(exact <= sampled + 1e-12);
+      CHECK(exact == Approx(sampled).margin(2e-4));  // samples at most 1.4e-4 m apart, 1-Lipschitz
+    }
+  // By hand: the 45-degree diamond |x| + |y| <= 0.2 sqrt 2, crossed along y = 0: deepest at the
+  // centre, 0.2 below its faces; passed at y = 0.5: 0.5 - 0.2 sqrt 2 above its top vertex.
+  CHECK(segment_clearance(Vec2(-1, 0), Vec2(1, 0), shapes[1]) == Approx(-0.2).margin(1e-12));
+  CHECK(segment_clearance(Vec2(-1, 0.5), Vec2(1, 0.5), shapes[1]) ==
+        Approx(0.5 - 0.2 * std::sqrt(2.0)).margin(1e-12));
+}
+
 TEST_CASE("clearance: the hand-made Corner plan, with its grasp and release contacts",
           "[manipulation_plan][clearance]") {
   const Scene scene = corner_scene();

@@ -216,8 +216,9 @@ TEST_CASE("shortest path: the same wall as a turned box and as a polygon bounds 
     const Segment walk{Segment::Kind::Transit, "", Vec2::Zero(), {}};
     const SegmentSpace space = segment_space(scene, scene.initial_configuration(), walk);
     const RoundedBox& obstacle = space.obstacles.front();
-    CHECK(obstacle.kind == ShapeKind::Polygon);
-    CHECK(obstacle.vertices.size() == 4);
+    // The disc grows the wall by its radius, in the wall's own form.
+    CHECK(obstacle.kind == wall.kind);
+    CHECK(core_vertices(obstacle).size() == 4);
     CHECK(obstacle.corner_radius == Approx(0.2));
     const PolygonPath bound =
         shortest_path_in(space, Vec2(-1, 0), Vec2(1, 0), ShortestPathParameters::lower_bound());
@@ -234,8 +235,11 @@ TEST_CASE("shortest path: a turned square's obstacle is inscribed in the true on
   const double r2 = std::sqrt(2.0);
   const RoundedBox sum = configuration_obstacle(RoundedBox{Vec2(1, 0), Vec2(0.4, 0.4), 0.0, std::acos(-1.0) / 4},
                                                 make_disc(Vec2::Zero(), 0.1));
-  REQUIRE(sum.vertices.size() == 4);
-  for (const Vec2& v : sum.vertices) CHECK(std::abs(v.x()) + std::abs(v.y()) == Approx(0.2 * r2));
+  // The disc grows the square by its radius: the same turned square, skin 0.1.
+  const std::vector<Vec2> core = core_vertices(sum);
+  REQUIRE(core.size() == 4);
+  CHECK(sum.corner_radius == Approx(0.1));
+  for (const Vec2& v : core) CHECK(std::abs(v.x() - 1) + std::abs(v.y()) == Approx(0.2 * r2));
   const auto polygon = inscribed_polygon(sum, 1e-3, 1e-3);
   REQUIRE(polygon);
   for (const Vec2& v : polygon->vertices) {
