@@ -48,10 +48,9 @@ bool clip(const Vec2& a, const Vec2& b, const Vec2& half, double& t0, double& t1
   return t0 <= t1;
 }
 
-/// The lower bound of a box's signed distance to a point of the axis-aligned box [lo, hi]:
-/// the distance between the two bounding boxes (a rounded box lies inside its bounding box).
-double bounds_gap(const Vec2& lo, const Vec2& hi, const RoundedBox& box) {
-  const Bounds bounds = shape_bounds(box);
+/// The lower bound of a shape's signed distance to a point of the axis-aligned box [lo, hi]:
+/// the distance between that box and the shape's bounding box `bounds`.
+double bounds_gap(const Vec2& lo, const Vec2& hi, const Bounds& bounds) {
   const Vec2 gap = (bounds.lower - hi).cwiseMax(lo - bounds.upper).cwiseMax(0.0);
   return gap.norm();
 }
@@ -89,16 +88,23 @@ bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
          point_segment_distance(a, c, d) == 0.0 || point_segment_distance(b, c, d) == 0.0;
 }
 
-/// segment_clearance for a convex shape in its general form (core polygon counter-clockwise in
-/// the world frame, grown by `skin`), exactly. Where the segment crosses the core, the depth
+/// `shape`'s core vertices (core_vertices) without repeats: a box whose core is a point or a
+/// segment would otherwise have edges of no length.
+std::vector<Vec2> distinct_core(const RoundedBox& shape) {
+  std::vector<Vec2> core = core_vertices(shape);
+  core.erase(std::unique(core.begin(), core.end()), core.end());
+  while (core.size() > 1 && core.back() == core.front()) core.pop_back();
+  return core;
+}
+
+/// segment_clearance for a convex shape in its general form (`core`: distinct_core, counter-
+/// clockwise in the world frame, grown by `skin`), exactly. Where the segment crosses the core, the depth
 /// max_i n_i . (p - v_i) over the edges' outward unit normals is convex and piecewise linear
 /// along it, so its minimum lies at an end of the crossing part (Cyrus-Beck clipping) or where
 /// two of the terms are equal; where it misses the core, the closest pair of a segment and a
 /// convex polygon has an endpoint of one of them on the other.
-double convex_segment_clearance(const Vec2& a, const Vec2& b, std::vector<Vec2> core, double skin) {
-  // Repeated vertices (a box whose core is a point or a segment) would make edges of no length.
-  core.erase(std::unique(core.begin(), core.end()), core.end());
-  while (core.size() > 1 && core.back() == core.front()) core.pop_back();
+double convex_segment_clearance(const Vec2& a, const Vec2& b, const std::vector<Vec2>& core,
+                                double skin) {
   const Vec2 d = b - a;
   if (core.size() >= 3) {
     struct Term {
@@ -194,7 +200,7 @@ double signed_distance(const Vec2& p, const RoundedBox& box) {
 }
 
 double segment_clearance(const Vec2& a, const Vec2& b, const RoundedBox& box) {
-  if (!is_axis_aligned(box)) return convex_segment_clearance(a, b, core_vertices(box), box.corner_radius);
+  if (!is_axis_aligned(box)) return convex_segment_clearance(a, b, distinct_core(box), box.corner_radius);
   const Vec2 half = (box.size / 2).array() - box.corner_radius;
   const Vec2 p = a - box.center, q = b - box.center;
   double t0 = 0.0, t1 = 1.0;
@@ -229,11 +235,16 @@ double segment_clearance(const Vec2& a, const Vec2& b, const RoundedBox& box) {
 double path_clearance(const std::vector<Vec2>& path, const RoundedBox& box, double cap) {
   double best = cap;
   if (path.size() == 1) return std::min(cap, signed_distance(path.front(), box));
+  // Once per path, not per edge: a turned shape's bounds and core cost sines and cosines.
+  const Bounds bounds = shape_bounds(box);
+  const bool turned = !is_axis_aligned(box);
+  const std::vector<Vec2> core = turned ? distinct_core(box) : std::vector<Vec2>{};
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Vec2 lo = path[i - 1].cwiseMin(path[i]), hi = path[i - 1].cwiseMax(path[i]);
     // The bounding boxes' gap bounds the distance from below only when they are apart.
-    if (const double gap = bounds_gap(lo, hi, box); gap > 0.0 && gap >= best) continue;
-    best = std::min(best, segment_clearance(path[i - 1], path[i], box));
+    if (const double gap = bounds_gap(lo, hi, bounds); gap > 0.0 && gap >= best) continue;
+    best = std::min(best, turned ? convex_segment_clearance(path[i - 1], path[i], core, box.corner_radius)
+                                 : segment_clearance(path[i - 1], path[i], box));
   }
   return best;
 }
