@@ -169,10 +169,8 @@ RoundedBox configuration_obstacle(const RoundedBox& fixed, const RoundedBox& mov
   // whatever its form: no hull needed.
   if (moving.kind == ShapeKind::Disc ||
       (moving.kind == ShapeKind::Box && moving.size == Vec2::Constant(2 * moving.corner_radius))) {
-    RoundedBox sum = fixed;
+    RoundedBox sum = grown(fixed, moving.corner_radius);
     sum.center -= moving.center;
-    sum.corner_radius += moving.corner_radius;
-    if (sum.kind != ShapeKind::Polygon) sum.size.array() += 2 * moving.corner_radius;
     return sum;
   }
   // Turned boxes and polygons: the sum of the cores is the convex hull of every difference of

@@ -186,13 +186,6 @@ double rounded_box_distance(const RoundedBox& a, const RoundedBox& b) {
   return core_distance - a.corner_radius - b.corner_radius;
 }
 
-RoundedBox grown(const RoundedBox& box, double margin) {
-  RoundedBox out = box;  // angle, kind and vertices kept: the skin grows, for every form
-  if (out.kind != ShapeKind::Polygon) out.size += Vec2::Constant(2 * margin);
-  out.corner_radius += margin;
-  return out;
-}
-
 RoundedBox axis_aligned_cover(const RoundedBox& shape) {
   if (is_axis_aligned(shape)) return shape;
   // The core's bounding box grown by the skin holds the core grown by the skin.

@@ -130,10 +130,6 @@ class ObjectFreeSpace final : public FreeSpace {
 /// overlap, less both corner radii).
 double rounded_box_distance(const RoundedBox& a, const RoundedBox& b);
 
-/// The Minkowski sum of `box` with a disc of radius `margin` (sides + 2 margin, radius + margin;
-/// a turned box or a polygon keeps its form, its skin grown by margin): exact for every form.
-RoundedBox grown(const RoundedBox& box, double margin);
-
 /// The smallest axis-aligned rounded box holding `shape`: `shape` itself when it is axis-aligned
 /// (a disc included), else the bounding box of its core grown by its skin (corner radius = skin).
 /// For the analytic tests that only know axis-aligned boxes (rounded_box_distance), where a

@@ -266,10 +266,7 @@ std::optional<ConvexPolygon> enclosing_polygon(const RoundedBox& box, double sag
 std::optional<RoundedBox> grown_box(const RoundedBox& box, double by) {
   if (!is_axis_aligned(box)) {  // a turned shape grows or shrinks by its skin
     if (box.corner_radius + by < 0.0) return std::nullopt;
-    RoundedBox grown = box;
-    grown.corner_radius += by;
-    if (grown.kind == ShapeKind::Box || grown.kind == ShapeKind::Disc) grown.size.array() += 2 * by;
-    return grown;
+    return grown(box, by);
   }
   const double radius = std::max(0.0, box.corner_radius + by);
   const Vec2 core_half = (box.size / 2).array() - box.corner_radius + std::min(0.0, box.corner_radius + by);

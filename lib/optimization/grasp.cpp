@@ -40,18 +40,35 @@ Vec2 project_to_touch(const World& world, int body, double radius, Vec2 point) {
   return point;
 }
 
-BodyBounds body_bounds(const World& world, int body) {
-  const Body& b = world.scene().bodies[body];
+namespace {
+
+/// The box bounding `body`'s parts along axes turned by `angle` (0: the world's, computed as it
+/// always was).
+BodyBounds bounds_along(const World& world, int body, double angle) {
+  const Eigen::Matrix2d axes = angle == 0.0 ? Eigen::Matrix2d::Identity()
+                                            : Eigen::Rotation2Dd(angle).toRotationMatrix();
   const Vec2 origin = world.body_position(body);
   Vec2 lo = Vec2::Constant(INFINITY);
   Vec2 hi = Vec2::Constant(-INFINITY);
-  for (const NamedBox& part : b.parts) {
-    const Bounds box = shape_bounds(part_at(part, origin));  // exact extents, turned parts too
+  for (const NamedBox& part : world.scene().bodies[body].parts) {
+    // The part in the frame's coordinates: its centre seen along the axes, its angle less the
+    // frame's (a polygon's vertices are in its own frame and turn with it).
+    RoundedBox shape = part_at(part, origin);
+    if (angle != 0.0) {
+      shape.center = axes.transpose() * shape.center;
+      shape.angle -= angle;
+    }
+    const Bounds box = shape_bounds(shape);  // exact extents, turned parts too
     lo = lo.cwiseMin(box.lower);
     hi = hi.cwiseMax(box.upper);
   }
-  return {(lo + hi) / 2.0, (hi - lo) / 2.0};
+  const Vec2 centre = (lo + hi) / 2.0;
+  return {angle == 0.0 ? centre : Vec2(axes * centre), (hi - lo) / 2.0, axes};
 }
+
+}  // namespace
+
+BodyBounds body_bounds(const World& world, int body) { return bounds_along(world, body, 0.0); }
 
 BodyBounds body_frame_bounds(const World& world, int body) {
   const Body& b = world.scene().bodies[body];
@@ -63,24 +80,9 @@ BodyBounds body_frame_bounds(const World& world, int body) {
     if (part.box.kind == ShapeKind::Disc) continue;
     const double a = part.box.angle - kQuarter * std::floor(part.box.angle / kQuarter + 0.5);
     if (!shared) shared = a;
-    else if (std::abs(*shared - a) > kSameAngle) return body_bounds(world, body);
+    else if (std::abs(*shared - a) > kSameAngle) return body_bounds(world, body);  // none shared
   }
-  if (!shared || *shared == 0.0) return body_bounds(world, body);
-  const Eigen::Matrix2d axes = Eigen::Rotation2Dd(*shared).toRotationMatrix();
-  const Vec2 origin = world.body_position(body);
-  Vec2 lo = Vec2::Constant(INFINITY);
-  Vec2 hi = Vec2::Constant(-INFINITY);
-  for (const NamedBox& part : b.parts) {
-    // The part in the frame's coordinates: its centre seen along the axes, its angle less the
-    // frame's (a polygon's vertices are in its own frame and turn with it).
-    RoundedBox local = part_at(part, origin);
-    local.center = axes.transpose() * local.center;
-    local.angle -= *shared;
-    const Bounds box = shape_bounds(local);
-    lo = lo.cwiseMin(box.lower);
-    hi = hi.cwiseMax(box.upper);
-  }
-  return {axes * ((lo + hi) / 2.0), (hi - lo) / 2.0, axes};
+  return bounds_along(world, body, shared.value_or(0.0));
 }
 
 Vec2 side_middle(const BodyBounds& bounds, int axis, double sign, double radius) {

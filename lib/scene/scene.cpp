@@ -72,6 +72,13 @@ std::vector<Vec2> core_vertices(const RoundedBox& shape) {
   return {};
 }
 
+RoundedBox grown(const RoundedBox& box, double margin) {
+  RoundedBox out = box;  // angle, kind and vertices kept: the skin grows, for every form
+  if (out.kind != ShapeKind::Polygon) out.size += Vec2::Constant(2 * margin);
+  out.corner_radius += margin;
+  return out;
+}
+
 Bounds shape_bounds(const RoundedBox& shape) {
   // The axis-aligned forms exactly as they always were computed (centre -+ half the size), so
   // that scenes of formats 1 to 3 see the same numbers to the last bit.

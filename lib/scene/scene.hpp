@@ -67,6 +67,10 @@ bool is_axis_aligned(const RoundedBox& shape);
 /// shape is this polygon grown by corner_radius.
 std::vector<Vec2> core_vertices(const RoundedBox& shape);
 
+/// The Minkowski sum of `box` with a disc of radius `margin` (sides + 2 margin, radius + margin;
+/// a turned box or a polygon keeps its form, its skin grown by margin): exact for every form.
+RoundedBox grown(const RoundedBox& box, double margin);
+
 /// The smallest axis-aligned rectangle holding `shape` (skin included): exact extents, e.g. for
 /// the arena containment test.
 struct Bounds {
